@@ -1,0 +1,36 @@
+// ModeIntegrals by quadrature, for any TransportLaws and any lag model: the hop-length axis
+// is cut into panels (geometric near the shortest hop, at most mu/2 wide where P0 decays
+// exponentially, split at the knots of tabulated laws) and each oscillatory integral is done
+// with the Filon-Legendre rule, whose cost does not grow with k l.
+#pragma once
+
+#include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/math/filon_legendre.hpp"
+
+#include <vector>
+
+namespace ripples::dispersion {
+
+class QuadratureIntegrator final : public ModeIntegrator {
+public:
+    QuadratureIntegrator(const TransportLaws& laws, LagModel lag, int nodes_per_panel = 10);
+    ModeIntegrals at(double k) const override;
+    std::size_t panels() const { return mid_.size(); }
+
+private:
+    struct Node {
+        double l, P0, tP0, n, n_slope, eps, eps_slope;
+    };
+    LagTransform lag(double k, const Node& x) const;
+
+    LagModel lag_model_;
+    math::FilonLegendre rule_;
+    std::vector<double> mid_, half_;  // panel centres and half-widths
+    std::vector<Node> nodes_;         // rule_.nodes() per panel
+    // Integrand below the first panel when the support starts at l = 0 (power-law end).
+    bool end_correction_ = false;
+    Node end_a_{}, end_b_{};          // at l_start and l_start/2
+    double tP0_plain_ = 0;            // \int cot theta P0 (k-independent)
+};
+
+}  // namespace ripples::dispersion

@@ -1,0 +1,28 @@
+// The numbers users quote from a dispersion relation: the fastest-growing wavelength
+// (d sigma/dk = 0, Methods), its growth rate and speed, and the marginal wavelength below
+// which every mode decays.
+#pragma once
+
+#include "ripples/dispersion/dispersion_relation.hpp"
+
+#include <optional>
+
+namespace ripples::dispersion {
+
+struct SearchRange {
+    double lambda_min = 2.0;  // d
+    double lambda_max = 1e5;  // d
+    int scan_points = 241;    // log-spaced scan before refinement
+};
+
+struct Summary {
+    double mean_hop = 0;    // <l> (d)
+    double eps_theta = 0;   // <eps_theta>_n (d)
+    // Empty where no interior maximum (or no stable short wavelength) exists in the range.
+    std::optional<double> lambda_max, sigma_max, c_at_lambda_max;
+    std::optional<double> lambda_marginal;  // smallest unstable wavelength (d)
+};
+
+Summary summarize(const DispersionRelation& relation, const SearchRange& range = {});
+
+}  // namespace ripples::dispersion

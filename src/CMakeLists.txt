@@ -1,0 +1,26 @@
+add_library(ripples
+  math/gsl_setup.cpp
+  math/power_moment.cpp
+  math/filon_legendre.cpp
+  transport/transport_laws.cpp
+  transport/power_law.cpp
+  transport/tabulated.cpp
+  dispersion/dispersion_relation.cpp
+  dispersion/closed_form.cpp
+  dispersion/quadrature.cpp
+  dispersion/summary.cpp
+  io/params.cpp
+  io/output.cpp
+)
+target_include_directories(ripples
+  PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus ripples_warnings)
+set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
+
+add_executable(ripples_cli
+  cli/main.cpp
+  cli/dispersion_command.cpp
+)
+target_link_libraries(ripples_cli PRIVATE ripples CLI11::CLI11 ripples_warnings)
+set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

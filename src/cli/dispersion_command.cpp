@@ -1,0 +1,158 @@
+// ripples dispersion: sigma(k) and c(k) of bed modes from the flat-bed transport laws.
+#include "commands.hpp"
+
+#include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/dispersion/summary.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/io/params.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace ripples::cli {
+namespace {
+
+struct DispersionArgs {
+    std::string params, laws = "power-law", lag = "first-order", model = "full", method = "auto", out;
+    std::vector<double> lambdas;
+    double lambda_min = 20, lambda_max = 1e4;
+    int points = 200;
+    bool dem_factor = false, summary = false;
+};
+
+dispersion::Method method_from_string(const std::string& s) {
+    if (s == "auto") return dispersion::Method::automatic;
+    if (s == "closed-form") return dispersion::Method::closed_form;
+    if (s == "quadrature") return dispersion::Method::quadrature;
+    throw InputError("--method", "--method " + s + ": allowed are auto, closed-form, quadrature");
+}
+std::string method_name(dispersion::Method m) {
+    return m == dispersion::Method::closed_form ? "closed-form" : m == dispersion::Method::quadrature ? "quadrature" : "auto";
+}
+
+std::vector<double> wavelengths(const DispersionArgs& a) {
+    if (!a.lambdas.empty()) {
+        for (double l : a.lambdas)
+            if (!(l > 0) || !std::isfinite(l))
+                throw InputError("--lambda", "--lambda " + io::format_number(l) + ": wavelengths must be finite and > 0 (in d)");
+        return a.lambdas;
+    }
+    if (!(a.lambda_min > 0) || !std::isfinite(a.lambda_max) || !(a.lambda_max > a.lambda_min))
+        throw InputError("--lambda-min", "--lambda-min " + io::format_number(a.lambda_min) + " --lambda-max " +
+                                             io::format_number(a.lambda_max) + ": need 0 < lambda-min < lambda-max (in d)");
+    if (a.points < 2 || a.points > 10000000)
+        throw InputError("--points", "--points " + std::to_string(a.points) + ": need 2 <= points <= 1e7");
+    std::vector<double> v(a.points);
+    for (int i = 0; i < a.points; ++i)
+        v[i] = a.lambda_min * std::pow(a.lambda_max / a.lambda_min, double(i) / (a.points - 1));
+    return v;
+}
+
+void run(const DispersionArgs& a) {
+    const io::Params params = io::load_params(a.params);
+    const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
+    dispersion::Options opt;
+    opt.lag = dispersion::lag_model_from_string(a.lag);
+    opt.model = dispersion::model_from_string(a.model);
+    opt.method = method_from_string(a.method);
+    const dispersion::DispersionRelation relation(laws, opt);
+    double factor = 1.0;
+    if (a.dem_factor) {
+        if (!params.sigma_dem_over_pred)
+            throw InputError(a.params + ": --dem-factor needs [fit] sigma_dem_over_pred in the params file");
+        factor = *params.sigma_dem_over_pred;
+    }
+    const std::vector<double> lambdas = wavelengths(a);
+    const FlatBedMoments& mom = laws.moments();
+
+    if (!a.summary || !a.out.empty()) {
+        const PowerLawTransport& p = params.transport;
+        std::ostringstream pl;
+        pl << "mu=" << p.mu << " alpha=" << p.alpha << " l_min=" << p.l_min << " gamma_n=" << p.gamma_n
+           << " gamma_eps=" << p.gamma_eps << " eps_1d=" << p.eps_1d << " gamma_theta=" << p.gamma_theta
+           << " cot_theta_1d=" << p.cot_theta_1d;
+        io::Header h("dispersion");
+        h.add("units", "lambda in d; k in 1/d; sigma in phi0/d; c in phi0 (positive downwind); F = phi^/(phi0 k Z^)")
+            .add("params", a.params)
+            .add("laws", a.laws + (a.laws == "power-law" ? " (" + pl.str() + ")" : ""))
+            .add("lag", a.lag)
+            .add("model", a.model)
+            .add("method", method_name(relation.method()))
+            .add("dem_factor", a.dem_factor ? io::format_number(factor) + " (sigma and c multiplied by sigma_DEM/sigma_pred)" : "none")
+            .add("mean_hop", io::format_number(mom.mean_hop))
+            .add("eps_theta", io::format_number(mom.eps_theta))
+            .add("seed", "none (deterministic)");
+        std::ostringstream csv;
+        csv << h.render() << "lambda,sigma,c,k,lambda_over_mean_hop,flux_up_re,flux_up_im,flux_down_re,flux_down_im\n";
+        for (double lambda : lambdas) {
+            const dispersion::Mode m = relation.at_wavelength(lambda);
+            csv << io::format_number(lambda) << ',' << io::format_number(factor * m.sigma) << ','
+                << io::format_number(factor * m.c) << ',' << io::format_number(m.k) << ','
+                << io::format_number(lambda / mom.mean_hop) << ',' << io::format_number(m.flux_up.real()) << ','
+                << io::format_number(m.flux_up.imag()) << ',' << io::format_number(m.flux_down.real()) << ','
+                << io::format_number(m.flux_down.imag()) << '\n';
+        }
+        if (a.out.empty())
+            std::cout << csv.str();
+        else
+            io::write_atomically(a.out, csv.str());
+    }
+    if (a.summary) {
+        const dispersion::Summary s = dispersion::summarize(relation);
+        auto scaled = [factor](std::optional<double> v) { return v ? std::optional<double>(*v * factor) : v; };
+        io::JsonObject j;
+        j.add("params", a.params)
+            .add("laws", a.laws)
+            .add("lag", a.lag)
+            .add("model", a.model)
+            .add("method", method_name(relation.method()))
+            .add("dem_factor", factor)
+            .add("mean_hop", s.mean_hop)
+            .add("lambda_max", s.lambda_max)
+            .add("sigma_max", scaled(s.sigma_max))
+            .add("c_at_lambda_max", scaled(s.c_at_lambda_max))
+            .add("lambda_marginal", s.lambda_marginal)
+            .add("eps_theta", s.eps_theta)
+            .add("mean_lag", mom.mean_lag)
+            .add("mean_cot_theta_n", mom.mean_cot_theta_n)
+            .add("version", io::version());
+        std::cout << j.str() << "\n";
+    }
+}
+
+}  // namespace
+
+void add_dispersion_command(CLI::App& app) {
+    auto args = std::make_shared<DispersionArgs>();
+    CLI::App* c = app.add_subcommand(
+        "dispersion",
+        "Growth rate sigma(k) and speed c(k) of bed modes (SI eq. Omega(k), Fup). "
+        "CSV on stdout or --out: lambda (d), sigma (phi0/d), c (phi0, > 0 downwind).");
+    c->add_option("--params", args->params, "params TOML file ([transport] power laws, optional [table])")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--laws", args->laws, "which laws of the file: power-law ([transport]) or table ([table])")
+        ->capture_default_str();
+    c->add_option("--lambda", args->lambdas, "comma-separated wavelengths (d); overrides the range")->delimiter(',');
+    c->add_option("--lambda-min", args->lambda_min, "smallest wavelength of the log-spaced range (d)")->capture_default_str();
+    c->add_option("--lambda-max", args->lambda_max, "largest wavelength of the log-spaced range (d)")->capture_default_str();
+    c->add_option("--points", args->points, "number of log-spaced wavelengths")->capture_default_str();
+    c->add_option("--lag", args->lag,
+                  "lag transform: first-order (n_up (1 - i k eps), the paper's), exponential or fixed (exact)")
+        ->capture_default_str();
+    c->add_option("--model", args->model, "full (Lester et al.) or salton-repton (Anderson 1987)")->capture_default_str();
+    c->add_option("--method", args->method, "auto, closed-form (power laws, first-order lag) or quadrature")
+        ->capture_default_str();
+    c->add_flag("--dem-factor", args->dem_factor,
+                "multiply sigma and c by [fit] sigma_dem_over_pred (the paper's fit to its DEM; default off)");
+    c->add_option("--out", args->out, "write the CSV here (atomically) instead of stdout");
+    c->add_flag("--summary", args->summary,
+                "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), "
+                "lambda_marginal (d, smallest unstable wavelength), eps_theta (d); the CSV then goes to --out only");
+    c->callback([args] { run(*args); });
+}
+
+}  // namespace ripples::cli

@@ -1,0 +1,34 @@
+// ripples: thin command-line front end over libripples. Exit status 0 on success, 2 on bad
+// input (with a message naming file, key, value and what is allowed), 1 on internal errors.
+#include "commands.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/math/gsl_setup.hpp"
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    ripples::math::quiet_gsl_errors();
+    CLI::App app{"ripples " + ripples::io::version() +
+                 ": emergence of aeolian impact ripples (Lester et al.). Lengths in grain diameters d."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", ripples::io::version());
+    ripples::cli::add_dispersion_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    } catch (const ripples::InputError& e) {
+        std::cerr << "ripples: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "ripples: internal error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

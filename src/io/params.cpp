@@ -1,0 +1,241 @@
+#include "ripples/io/params.hpp"
+
+#include "ripples/error.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ripples::io {
+namespace {
+
+std::string where(const std::string& source, const toml::node& node) {
+    const auto& b = node.source().begin;
+    return source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
+}
+
+struct Reader {
+    const std::string& source;
+    Params& out;
+
+    [[noreturn]] void fail(const toml::node& node, const std::string& msg) const {
+        throw InputError(where(source, node) + ": " + msg);
+    }
+
+    void known_keys(const toml::table& t, const std::string& name, const std::set<std::string>& allowed) const {
+        for (const auto& [key, node] : t)
+            if (!allowed.count(std::string(key.str()))) {
+                std::string list;
+                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                fail(node, "unknown key " + name + "." + std::string(key.str()) + "; allowed in [" + name + "]: " + list);
+            }
+    }
+
+    const toml::table& table(const toml::node& node, const std::string& name) const {
+        if (!node.is_table()) fail(node, name + " must be a table [" + name + "]");
+        return *node.as_table();
+    }
+
+    double number(const toml::node& node, const std::string& key) const {
+        out.locations[key] = where(source, node);
+        if (!node.is_number()) fail(node, key + " must be a number");
+        const double v = node.value<double>().value();
+        if (!std::isfinite(v)) fail(node, key + " = " + std::to_string(v) + ": must be finite");
+        return v;
+    }
+
+    std::string text(const toml::node& node, const std::string& key) const {
+        out.locations[key] = where(source, node);
+        if (!node.is_string()) fail(node, key + " must be a string");
+        return node.value<std::string>().value();
+    }
+
+    std::vector<double> numbers(const toml::node& node, const std::string& key) const {
+        out.locations[key] = where(source, node);
+        if (!node.is_array()) fail(node, key + " must be an array of numbers");
+        std::vector<double> v;
+        std::size_t i = 0;
+        for (const auto& e : *node.as_array()) {
+            if (!e.is_number()) fail(e, key + "[" + std::to_string(i) + "] must be a number");
+            v.push_back(e.value<double>().value());
+            ++i;
+        }
+        return v;
+    }
+};
+
+void read_transport(const Reader& r, const toml::table& t) {
+    static const std::set<std::string> keys{"mu", "alpha", "l_min", "gamma_n", "gamma_eps",
+                                            "eps_1d", "gamma_theta", "cot_theta_1d"};
+    r.known_keys(t, "transport", keys);
+    PowerLawTransport& p = r.out.transport;
+    const std::pair<const char*, double*> fields[] = {
+        {"mu", &p.mu},           {"alpha", &p.alpha},   {"l_min", &p.l_min},
+        {"gamma_n", &p.gamma_n}, {"gamma_eps", &p.gamma_eps}, {"eps_1d", &p.eps_1d},
+        {"gamma_theta", &p.gamma_theta}, {"cot_theta_1d", &p.cot_theta_1d}};
+    for (const auto& [key, dst] : fields) {
+        const toml::node* node = t.get(key);
+        if (!node)
+            throw InputError(where(r.source, t) + ": [transport] is missing key " + key +
+                             " (required: mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
+        *dst = r.number(*node, std::string("transport.") + key);
+    }
+}
+
+void read_table(const Reader& r, const toml::table& t) {
+    r.known_keys(t, "table", {"l", "P0", "n_up", "eps", "cot_theta", "count"});
+    TransportTable tab;
+    const std::pair<const char*, std::vector<double>*> cols[] = {
+        {"l", &tab.l}, {"P0", &tab.P0}, {"n_up", &tab.n_up}, {"eps", &tab.eps}, {"cot_theta", &tab.cot_theta}};
+    for (const auto& [key, dst] : cols) {
+        const toml::node* node = t.get(key);
+        if (!node) throw InputError(where(r.source, t) + ": [table] is missing key " + key +
+                                    " (required: l, P0, n_up, eps, cot_theta; optional: count)");
+        *dst = r.numbers(*node, std::string("table.") + key);
+    }
+    if (const toml::node* c = t.get("count")) tab.count = r.numbers(*c, "table.count");
+    r.out.table = std::move(tab);
+}
+
+void read_all(const Reader& r, const toml::table& root) {
+    r.known_keys(root, "(top level)", {"transport", "lag", "planet", "fit", "table", "provenance"});
+    const toml::node* transport = root.get("transport");
+    if (!transport) throw InputError(r.source + ": missing table [transport] (keys mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
+    read_transport(r, r.table(*transport, "transport"));
+    if (const toml::node* n = root.get("lag")) {
+        const auto& t = r.table(*n, "lag");
+        r.known_keys(t, "lag", {"shape"});
+        if (const toml::node* s = t.get("shape")) {
+            try {
+                r.out.lag = lag_shape_from_string(r.text(*s, "lag.shape"));
+            } catch (const InputError& e) {
+                r.fail(*s, e.what());
+            }
+        }
+    }
+    if (const toml::node* n = root.get("planet")) {
+        const auto& t = r.table(*n, "planet");
+        r.known_keys(t, "planet", {"name", "density_ratio", "galileo", "shields", "mean_cot_theta"});
+        Planet p;
+        if (const toml::node* v = t.get("name")) p.name = r.text(*v, "planet.name");
+        const std::pair<const char*, std::optional<double>*> fields[] = {
+            {"density_ratio", &p.density_ratio}, {"galileo", &p.galileo}, {"shields", &p.shields},
+            {"mean_cot_theta", &p.mean_cot_theta}};
+        for (const auto& [key, dst] : fields)
+            if (const toml::node* v = t.get(key)) {
+                *dst = r.number(*v, std::string("planet.") + key);
+                if (!(**dst > 0)) r.fail(*v, std::string("planet.") + key + " = " + std::to_string(**dst) + ": must be > 0");
+            }
+        r.out.planet = p;
+    }
+    if (const toml::node* n = root.get("fit")) {
+        const auto& t = r.table(*n, "fit");
+        r.known_keys(t, "fit", {"sigma_dem_over_pred"});
+        if (const toml::node* v = t.get("sigma_dem_over_pred")) {
+            r.out.sigma_dem_over_pred = r.number(*v, "fit.sigma_dem_over_pred");
+            if (!(*r.out.sigma_dem_over_pred > 0)) r.fail(*v, "fit.sigma_dem_over_pred must be > 0");
+        }
+    }
+    if (const toml::node* n = root.get("table")) read_table(r, r.table(*n, "table"));
+    if (const toml::node* n = root.get("provenance")) {
+        const auto& t = r.table(*n, "provenance");
+        r.known_keys(t, "provenance", {"source", "command", "version", "date", "note"});
+        for (const auto& [key, node] : t)
+            r.out.provenance[std::string(key.str())] = r.text(node, "provenance." + std::string(key.str()));
+    }
+}
+
+}  // namespace
+
+LawsForm laws_form_from_string(const std::string& s) {
+    if (s == "power-law") return LawsForm::power_law;
+    if (s == "table") return LawsForm::table;
+    throw InputError("--laws", "--laws " + s + ": allowed are power-law, table");
+}
+
+Params parse_params(std::string_view text, const std::string& source) {
+    Params out;
+    out.source = source;
+    toml::table root;
+    try {
+        root = toml::parse(text, source);
+    } catch (const toml::parse_error& e) {
+        const auto& b = e.source().begin;
+        throw InputError(source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                         ": malformed TOML: " + std::string(e.description()));
+    }
+    read_all(Reader{source, out}, root);
+    out.laws(LawsForm::power_law);  // validate now, so that a bad file fails on loading
+    if (out.table) out.laws(LawsForm::table);
+    return out;
+}
+
+Params load_params(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open the params file for reading");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    return parse_params(buf.str(), path);
+}
+
+TransportLaws Params::laws(LawsForm form) const {
+    try {
+        if (form == LawsForm::table) {
+            if (!table) throw InputError(source + ": --laws table, but the file has no [table]");
+            return TransportLaws::tabulated(*table, lag);
+        }
+        return TransportLaws::power_law(transport, lag);
+    } catch (const InputError& e) {
+        if (e.key().empty()) throw;
+        auto it = locations.find(e.key());
+        const std::string at = it != locations.end() ? it->second : source;
+        throw InputError(at + ": " + e.what());
+    }
+}
+
+namespace {
+double* number_slot(Params& p, const std::string& key) {
+    PowerLawTransport& t = p.transport;
+    const std::pair<const char*, double*> fields[] = {
+        {"transport.mu", &t.mu}, {"transport.alpha", &t.alpha}, {"transport.l_min", &t.l_min},
+        {"transport.gamma_n", &t.gamma_n}, {"transport.gamma_eps", &t.gamma_eps},
+        {"transport.eps_1d", &t.eps_1d}, {"transport.gamma_theta", &t.gamma_theta},
+        {"transport.cot_theta_1d", &t.cot_theta_1d}};
+    for (const auto& [name, slot] : fields)
+        if (key == name) return slot;
+    if (key == "fit.sigma_dem_over_pred") {
+        if (!p.sigma_dem_over_pred) p.sigma_dem_over_pred = 1.0;
+        return &*p.sigma_dem_over_pred;
+    }
+    if (key.rfind("planet.", 0) == 0) {
+        if (!p.planet) p.planet = Planet{};
+        Planet& pl = *p.planet;
+        const std::pair<const char*, std::optional<double>*> opt[] = {
+            {"planet.density_ratio", &pl.density_ratio}, {"planet.galileo", &pl.galileo},
+            {"planet.shields", &pl.shields}, {"planet.mean_cot_theta", &pl.mean_cot_theta}};
+        for (const auto& [name, slot] : opt)
+            if (key == name) {
+                if (!*slot) *slot = 0.0;
+                return &**slot;
+            }
+    }
+    return nullptr;
+}
+}  // namespace
+
+void Params::set_number(const std::string& key, double value) {
+    double* slot = number_slot(*this, key);
+    if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
+    *slot = value;
+}
+
+double Params::get_number(const std::string& key) const {
+    double* slot = number_slot(const_cast<Params&>(*this), key);
+    if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
+    return *slot;
+}
+
+}  // namespace ripples::io
