@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(ripples_unit_tests
+  unit/test_power_moment.cpp
+  unit/test_filon.cpp
+  unit/test_transport_laws.cpp
+  unit/test_params.cpp
+  unit/test_dispersion.cpp
+  unit/test_reference.cpp
+)
+target_link_libraries(ripples_unit_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
+target_compile_definitions(ripples_unit_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(ripples_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# CLI contract: exit status, messages and --summary, run as a user would.
+set(RIPPLES_BIN $<TARGET_FILE:ripples_cli>)
+file(GLOB cli_cases ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(case ${cli_cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${case} ${RIPPLES_BIN} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()

@@ -2,16 +2,13 @@
 
 #include "ripples/math/power_moment.hpp"
 
-#include <gsl/gsl_sf_gamma.h>
 
 #include <cmath>
 
 namespace ripples::dispersion {
 
 namespace {
-double real_moment(double a, double mu, double l0) {
-    return std::pow(mu, a) * (l0 > 0 ? gsl_sf_gamma_inc(a, l0 / mu) : gsl_sf_gamma(a));
-}
+double real_moment(double a, double mu, double l0) { return math::power_moment(a, 1.0 / mu, l0).real(); }
 }  // namespace
 
 ClosedFormIntegrator::ClosedFormIntegrator(const PowerLawTransport& p) : p_(p) {

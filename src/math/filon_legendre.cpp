@@ -33,7 +33,7 @@ void FilonLegendre::oscillatory_weights(double w, std::complex<double>* out) con
         return;
     }
     double bessel[40];
-    gsl_sf_bessel_jl_steed_array(nodes_ - 1, w, bessel);
+    gsl_sf_bessel_jl_array(nodes_ - 1, w, bessel);  // Steed's variant drifts to 1e-9 by w ~ 3000
     for (int q = 0; q < nodes_; ++q) {
         double re = 0.0, im = 0.0;
         for (int j = 0; j < nodes_; j += 2) re += basis_[j * nodes_ + q] * bessel[j];

@@ -2,9 +2,11 @@
 
 #include <gsl/gsl_sf_gamma.h>
 #include <gsl/gsl_sf_psi.h>
+#include <gsl/gsl_sf_zeta.h>
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace ripples::math {
@@ -35,7 +37,7 @@ complex continued_fraction(double a, complex z) {
     const double tiny = 1e-300;
     complex b = z + 1.0 - a;
     complex c = 1.0 / tiny;
-    complex d = 1.0 / b;
+    complex d = 1.0 / (std::abs(b) < tiny ? complex(tiny) : b);
     complex h = d;
     for (int i = 1; i < 10000; ++i) {
         const double an = -i * (i - a);
@@ -61,7 +63,15 @@ double regular_part_slope(double delta, int m) {
         harmonic += 1.0 / j;
     }
     if (delta == 0.0) return g0 * (gsl_sf_psi(1.0) + harmonic);
-    double log_ratio = gsl_sf_lngamma(1.0 + delta);  // ln g(delta)/g(0)
+    // ln Gamma(1 + delta) = -gamma_E delta + sum_{j>=2} (-delta)^j zeta(j) / j, to full relative
+    // precision for |delta| <= 0.05 (GSL's lngamma near 1 is good to ~1e-9 relative only).
+    double log_ratio = -std::numbers::egamma * delta, power = -delta;
+    for (int j = 2; j < 40; ++j) {
+        power *= -delta;
+        const double term = power * gsl_sf_zeta_int(j) / j;
+        log_ratio += term;
+        if (std::abs(term) < 1e-18 * std::abs(log_ratio)) break;
+    }
     for (int j = 1; j <= m; ++j) log_ratio -= std::log1p(-delta / j);
     return g0 * std::expm1(log_ratio) / delta;
 }

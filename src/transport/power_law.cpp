@@ -3,8 +3,7 @@
 #include "ripples/math/gsl_setup.hpp"
 #include "form.hpp"
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_sf_gamma.h>
+#include "ripples/math/power_moment.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -59,13 +58,9 @@ public:
     const std::vector<double>& knots() const override { return no_knots_; }
     const PowerLawTransport* power_law() const override { return &p_; }
 
-    // \int_{l_min}^inf l^{a-1} e^{-l/mu} dl = mu^a Gamma(a, l_min/mu)
-    double moment(double a) const {
-        gsl_sf_result r;
-        const int status = p_.l_min > 0 ? gsl_sf_gamma_inc_e(a, p_.l_min / p_.mu, &r) : gsl_sf_gamma_e(a, &r);
-        if (status != GSL_SUCCESS) return NAN;
-        return std::pow(p_.mu, a) * r.val;
-    }
+    // \int_{l_min}^inf l^{a-1} e^{-l/mu} dl = mu^a Gamma(a, l_min/mu). Not GSL's gamma_inc: for
+    // a < 0 it is off by up to ~1e-4 relative (measured against quadrature, tests/unit/test_power_moment).
+    double moment(double a) const { return math::power_moment(a, 1.0 / p_.mu, p_.l_min).real(); }
 
 private:
     void validate() const {

@@ -1,0 +1,32 @@
+# CSV and JSON contracts of `ripples dispersion`.
+bin=$1; src=$2
+source "$src/tests/cli/lib.bash"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+py=/usr/bin/python3
+
+expect_exit 0 '^lambda,sigma,c' -- bash -c "'$bin' dispersion --params '$src/params/earth.toml' --lambda 100,250,1000 | grep -v '^#'"
+expect_exit 0 '^# units: lambda in d' -- "$bin" dispersion --params "$src/params/earth.toml" --lambda 100
+expect_exit 0 'seed' -- "$bin" dispersion --params "$src/params/earth.toml" --lambda 100
+rows=$("$bin" dispersion --params "$src/params/earth.toml" --lambda-min 20 --lambda-max 1e4 --points 7 | grep -vc '^#')
+[[ $rows -eq 8 ]] && echo "ok: 7 rows + header" || { echo "FAIL: $rows lines"; fails=$((fails+1)); }
+
+"$bin" dispersion --params "$src/params/venus.toml" --out "$tmp/v.csv" --points 50 || fails=$((fails+1))
+[[ -s $tmp/v.csv && -z $(ls "$tmp" | grep tmp) ]] && echo "ok: --out written atomically" || { echo "FAIL: --out"; fails=$((fails+1)); }
+
+json=$("$bin" dispersion --params "$src/params/venus.toml" --summary)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys
+j=json.loads(sys.argv[1])
+for k in ['mean_hop','lambda_max','sigma_max','c_at_lambda_max','lambda_marginal','eps_theta']: assert k in j, k
+assert 100 < j['lambda_max'] < 400 and j['c_at_lambda_max'] < 0 and j['lambda_marginal'] < j['lambda_max']
+print('ok')" "$json"
+a=$("$bin" dispersion --params "$src/params/earth.toml" --summary --dem-factor)
+b=$("$bin" dispersion --params "$src/params/earth.toml" --summary)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys
+a,b=json.loads(sys.argv[1]),json.loads(sys.argv[2])
+assert abs(a['sigma_max']-0.51*b['sigma_max'])<1e-12 and a['lambda_max']==b['lambda_max']; print('ok')" "$a" "$b"
+expect_exit 0 'Usage|OPTIONS' -- "$bin" dispersion --help
+expect_exit 0 'phi0/d' -- "$bin" dispersion --help
+expect_exit 0 'default|\[20\]|20' -- "$bin" dispersion --help
+finish
