@@ -1,1 +1,5 @@
-
+find_package(benchmark REQUIRED)
+add_executable(ripples_bench_dispersion bench_dispersion.cpp trapezoid_baseline.cpp)
+target_link_libraries(ripples_bench_dispersion PRIVATE ripples benchmark::benchmark ripples_warnings)
+target_compile_definitions(ripples_bench_dispersion PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(ripples_bench_dispersion PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

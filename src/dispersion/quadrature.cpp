@@ -61,8 +61,20 @@ QuadratureIntegrator::QuadratureIntegrator(const TransportLaws& laws, LagModel l
         mid_.push_back(m);
         half_.push_back(h);
         for (int n = 0; n < q; ++n) {
-            nodes_.push_back(node_at(m + h * rule_.abscissae()[n]));
-            tP0_plain_ += h * rule_.weights()[n] * nodes_.back().tP0;
+            const Node x = node_at(m + h * rule_.abscissae()[n]);
+            nodes_.push_back(x);
+            const double amp[kAmplitudes] = {x.P0,
+                                             x.tP0,
+                                             x.n * x.P0,
+                                             x.n * x.eps * x.P0,
+                                             x.n * x.tP0,
+                                             x.n * x.eps * x.tP0,
+                                             x.n_slope * x.tP0,
+                                             (x.n_slope * x.eps + x.n * x.eps_slope) * x.tP0};
+            for (int a = 0; a < kAmplitudes; ++a) {
+                amplitudes_.push_back(amp[a]);
+                plain_[a] += h * rule_.weights()[n] * amp[a];
+            }
         }
     }
     if (laws.support_lower() == 0.0) {
@@ -82,6 +94,35 @@ LagTransform QuadratureIntegrator::lag(double k, const Node& x) const {
 }
 
 ModeIntegrals QuadratureIntegrator::at(double k) const {
+    ModeIntegrals I = lag_model_ == LagModel::first_order ? first_order(k) : exact_lag(k);
+    if (end_correction_) add_end_correction(k, I);
+    return I;
+}
+
+ModeIntegrals QuadratureIntegrator::first_order(double k) const {
+    const int q = rule_.nodes();
+    complex W[40];
+    double last_h = -1;
+    complex A[kAmplitudes] = {};
+    for (std::size_t p = 0; p < mid_.size(); ++p) {
+        const double h = half_[p];
+        if (h != last_h) {  // equal-width panels share their Filon weights
+            rule_.oscillatory_weights(k * h, W);
+            last_h = h;
+        }
+        const complex phase = h * std::polar(1.0, -k * mid_[p]);
+        const double* amp = &amplitudes_[p * q * kAmplitudes];
+        complex sum[kAmplitudes] = {};
+        for (int n = 0; n < q; ++n)
+            for (int a = 0; a < kAmplitudes; ++a) sum[a] += amp[n * kAmplitudes + a] * W[n];
+        for (int a = 0; a < kAmplitudes; ++a) A[a] += phase * sum[a];
+    }
+    const complex ik(0.0, k);
+    auto L_type = [&](int a) { return A[a] - plain_[a]; };  // \int amplitude (e^{-ikl} - 1)
+    return {A[0], L_type(1), A[2] - ik * A[3], L_type(4) - ik * L_type(5), L_type(6) - ik * L_type(7)};
+}
+
+ModeIntegrals QuadratureIntegrator::exact_lag(double k) const {
     const int q = rule_.nodes();
     const auto& w = rule_.weights();
     complex W[40];
@@ -89,7 +130,7 @@ ModeIntegrals QuadratureIntegrator::at(double k) const {
     complex P0t = 0, Losc = 0, J = 0, I1osc = 0, I1 = 0, I2osc = 0, I2 = 0;
     for (std::size_t p = 0; p < mid_.size(); ++p) {
         const double h = half_[p];
-        if (h != last_h) {  // equal-width panels share their Filon weights
+        if (h != last_h) {
             rule_.oscillatory_weights(k * h, W);
             last_h = h;
         }
@@ -98,7 +139,7 @@ ModeIntegrals QuadratureIntegrator::at(double k) const {
         const Node* x = &nodes_[p * q];
         for (int n = 0; n < q; ++n) {
             const LagTransform chi = lag(k, x[n]);
-            const complex nt = x[n].n * chi.value;                              // n~
+            const complex nt = x[n].n * chi.value;                                   // n~
             const complex nt_slope = x[n].n_slope * chi.value + x[n].n * chi.slope;  // n~'
             sp += x[n].P0 * W[n];
             sL += x[n].tP0 * W[n];
@@ -116,35 +157,39 @@ ModeIntegrals QuadratureIntegrator::at(double k) const {
         I2osc += phase * s2;
         I2 += h * s2p;
     }
-    ModeIntegrals I{P0t, Losc - tP0_plain_, J, I1osc - I1, I2osc - I2};
-    if (end_correction_) {
-        // Below the first panel every integrand is a power law C l^{b-1}: its exponent is read
-        // off two points, \int_0^a A dl = A(a) a / b, and \int_0^a A (e^{-ikl} - 1) dl ~ -ik A(a) a^2/(b+1).
-        const double a = end_a_.l;
-        auto amplitudes = [&](const Node& x, complex out[5]) {
-            const LagTransform chi = lag(k, x);
-            const complex nt = x.n * chi.value, nts = x.n_slope * chi.value + x.n * chi.slope;
-            out[0] = x.P0; out[1] = x.tP0; out[2] = nt * x.P0; out[3] = nt * x.tP0; out[4] = nts * x.tP0;
-        };
-        complex A[5], B[5];
-        amplitudes(end_a_, A);
-        amplitudes(end_b_, B);
-        auto exponent = [](complex fa, complex fb) { return 1.0 + std::log2(std::abs(fa) / std::abs(fb)); };
-        auto plain = [&](int j) {
-            const double b = exponent(A[j], B[j]);
-            return b > 0 && std::isfinite(b) ? A[j] * a / b : complex(0.0);
-        };
-        auto diff = [&](int j) {
-            const double b = exponent(A[j], B[j]);
-            return b > -1 && std::isfinite(b) ? complex(0.0, -k) * A[j] * a * a / (b + 1) : complex(0.0);
-        };
-        I.P0_tilde += plain(0);
-        I.L_mean += diff(1);
-        I.J += plain(2);
-        I.I1 += diff(3);
-        I.I2 += diff(4);
-    }
-    return I;
+    return {P0t, Losc - plain_[1], J, I1osc - I1, I2osc - I2};
+}
+
+void QuadratureIntegrator::add_end_correction(double k, ModeIntegrals& I) const {
+    // Below the first panel every integrand is a power law C l^{b-1}: its exponent is read off
+    // two points, \int_0^a A dl = A(a) a / b, and \int_0^a A (e^{-ikl} - 1) dl ~ -ik A(a) a^2/(b+1).
+    const double a = end_a_.l;
+    auto amplitudes = [&](const Node& x, complex out[5]) {
+        const LagTransform chi = lag(k, x);
+        const complex nt = x.n * chi.value, nts = x.n_slope * chi.value + x.n * chi.slope;
+        out[0] = x.P0;
+        out[1] = x.tP0;
+        out[2] = nt * x.P0;
+        out[3] = nt * x.tP0;
+        out[4] = nts * x.tP0;
+    };
+    complex A[5], B[5];
+    amplitudes(end_a_, A);
+    amplitudes(end_b_, B);
+    auto exponent = [](complex fa, complex fb) { return 1.0 + std::log2(std::abs(fa) / std::abs(fb)); };
+    auto plain = [&](int j) {
+        const double b = exponent(A[j], B[j]);
+        return b > 0 && std::isfinite(b) ? A[j] * a / b : complex(0.0);
+    };
+    auto diff = [&](int j) {
+        const double b = exponent(A[j], B[j]);
+        return b > -1 && std::isfinite(b) ? complex(0.0, -k) * A[j] * a * a / (b + 1) : complex(0.0);
+    };
+    I.P0_tilde += plain(0);
+    I.L_mean += diff(1);
+    I.J += plain(2);
+    I.I1 += diff(3);
+    I.I2 += diff(4);
 }
 
 }  // namespace ripples::dispersion

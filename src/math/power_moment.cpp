@@ -89,34 +89,49 @@ complex expm1_over(complex w) {
     return sum;
 }
 
-complex power_moment(double a, complex s, double l0) {
-    if (l0 == 0.0) return gsl_sf_gamma(a) * std::pow(s, -a);
-    const complex z = s * l0;
-    const double l0a = std::pow(l0, a);
-    if (std::abs(z) > 2.0) return l0a * std::exp(-z) * continued_fraction(a, z);
-
-    // Gamma(a, z) = Gamma(a) - sum_n (-1)^n z^{a+n} / (n! (a+n)); with s^{-a} z^a = l0^a:
-    // M = Gamma(a) s^{-a} - l0^a sum_n (-z)^n / (n! (a+n)).
+PowerMoment::PowerMoment(double a, double l0) : a_(a), l0_(l0) {
+    if (l0 == 0.0) {
+        gamma_a_ = gsl_sf_gamma(a);
+        return;
+    }
+    l0a_ = std::pow(l0, a);
     const double nearest = std::round(-a);
-    const double delta = a + nearest;
-    if (nearest < 0.0 || std::abs(delta) > kPoleWindow)
-        return gsl_sf_gamma(a) * std::pow(s, -a) - l0a * lower_series(a, z, -1);
-
-    // a = -m + delta: pair Gamma(a) s^{-a} with the n = m term (both ~ 1/delta):
-    // s^m [ (g(delta) - g(0))/delta s^{-delta} + g(0) l0^delta (z^{-delta} - 1)/delta ].
-    const int m = static_cast<int>(nearest);
-    double g0 = (m % 2 == 0) ? 1.0 : -1.0;
-    for (int j = 1; j <= m; ++j) g0 /= j;
-    const complex log_z = std::log(z);
-    const complex pole_pair =
-        std::pow(s, static_cast<double>(m)) *
-        (regular_part_slope(delta, m) * std::pow(s, -delta) -
-         g0 * std::pow(l0, delta) * log_z * expm1_over(-delta * log_z));
-    return pole_pair - l0a * lower_series(a, z, m);
+    delta_ = a + nearest;
+    if (nearest < 0.0 || std::abs(delta_) > kPoleWindow) {
+        gamma_a_ = gsl_sf_gamma(a);
+        return;
+    }
+    pole_ = static_cast<int>(nearest);
+    g0_ = (pole_ % 2 == 0) ? 1.0 : -1.0;
+    for (int j = 1; j <= pole_; ++j) g0_ /= j;
+    slope_ = regular_part_slope(delta_, pole_);
+    l0_delta_ = std::pow(l0, delta_);
+    log_l0_ = std::log(l0);
 }
 
+complex PowerMoment::at(complex s) const {
+    if (l0_ == 0.0) return gamma_a_ * std::pow(s, -a_);
+    const complex z = s * l0_;
+    if (std::abs(z) > 2.0) return l0a_ * std::exp(-z) * continued_fraction(a_, z);
+    // Gamma(a, z) = Gamma(a) - sum_n (-1)^n z^{a+n} / (n! (a+n)); with s^{-a} z^a = l0^a:
+    // M = Gamma(a) s^{-a} - l0^a sum_n (-z)^n / (n! (a+n)).
+    if (pole_ < 0) return gamma_a_ * std::pow(s, -a_) - l0a_ * lower_series(a_, z, -1);
+    // a = -m + delta: pair Gamma(a) s^{-a} with the n = m term (both ~ 1/delta):
+    // s^m [ (g(delta) - g(0))/delta s^{-delta} + g(0) l0^delta (z^{-delta} - 1)/delta ].
+    const complex log_z = std::log(z);
+    const complex s_m = pole_ == 0 ? complex(1.0) : std::pow(s, static_cast<double>(pole_));
+    const complex s_delta = delta_ == 0.0 ? complex(1.0) : std::exp(-delta_ * (log_z - log_l0_));
+    const complex pole_pair = s_m * (slope_ * s_delta - g0_ * l0_delta_ * log_z * expm1_over(-delta_ * log_z));
+    return pole_pair - l0a_ * lower_series(a_, z, pole_);
+}
+
+complex power_moment(double a, complex s, double l0) { return PowerMoment(a, l0).at(s); }
+
 complex power_moment_difference(double a, complex s1, complex s0, double l0) {
-    if (l0 > 0.0) return power_moment(a, s1, l0) - power_moment(a, s0, l0);
+    if (l0 > 0.0) {
+        const PowerMoment m(a, l0);
+        return m.at(s1) - m.at(s0);
+    }
     const complex log_ratio = std::log(s1 / s0);
     return -gsl_sf_gamma(a + 1.0) * std::pow(s0, -a) * log_ratio * expm1_over(-a * log_ratio);
 }

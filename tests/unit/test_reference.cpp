@@ -15,7 +15,9 @@ using namespace ripples;
 
 namespace {
 const double kLambdas[] = {10, 20, 50, 100, 150, 200, 300, 500, 1000, 3000, 10000, 1e5};
-constexpr double kRelative = 1e-9;
+// Within each method's own accuracy: the closed form is exact to rounding, the quadrature path
+// (used for exact lag transforms) to ~1e-7, so a change of method details moves it at that level.
+double tolerance(dispersion::LagModel lag) { return lag == dispersion::LagModel::first_order ? 1e-10 : 1e-6; }
 
 void check_reference(const std::string& planet, dispersion::LagModel lag) {
     const std::string file = std::string(RIPPLES_SOURCE_DIR) + "/tests/reference/dispersion_" + planet + "_" +
@@ -44,8 +46,8 @@ void check_reference(const std::string& planet, dispersion::LagModel lag) {
         row >> lambda >> comma >> sigma >> comma >> c;
         const auto m = rel.at_wavelength(lambda);
         const double scale = std::hypot(sigma / m.k, c);
-        EXPECT_NEAR(m.sigma / m.k, sigma / m.k, kRelative * scale) << planet << " lambda=" << lambda;
-        EXPECT_NEAR(m.c, c, kRelative * scale) << planet << " lambda=" << lambda;
+        EXPECT_NEAR(m.sigma / m.k, sigma / m.k, tolerance(lag) * scale) << planet << " lambda=" << lambda;
+        EXPECT_NEAR(m.c, c, tolerance(lag) * scale) << planet << " lambda=" << lambda;
         ++rows;
     }
     EXPECT_EQ(rows, static_cast<int>(std::size(kLambdas)));

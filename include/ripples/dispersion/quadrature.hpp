@@ -22,6 +22,16 @@ private:
         double l, P0, tP0, n, n_slope, eps, eps_slope;
     };
     LagTransform lag(double k, const Node& x) const;
+    ModeIntegrals first_order(double k) const;
+    ModeIntegrals exact_lag(double k) const;
+    void add_end_correction(double k, ModeIntegrals& I) const;
+
+    // First-order lag: n~ = n (1 - ik eps) makes every integrand a k-independent amplitude times
+    // 1 or -ik, so these products are formed once. Per node: P0, tP0, nP0, n eps P0, n t P0,
+    // n eps t P0, n' t P0, (n eps)' t P0.
+    static constexpr int kAmplitudes = 8;
+    std::vector<double> amplitudes_;  // kAmplitudes per node
+    double plain_[kAmplitudes] = {};  // \int amplitude dl (no oscillation)
 
     LagModel lag_model_;
     math::FilonLegendre rule_;
@@ -30,7 +40,6 @@ private:
     // Integrand below the first panel when the support starts at l = 0 (power-law end).
     bool end_correction_ = false;
     Node end_a_{}, end_b_{};          // at l_start and l_start/2
-    double tP0_plain_ = 0;            // \int cot theta P0 (k-independent)
 };
 
 }  // namespace ripples::dispersion

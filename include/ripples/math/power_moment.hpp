@@ -17,6 +17,18 @@ using complex = std::complex<double>;
 // (e^w - 1) / w, accurate for small |w| as well.
 complex expm1_over(complex w);
 
+// M(a, s; l0) for one exponent and lower limit, with the s-independent work done once.
+class PowerMoment {
+public:
+    PowerMoment(double a, double l0);
+    complex at(complex s) const;
+
+private:
+    double a_, l0_, l0a_ = 0, gamma_a_ = 0;
+    int pole_ = -1;  // m >= 0 where a = -m + delta lies within the pole window of Gamma
+    double delta_ = 0, g0_ = 0, slope_ = 0, l0_delta_ = 0, log_l0_ = 0;
+};
+
 // M(a, s; l0). Requires Re s > 0 and l0 >= 0; for l0 == 0 the integral exists for a > 0 only.
 complex power_moment(double a, complex s, double l0);
 
