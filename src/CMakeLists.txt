@@ -11,6 +11,9 @@ add_library(ripples
   dispersion/summary.cpp
   io/params.cpp
   io/output.cpp
+  sweep/grid.cpp
+  sweep/runner.cpp
+  sweep/critical_hop.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
@@ -21,6 +24,10 @@ set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 add_executable(ripples_cli
   cli/main.cpp
   cli/dispersion_command.cpp
+  cli/sweep_command.cpp
 )
+target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+find_package(Threads REQUIRED)
+target_link_libraries(ripples PUBLIC Threads::Threads)
 target_link_libraries(ripples_cli PRIVATE ripples CLI11::CLI11 ripples_warnings)
 set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", ripples::io::version());
     ripples::cli::add_dispersion_command(app);
+    ripples::cli::add_sweep_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

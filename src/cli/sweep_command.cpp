@@ -1,0 +1,186 @@
+// ripples sweep: maps of the fastest-growing wavelength and its speed over params keys.
+#include "commands.hpp"
+
+#include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/dispersion/summary.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/io/params.hpp"
+#include "ripples/sweep/critical_hop.hpp"
+#include "ripples/sweep/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace ripples::cli {
+namespace {
+
+struct SweepArgs {
+    std::string params, engine = "analytic", out, laws = "power-law", lag = "first-order", model = "full";
+    std::vector<std::string> vary;
+    bool summary = false, plot = true;
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    double lambda_min = 2, lambda_max = 1e5;
+    std::size_t stop_after = 0;
+};
+
+const std::vector<std::string> kResultColumns = {"mean_hop", "lambda_max", "sigma_max", "c_at_lambda_max",
+                                                  "lambda_marginal", "eps_theta"};
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void plot(const std::string& dir) {
+    const char* env_scripts = std::getenv("RIPPLES_SCRIPTS_DIR");
+    const char* env_python = std::getenv("RIPPLES_PYTHON");
+    const std::string script = std::string(env_scripts ? env_scripts : RIPPLES_SCRIPTS_DIR) + "/plot_sweep.py";
+    const std::string python = env_python ? env_python : "/usr/bin/python3";
+    if (!std::filesystem::exists(script) || !std::filesystem::exists(python)) {
+        std::cerr << "sweep: no PNGs (" << python << " or " << script << " not found; set RIPPLES_PYTHON / RIPPLES_SCRIPTS_DIR)\n";
+        return;
+    }
+    const std::string cmd = "'" + python + "' '" + script + "' '" + dir + "'";
+    if (std::system(cmd.c_str()) != 0) std::cerr << "sweep: the plotting script failed; the CSV is complete\n";
+}
+
+void run(const SweepArgs& a) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const io::Params base = io::load_params(a.params);
+    std::vector<sweep::Axis> axes;
+    for (const std::string& v : a.vary) {
+        axes.push_back(sweep::parse_axis(v));
+        base.get_number(axes.back().key);  // unknown key -> InputError
+    }
+    const sweep::Grid grid(axes);
+    if (a.engine == "splash")
+        throw InputError("--engine", "--engine splash: the splash automaton engine is not available in this version; use analytic");
+    if (a.engine != "analytic") throw InputError("--engine", "--engine " + a.engine + ": allowed are analytic, splash");
+    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads " + std::to_string(a.threads) + ": need 1..1024");
+
+    dispersion::Options opt;
+    opt.lag = dispersion::lag_model_from_string(a.lag);
+    opt.model = dispersion::model_from_string(a.model);
+    const io::LawsForm form = io::laws_form_from_string(a.laws);
+    dispersion::SearchRange range;
+    range.lambda_min = a.lambda_min;
+    range.lambda_max = a.lambda_max;
+    if (!(range.lambda_min > 0) || !(range.lambda_max > range.lambda_min))
+        throw InputError("--lambda-min", "--lambda-min/--lambda-max: need 0 < min < max (in d)");
+
+    const sweep::Engine engine = [&](const io::Params& p, std::size_t) {
+        const dispersion::DispersionRelation rel(p.laws(form), opt);
+        const dispersion::Summary s = dispersion::summarize(rel, range);
+        auto v = [](std::optional<double> x) { return x ? *x : NAN; };
+        return std::vector<double>{s.mean_hop, v(s.lambda_max), v(s.sigma_max), v(s.c_at_lambda_max),
+                                   v(s.lambda_marginal), s.eps_theta};
+    };
+
+    std::filesystem::create_directories(a.out);
+    std::ostringstream config;
+    config << read_file(a.params) << "|engine=" << a.engine << "|laws=" << a.laws << "|lag=" << a.lag
+           << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
+    for (const auto& v : a.vary) config << "|vary=" << v;
+    sweep::RunOptions ro;
+    ro.threads = a.threads;
+    ro.checkpoint = a.out + "/sweep.checkpoint";
+    ro.fingerprint = sweep::fnv1a_hex(config.str());
+    ro.stop_after = a.stop_after;
+    const sweep::Rows rows = sweep::run(grid, base, kResultColumns.size(), engine, ro);
+
+    std::string axes_text, columns;
+    for (const auto& ax : axes) {
+        if (!axes_text.empty()) axes_text += "; ";
+        axes_text += ax.key + " from " + sweep::csv_number(ax.start) + " to " +
+                     sweep::csv_number(ax.stop) + (ax.log ? " (log, " : " (lin, ") + std::to_string(ax.count) + " points)";
+        columns += ax.key + ",";
+    }
+    for (std::size_t j = 0; j < kResultColumns.size(); ++j) {
+        if (j) columns += ',';
+        columns += kResultColumns[j];
+    }
+    io::Header h("sweep");
+    h.add("units", "lengths (mean_hop, lambda_max, lambda_marginal, eps_theta) in d; sigma_max in phi0/d; c_at_lambda_max in phi0")
+        .add("params", a.params)
+        .add("axes", axes_text)
+        .add("engine", a.engine + " (laws " + a.laws + ", lag " + a.lag + ", model " + a.model + ")")
+        .add("search", "lambda in [" + sweep::csv_number(a.lambda_min) + ", " + sweep::csv_number(a.lambda_max) + "] d; nan = no interior maximum")
+        .add("seed", "none (deterministic)")
+        .add("fingerprint", ro.fingerprint);
+    std::string csv = h.render() + columns + "\n";
+    for (const auto& r : rows.text) csv += r + "\n";
+    io::write_atomically(a.out + "/sweep.csv", csv);
+
+    io::JsonObject j;
+    j.add("points", static_cast<long long>(grid.size())).add("engine", a.engine).add("csv", a.out + "/sweep.csv");
+    std::optional<double> critical;
+    if (axes.size() == 1) {
+        std::vector<double> hop, speed;
+        for (const auto& v : rows.values) {
+            hop.push_back(v[1]);
+            speed.push_back(v[4]);
+        }
+        const bool moves_hop = hop.size() > 1 && std::abs(hop.back() - hop.front()) > 1e-9 * std::abs(hop.front());
+        if (moves_hop) {
+            const sweep::CriticalHop ch = sweep::find_critical_hop(hop, speed);
+            critical = ch.mean_hop_critical;
+            auto fit_json = [](const std::optional<sweep::PowerLawFit>& f) {
+                if (!f) return std::string("null");
+                io::JsonObject o;
+                o.add("amplitude", f->amplitude).add("mean_hop_critical", f->mean_hop_critical).add("exponent", f->exponent).add("rms", f->rms);
+                return o.str();
+            };
+            j.add("mean_hop_critical", critical);
+            j.add_raw("fit", fit_json(ch.free_exponent));
+            j.add_raw("fit_exponent_2_5", fit_json(ch.fixed_exponent));
+            std::ostringstream fits;
+            fits << "{\"mean_hop_critical\": " << io::format_number(critical.value_or(NAN)) << ", \"fit\": " << fit_json(ch.free_exponent)
+                 << ", \"fit_exponent_2_5\": " << fit_json(ch.fixed_exponent) << "}\n";
+            io::write_atomically(a.out + "/critical_hop.json", fits.str());
+        }
+    }
+    j.add("elapsed_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    j.add("threads", static_cast<long long>(a.threads));
+    if (a.plot) plot(a.out);
+    std::filesystem::remove(ro.checkpoint);
+    if (a.summary) std::cout << j.str() << "\n";
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+    auto args = std::make_shared<SweepArgs>();
+    CLI::App* c = app.add_subcommand(
+        "sweep",
+        "Fastest-growing wavelength lambda_max (d), its growth rate (phi0/d) and speed c (phi0), and the marginal "
+        "wavelength (d), over a grid of params values. Writes DIR/sweep.csv (+ PNG maps); resumes after a kill.");
+    c->add_option("--params", args->params, "base params TOML file")->required()->check(CLI::ExistingFile);
+    c->add_option("--vary", args->vary,
+                  "KEY=START:STOP[:log]:N, any numeric params key (transport.mu, transport.gamma_n, planet.shields, ...); "
+                  "repeat for a 2-D map")
+        ->required();
+    c->add_option("--engine", args->engine, "analytic (dispersion relation) or splash (automaton)")->capture_default_str();
+    c->add_option("--out", args->out, "output directory (sweep.csv, PNGs, checkpoint)")->required();
+    c->add_option("--threads", args->threads, "worker threads; results do not depend on it")->capture_default_str();
+    c->add_option("--laws", args->laws, "power-law or table")->capture_default_str();
+    c->add_option("--lag", args->lag, "first-order, exponential or fixed")->capture_default_str();
+    c->add_option("--model", args->model, "full or salton-repton")->capture_default_str();
+    c->add_option("--lambda-min", args->lambda_min, "smallest wavelength searched for lambda_max (d)")->capture_default_str();
+    c->add_option("--lambda-max", args->lambda_max, "largest wavelength searched (d)")->capture_default_str();
+    c->add_flag("!--no-plot", args->plot, "skip the PNGs");
+    c->add_flag("--summary", args->summary,
+                "JSON on stdout: points, and for 1-D sweeps that move <l> mean_hop_critical (d, where c(lambda_max) "
+                "changes sign) with fits of c = A[(<l>/<l>_c)^gamma - 1]");
+    c->add_option("--stop-after", args->stop_after, "testing: exit as if killed after N new points")->group("");
+    c->callback([args] { run(*args); });
+}
+
+}  // namespace ripples::cli
