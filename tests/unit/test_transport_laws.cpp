@@ -53,7 +53,8 @@ TEST(TransportLaws, PowerLawMomentsMatchQuadrature) {
 
 TEST(TransportLaws, EarthMeanHopIsAboutOneHundredGrains) {
     // Methods: mu is chosen so that <l> matches the DEM (Earth ~ 100 d), mean lag ~ 2 d (Fig. 3).
-    const FlatBedMoments& m = TransportLaws::power_law(earth()).moments();
+    const TransportLaws laws = TransportLaws::power_law(earth());
+    const FlatBedMoments& m = laws.moments();
     EXPECT_GT(m.mean_hop, 80);
     EXPECT_LT(m.mean_hop, 110);
     EXPECT_NEAR(m.mean_lag, 2.0, 0.2);
