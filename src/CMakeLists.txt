@@ -14,6 +14,8 @@ add_library(ripples
   sweep/grid.cpp
   sweep/runner.cpp
   sweep/critical_hop.cpp
+  splash/law_tables.cpp
+  splash/automaton.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated

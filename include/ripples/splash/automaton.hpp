@@ -1,0 +1,150 @@
+// The kinetic splash automaton: a reduced Monte Carlo surface model (issue 3).
+//
+// A periodic lattice of bed heights Z_i = q n_i (n_i integer grain counts, q the grain quantum)
+// and a queue of grains in flight. One event: the oldest grain in flight lands. Its flat-bed hop
+// l0 ~ P0 is changed by the bed, dl = cot theta(l0) [Z(x_up) - Z(x_down)] (Methods eq. Dl), with
+// x_down solved self-consistently as the first crossing of the descending ray with the bed; it
+// deposits one grain, and N ~ Poisson(f n_up(l)) grains (ejecta plus rebound, l the actual hop)
+// leave the bed at x_down + eps, eps drawn from the lag distribution of mean eps(l). The bed
+// obeys exact mass conservation (Methods eq. dZ/dt = phi_down - phi_up): bed plus grains in
+// flight is an invariant integer.
+//
+// Regulation: f = M_target / M is one number for the whole bed, standing in for the wind's
+// feedback that holds the flat bed at threshold (<n_up> = 1 makes the bare process a critical
+// branching process that would die out or explode). Being x-independent it acts on the k = 0
+// mode only; its mean is 1 in steady state, so at linear order the modes k != 0 see n_up itself.
+//
+// Time: each landing advances t by q dx / L, so that the impact flux is phi0 = 1 and t is in
+// d/phi0 (surface-model time).
+#pragma once
+
+#include "ripples/splash/law_tables.hpp"
+#include "ripples/splash/rng.hpp"
+#include "ripples/transport_laws.hpp"
+
+#include <complex>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ripples::splash {
+
+enum class Surface {
+    linear,    // Z linear between cell centres (default)
+    cell,      // Z constant over each cell
+    smoothed,  // linear, averaged over a window of cells
+};
+Surface surface_from_string(const std::string&);  // throws InputError
+std::string to_string(Surface);
+
+struct Resolution {
+    double dx = 1.0;         // lattice spacing (d)
+    double quantum = 0.01;   // bed-height change per grain, q (d); convergence study in validation/
+    Surface surface = Surface::linear;
+    int window = 1;          // cells averaged for Surface::smoothed
+};
+
+struct Settings {
+    double length = 1000;           // domain length L (d), periodic; rounded to whole cells
+    Resolution resolution;
+    double flight_density = 0.05;   // target grains in flight per d of bed (sets M_target)
+    bool frozen_bed = false;        // no bed update: for the flux-modulation test
+    std::uint64_t seed = 1;
+    std::uint32_t member = 0;       // ensemble member: its own random stream
+};
+
+// Optional per-event hooks, inlined through a template parameter (HOOMD-style analyzers).
+struct NoObserver {
+    // a grain hopped l0 (flat bed) / l (actual) from x_up and ejected N grains (Poisson mean f n_up(l))
+    void landed(double /*x_up*/, double /*l0*/, double /*l*/, int /*ejecta*/, double /*mean_ejecta*/) {}
+    // one of them left the bed at x_new = x_down + eps, eps drawn with mean eps_mean
+    void ejected(double /*x_down*/, double /*eps*/, double /*eps_mean*/) {}
+};
+
+class Automaton {
+public:
+    Automaton(const TransportLaws& laws, const Settings& settings);
+
+    // Bed from heights (d) at cell centres, rounded to whole quanta (the grains in flight stay in
+    // flight: conserved_grains() is a new constant from here on).
+    void set_bed(const std::vector<double>& heights);
+    std::vector<double> heights() const;
+    double height_at(double x) const;  // the surface used for dl
+    // Actual hop of a grain leaving x_up with flat-bed hop l0 and impact angle cot: the fast
+    // path used in run(), and the generic node walk it must agree with (for tests).
+    double hop_on_bed(double x_up, double l0, double cot) const {
+        return surface_ == Surface::linear ? land_linear(x_up, l0, cot) : land(x_up, l0, cot);
+    }
+    double hop_on_bed_reference(double x_up, double l0, double cot) const { return land(x_up, l0, cot); }
+
+    template <class Observer = NoObserver>
+    void run(std::uint64_t events, Observer&& observer = Observer{});
+
+    // Fourier amplitude Z^(k) = (2/N) sum_i Z_i e^{-i k x_i} for the mode tracked with track_mode.
+    void track_mode(double k);
+    std::complex<double> mode() const { return mode_sum_ * (2.0 * quantum_ / cells_); }
+
+    double time() const { return time_; }            // d/phi0
+    std::uint64_t events() const { return events_; }  // landings so far
+    std::size_t in_flight() const { return queue_size_; }
+    std::int64_t conserved_grains() const;           // bed grains + grains in flight
+    std::uint64_t steep_landings() const { return steep_; }  // landings where the ray search hit its cap
+    int cells() const { return cells_; }
+    double dx() const { return dx_; }
+    double length() const { return length_; }
+
+    // Complete state, for checkpoints: restoring it continues the run exactly.
+    std::vector<char> save() const;
+    void restore(const std::vector<char>& state);
+
+private:
+    double land(double x_up, double l0, double cot) const;
+    double land_linear(double x_up, double l0, double cot) const;
+    double surface(double x) const;
+    double node_height(int i) const { return quantum_ * static_cast<double>(count_[i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)]); }
+    const Block& random_block();  // word 0 of the current event, generated 16 events at a time
+    void deposit(int cell);
+    void erode(int cell);
+    void push(double x);
+    double pop();
+    // floor without a libm call (the portable x86-64 baseline has no roundsd)
+    static std::int64_t fast_floor(double y) {
+        const auto i = static_cast<std::int64_t>(y);
+        return i - (y < static_cast<double>(i));
+    }
+    int cell_of(double x) const {
+        const int c = static_cast<int>(x * inv_dx_);
+        return c >= cells_ ? c - cells_ : c;
+    }
+    double wrap(double x) const {
+        if (x >= 0 && x < length_) return x;
+        x -= length_ * static_cast<double>(fast_floor(x * inv_length_));
+        return x >= length_ ? x - length_ : (x < 0 ? x + length_ : x);
+    }
+
+    LawTables tables_;
+    Stream stream_;
+    int cells_;
+    double dx_, inv_dx_, length_, inv_length_, quantum_, dt_;
+    Surface surface_;
+    int window_;
+    bool frozen_;
+    std::size_t target_;
+    std::vector<std::int64_t> count_;  // grains per cell (relative)
+    std::vector<double> queue_;        // ring buffer of take-off positions
+    std::size_t head_ = 0, queue_size_ = 0;
+    double time_ = 0;
+    std::uint64_t events_ = 0;
+    mutable std::uint64_t steep_ = 0;  // counted inside the const landing search
+    static constexpr int kBatch = 16;
+    std::uint32_t batch_[4][kBatch] = {};
+    std::uint64_t batch_base_ = ~std::uint64_t{0};
+    Block current_{};
+    bool tracking_ = false;
+    std::vector<std::complex<double>> phase_;  // e^{-ikx_i}
+    std::complex<double> mode_sum_ = 0;
+};
+
+}  // namespace ripples::splash
+
+#include "ripples/splash/automaton_run.hpp"

@@ -1,0 +1,252 @@
+#include "ripples/splash/automaton.hpp"
+
+#include "ripples/error.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+namespace ripples::splash {
+
+Surface surface_from_string(const std::string& s) {
+    if (s == "linear") return Surface::linear;
+    if (s == "cell") return Surface::cell;
+    if (s == "smoothed") return Surface::smoothed;
+    throw InputError("--surface", "--surface " + s + ": allowed are linear, cell, smoothed");
+}
+std::string to_string(Surface s) {
+    switch (s) {
+        case Surface::linear: return "linear";
+        case Surface::cell: return "cell";
+        case Surface::smoothed: return "smoothed";
+    }
+    return "?";
+}
+
+Automaton::Automaton(const TransportLaws& laws, const Settings& s)
+    : tables_(laws), stream_(s.seed, s.member), surface_(s.resolution.surface), window_(s.resolution.window),
+      frozen_(s.frozen_bed) {
+    const Resolution& r = s.resolution;
+    if (!(r.dx > 0) || !std::isfinite(r.dx)) throw InputError("--dx", "--dx: the lattice spacing must be > 0 (d)");
+    if (!(r.quantum > 0) || !std::isfinite(r.quantum)) throw InputError("--quantum", "--quantum: the grain quantum must be > 0 (d)");
+    if (!(s.length >= 4 * r.dx) || !std::isfinite(s.length))
+        throw InputError("--length", "--length: the domain must be at least 4 cells long (d)");
+    if (!(s.flight_density > 0)) throw InputError("--flight-density", "--flight-density must be > 0 (grains per d)");
+    if (r.window < 1) throw InputError("--window", "--window must be >= 1 cell");
+    cells_ = static_cast<int>(std::lround(s.length / r.dx));
+    dx_ = s.length / cells_;
+    inv_dx_ = 1.0 / dx_;
+    length_ = s.length;
+    inv_length_ = 1.0 / length_;
+    quantum_ = r.quantum;
+    dt_ = quantum_ * dx_ / length_;
+    target_ = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(s.flight_density * length_)));
+    count_.assign(cells_, 0);
+    queue_.assign(64, 0.0);
+    // The first generation in flight: target_ grains lifted from random places.
+    for (std::size_t i = 0; i < target_; ++i) {
+        const double x = to_unit(stream_.block(i, 9)[0]) * length_;
+        erode(cell_of(x));
+        push(x);
+    }
+}
+
+void Automaton::set_bed(const std::vector<double>& heights) {
+    if (static_cast<int>(heights.size()) != cells_) throw InputError("bed", "bed: need one height per cell");
+    for (int i = 0; i < cells_; ++i) count_[i] = std::llround(heights[i] / quantum_);
+    if (tracking_) {
+        mode_sum_ = 0;
+        for (int i = 0; i < cells_; ++i) mode_sum_ += static_cast<double>(count_[i]) * phase_[i];
+    }
+}
+
+std::vector<double> Automaton::heights() const {
+    std::vector<double> h(cells_);
+    for (int i = 0; i < cells_; ++i) h[i] = quantum_ * count_[i];
+    return h;
+}
+
+void Automaton::track_mode(double k) {
+    tracking_ = true;
+    phase_.resize(cells_);
+    mode_sum_ = 0;
+    for (int i = 0; i < cells_; ++i) {
+        phase_[i] = std::polar(1.0, -k * (i + 0.5) * dx_);
+        mode_sum_ += static_cast<double>(count_[i]) * phase_[i];
+    }
+}
+
+std::int64_t Automaton::conserved_grains() const {
+    return std::accumulate(count_.begin(), count_.end(), std::int64_t{0}) + static_cast<std::int64_t>(queue_size_);
+}
+
+double Automaton::height_at(double x) const { return surface(x); }
+
+double Automaton::surface(double x) const {
+    x -= length_ * std::floor(x / length_);
+    if (surface_ == Surface::cell) return quantum_ * count_[cell_of(x)];
+    auto linear = [this](double y) {
+        y = y * inv_dx_ - 0.5;
+        const double fl = std::floor(y);
+        const double f = y - fl;
+        int i = static_cast<int>(fl);
+        i = i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i);
+        const int j = i + 1 == cells_ ? 0 : i + 1;
+        return quantum_ * ((1.0 - f) * count_[i] + f * count_[j]);
+    };
+    if (surface_ == Surface::linear || window_ == 1) return linear(x);
+    double sum = 0;
+    for (int w = 0; w < window_; ++w) {
+        double y = x + (w - 0.5 * (window_ - 1)) * dx_;
+        y -= length_ * std::floor(y / length_);
+        sum += linear(y);
+    }
+    return sum / window_;
+}
+
+// First crossing of the descending ray with the bed near the flat-bed landing point:
+// h(s) = s - l0 - cot (Z(x_up) - Z(x_up + s)) = 0, walked node by node (h is linear between
+// lattice nodes for the linear surface), so that the hop change dl = s - l0 is self-consistent.
+double Automaton::land(double x_up, double l0, double cot) const {
+    const double z_up = surface(x_up);
+    auto h = [&](double s) { return s - l0 - cot * (z_up - surface(x_up + s)); };
+    double s = l0, hs = h(s);
+    if (hs == 0.0) return s;
+    const double dir = hs < 0 ? 1.0 : -1.0;
+    // nodes at (i + 1/2) dx in absolute position
+    double node = (std::floor((x_up + s) * inv_dx_ - 0.5) + (dir > 0 ? 1.0 : 0.0) + 0.5) * dx_ - x_up;
+    if (node == s) node += dir * dx_;
+    for (int step = 0; step < 4096; ++step) {
+        if (dir < 0 && node <= 0) return std::max(s * 0.5, 1e-9);
+        const double hn = h(node);
+        if ((hn >= 0) == (dir > 0)) return s + (node - s) * hs / (hs - hn);
+        s = node;
+        hs = hn;
+        node += dir * dx_;
+    }
+    ++steep_;
+    return s;
+}
+
+// The same search for the linear surface, on lattice indices: t = s - l0 is the hop change,
+// h(t) = t - cot (Z(x_up) - Z(x_flat + t)) is linear between nodes, so each root is exact.
+double Automaton::land_linear(double x_up, double l0, double cot) const {
+    auto at = [this](double x, int& i, double& f) {  // x in [0, L): Z(x) and its node bracket
+        const double y = x * inv_dx_ - 0.5;
+        i = static_cast<int>(fast_floor(y));
+        f = y - i;
+        return (1.0 - f) * node_height(i) + f * node_height(i + 1);
+    };
+    int i;
+    double f;
+    const double z_up = at(x_up, i, f);
+    const double flat = wrap(x_up + l0);
+    const double h0 = -cot * (z_up - at(flat, i, f));
+    if (h0 == 0.0) return l0;
+    double t0 = 0, ha = h0;
+    if (h0 < 0) {  // above the bed at the flat-bed landing point: the hop lengthens
+        double t1 = (1.0 - f) * dx_;
+        for (int step = 1; step <= 4096; ++step, t1 += dx_) {
+            const double h1 = t1 - cot * (z_up - node_height(i + step > cells_ ? (i + step) % cells_ : i + step));
+            if (h1 >= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
+            t0 = t1;
+            ha = h1;
+        }
+    } else {  // below it: the hop shortens
+        double t1 = -f * dx_;
+        for (int step = 0; step < 4096; ++step, t1 -= dx_) {
+            if (l0 + t1 <= 0) return std::max(0.5 * (l0 + t0), 1e-9);
+            int j = (i - step) % cells_;
+            const double h1 = t1 - cot * (z_up - node_height(j < -cells_ ? j + cells_ : j));
+            if (h1 <= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
+            t0 = t1;
+            ha = h1;
+        }
+    }
+    ++steep_;
+    return l0 + t0;
+}
+
+void Automaton::deposit(int cell) {
+    if (frozen_) return;
+    ++count_[cell];
+    if (tracking_) mode_sum_ += phase_[cell];
+}
+
+void Automaton::erode(int cell) {
+    if (frozen_) return;
+    --count_[cell];
+    if (tracking_) mode_sum_ -= phase_[cell];
+}
+
+void Automaton::push(double x) {
+    if (queue_size_ == queue_.size()) {  // grow the ring, keeping order
+        std::vector<double> bigger(queue_.size() * 2);
+        for (std::size_t i = 0; i < queue_size_; ++i) bigger[i] = queue_[(head_ + i) & (queue_.size() - 1)];
+        queue_.swap(bigger);
+        head_ = 0;
+    }
+    queue_[(head_ + queue_size_) & (queue_.size() - 1)] = x;
+    ++queue_size_;
+}
+
+double Automaton::pop() {
+    const double x = queue_[head_];
+    head_ = (head_ + 1) & (queue_.size() - 1);
+    --queue_size_;
+    return x;
+}
+
+namespace {
+template <class T>
+void put(std::vector<char>& out, const T& v) {
+    const std::size_t at = out.size();
+    out.resize(at + sizeof(T));
+    std::memcpy(out.data() + at, &v, sizeof(T));
+}
+template <class T>
+T take(const std::vector<char>& in, std::size_t& pos) {
+    if (pos + sizeof(T) > in.size()) throw InputError("checkpoint", "splash checkpoint: truncated state");
+    T v;
+    std::memcpy(&v, in.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+}
+constexpr std::uint64_t kStateTag = 0x52495050534c4131ull;  // "RIPPSLA1"
+}  // namespace
+
+std::vector<char> Automaton::save() const {
+    std::vector<char> out;
+    put(out, kStateTag);
+    put(out, static_cast<std::int64_t>(cells_));
+    for (auto c : count_) put(out, c);
+    put(out, static_cast<std::uint64_t>(queue_size_));
+    for (std::size_t i = 0; i < queue_size_; ++i) put(out, queue_[(head_ + i) & (queue_.size() - 1)]);
+    put(out, time_);
+    put(out, events_);
+    put(out, steep_);
+    return out;
+}
+
+void Automaton::restore(const std::vector<char>& in) {
+    std::size_t pos = 0;
+    if (take<std::uint64_t>(in, pos) != kStateTag) throw InputError("checkpoint", "splash checkpoint: not an automaton state");
+    if (take<std::int64_t>(in, pos) != cells_) throw InputError("checkpoint", "splash checkpoint: lattice size differs");
+    for (auto& c : count_) c = take<std::int64_t>(in, pos);
+    const auto n = take<std::uint64_t>(in, pos);
+    std::size_t cap = 64;
+    while (cap < n + 1) cap *= 2;
+    queue_.assign(cap, 0.0);
+    head_ = 0;
+    queue_size_ = 0;
+    for (std::uint64_t i = 0; i < n; ++i) push(take<double>(in, pos));
+    time_ = take<double>(in, pos);
+    events_ = take<std::uint64_t>(in, pos);
+    steep_ = take<std::uint64_t>(in, pos);
+    if (tracking_) {
+        mode_sum_ = 0;
+        for (int i = 0; i < cells_; ++i) mode_sum_ += static_cast<double>(count_[i]) * phase_[i];
+    }
+}
+
+}  // namespace ripples::splash
