@@ -11,11 +11,13 @@ add_library(ripples
   dispersion/summary.cpp
   io/params.cpp
   io/output.cpp
+  io/journal.cpp
   sweep/grid.cpp
   sweep/runner.cpp
   sweep/critical_hop.cpp
   splash/law_tables.cpp
   splash/automaton.cpp
+  splash/growth.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated

@@ -4,6 +4,7 @@
 #include "ripples/dispersion/dispersion_relation.hpp"
 #include "ripples/dispersion/summary.hpp"
 #include "ripples/error.hpp"
+#include "ripples/io/journal.hpp"
 #include "ripples/io/output.hpp"
 #include "ripples/io/params.hpp"
 #include "ripples/sweep/critical_hop.hpp"
@@ -92,7 +93,7 @@ void run(const SweepArgs& a) {
     sweep::RunOptions ro;
     ro.threads = a.threads;
     ro.checkpoint = a.out + "/sweep.checkpoint";
-    ro.fingerprint = sweep::fnv1a_hex(config.str());
+    ro.fingerprint = io::fnv1a_hex(config.str());
     ro.stop_after = a.stop_after;
     const sweep::Rows rows = sweep::run(grid, base, kResultColumns.size(), engine, ro);
 

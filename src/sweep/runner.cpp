@@ -1,6 +1,7 @@
 #include "ripples/sweep/runner.hpp"
 
 #include "ripples/error.hpp"
+#include "ripples/io/journal.hpp"
 #include "ripples/io/output.hpp"
 
 #include <atomic>
@@ -23,17 +24,6 @@ std::string csv_number(double v) {
     return buf;
 }
 
-std::string fnv1a_hex(const std::string& text) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char buf[20];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-}
-
 io::Params point_params(const Grid& grid, const io::Params& base, std::size_t index) {
     io::Params p = base;
     const std::vector<double> c = grid.coordinates(index);
@@ -48,33 +38,6 @@ std::vector<double> parse_row(const std::string& row) {
     std::stringstream s(row);
     for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
     return v;
-}
-
-// Completed rows of an earlier run of the same command; an unfinished last line is dropped.
-std::vector<std::pair<std::size_t, std::string>> load_checkpoint(const std::string& path, const std::string& fingerprint,
-                                                                 std::size_t size) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
-    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::vector<std::pair<std::size_t, std::string>> rows;
-    std::size_t pos = 0;
-    bool first = true;
-    while (true) {
-        const std::size_t nl = all.find('\n', pos);
-        if (nl == std::string::npos) break;  // no newline: cut short by a kill
-        const std::string line = all.substr(pos, nl - pos);
-        pos = nl + 1;
-        if (first) {
-            if (line != "# fingerprint " + fingerprint) return {};
-            first = false;
-            continue;
-        }
-        const std::size_t comma = line.find(',');
-        if (comma == std::string::npos) continue;
-        const std::size_t index = std::strtoull(line.c_str(), nullptr, 10);
-        if (index < size) rows.emplace_back(index, line.substr(comma + 1));
-    }
-    return rows;
 }
 
 }  // namespace
@@ -105,22 +68,14 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
     }
 
     std::size_t resumed = 0;
-    if (!options.checkpoint.empty()) {
-        for (auto& [i, text] : load_checkpoint(options.checkpoint, options.fingerprint, n))
-            if (!done[i]) {
-                rows.text[i] = text;
-                done[i] = 1;
-                ++resumed;
-            }
-        // Rewrite the checkpoint cleanly (drops a half-written line), then append to it.
-        std::string clean = "# fingerprint " + options.fingerprint + "\n";
-        for (std::size_t i = 0; i < n; ++i)
-            if (done[i]) clean += std::to_string(i) + "," + rows.text[i] + "\n";
-        io::write_atomically(options.checkpoint, clean);
-        if (resumed && options.progress) std::cerr << "sweep: resumed " << resumed << " points from " << options.checkpoint << "\n";
-    }
-    std::ofstream journal;
-    if (!options.checkpoint.empty()) journal.open(options.checkpoint, std::ios::app | std::ios::binary);
+    io::Journal journal(options.checkpoint, options.fingerprint);
+    for (const auto& [i, text] : journal.completed())
+        if (i < n && !done[i]) {
+            rows.text[i] = text;
+            done[i] = 1;
+            ++resumed;
+        }
+    if (resumed && options.progress) std::cerr << "sweep: resumed " << resumed << " points from " << options.checkpoint << "\n";
 
     std::mutex lock;
     std::atomic<std::size_t> next{0};
@@ -150,7 +105,7 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
             }
             std::lock_guard<std::mutex> g(lock);
             rows.text[i] = text;
-            if (journal.is_open()) journal << i << ',' << text << '\n' << std::flush;
+            journal.append(i, text);
             ++finished;
             ++fresh;
             if (options.stop_after && fresh >= options.stop_after) std::_Exit(3);  // as if killed

@@ -38,6 +38,5 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
 io::Params point_params(const Grid& grid, const io::Params& base, std::size_t index);
 
 std::string csv_number(double v);  // %.10g, "nan" for undefined
-std::string fnv1a_hex(const std::string& text);
 
 }  // namespace ripples::sweep

@@ -1,0 +1,49 @@
+// Growth rate and speed of one bed mode from the automaton (issue 3, item 4): start from
+// Z = A cos(kx) with slope kA small, follow Z^(t) (Methods: Z^(t) ~ e^{(sigma - ikc) t}), fit
+// sigma to ln|Z^| and c to -arg Z^ / k over the linear regime, for an ensemble of members with
+// independent random streams; sigma_err and c_err are standard errors over the members.
+#pragma once
+
+#include "ripples/splash/automaton.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ripples::splash {
+
+struct GrowthOptions {
+    double lambda = 250;        // wavelength (d)
+    int members = 16;
+    double slope = 0.02;        // initial k A
+    double duration = 0;        // d/phi0; 0: 1 / sigma_max of the analytic relation (exponential lag)
+    double min_length = 1000;   // the domain is the smallest whole number of wavelengths >= this (d)
+    double max_slope = 0.15;    // a member stops once k|Z^| exceeds this (end of the linear regime)
+    int samples = 120;          // points of Z^(t) per member
+    Settings settings;          // resolution, regulation, seed (member is set per member)
+    int threads = 1;
+    std::string checkpoint;     // journal of finished members ("" = none)
+    std::string fingerprint;
+    bool progress = false;
+};
+
+struct MemberGrowth {
+    double sigma = 0, c = 0;
+    double final_slope = 0;     // k|Z^| at the end
+    std::uint64_t events = 0;
+};
+
+struct GrowthResult {
+    double sigma = 0, sigma_err = 0, c = 0, c_err = 0;  // phi0/d and phi0
+    double length = 0, duration = 0, amplitude = 0;     // d, d/phi0, d
+    std::uint64_t events = 0;
+    std::vector<MemberGrowth> members;
+};
+
+GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& options);
+
+// One member, exposed for tests: returns the fit and fills series with (t, Z^) samples.
+MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& options, std::uint32_t member,
+                         double duration, std::vector<std::pair<double, std::complex<double>>>* series = nullptr);
+
+}  // namespace ripples::splash
