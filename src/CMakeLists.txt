@@ -18,6 +18,7 @@ add_library(ripples
   splash/law_tables.cpp
   splash/automaton.cpp
   splash/growth.cpp
+  splash/fluxes.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated

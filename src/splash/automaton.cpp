@@ -117,7 +117,7 @@ double Automaton::land(double x_up, double l0, double cot) const {
     double node = (std::floor((x_up + s) * inv_dx_ - 0.5) + (dir > 0 ? 1.0 : 0.0) + 0.5) * dx_ - x_up;
     if (node == s) node += dir * dx_;
     for (int step = 0; step < 4096; ++step) {
-        if (dir < 0 && node <= 0) return std::max(s * 0.5, 1e-9);
+        if (dir < 0 && node <= 0) return s * l0 / (hs + l0);  // root between s = 0 (h = -l0) and s
         const double hn = h(node);
         if ((hn >= 0) == (dir > 0)) return s + (node - s) * hs / (hs - hn);
         s = node;
@@ -155,7 +155,9 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
     } else {  // below it: the hop shortens
         double t1 = -f * dx_;
         for (int step = 0; step < 4096; ++step, t1 -= dx_) {
-            if (l0 + t1 <= 0) return std::max(0.5 * (l0 + t0), 1e-9);
+            // the node lies behind the take-off point: the root is between s = 0, where
+            // h = -l0 exactly (Z(x_up + 0) = Z(x_up)), and s = l0 + t0
+            if (l0 + t1 <= 0) return (l0 + t0) * l0 / (ha + l0);
             int j = (i - step) % cells_;
             const double h1 = t1 - cot * (z_up - node_height(j < -cells_ ? j + cells_ : j));
             if (h1 <= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
