@@ -8,6 +8,7 @@ add_executable(ripples_unit_tests
   unit/test_params.cpp
   unit/test_dispersion.cpp
   unit/test_reference.cpp
+  unit/test_splash.cpp
 )
 target_link_libraries(ripples_unit_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
 target_compile_definitions(ripples_unit_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,3 +22,9 @@ foreach(case ${cli_cases})
   add_test(NAME cli.${name} COMMAND bash ${case} ${RIPPLES_BIN} ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+
+# Physics checks of the automaton against the theory: seconds each, not under the sanitizers.
+add_executable(ripples_physics_tests physics/test_splash_physics.cpp)
+target_link_libraries(ripples_physics_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
+target_compile_definitions(ripples_physics_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(ripples_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics)

@@ -1,0 +1,202 @@
+// The splash automaton: random streams, exact conservation, reproducibility, the landing
+// search, and flat-bed statistics that must reproduce the input laws (fixed seeds; tolerances
+// are multiples of the measured standard errors).
+#include "ripples/io/params.hpp"
+#include "ripples/splash/automaton.hpp"
+#include "ripples/splash/rng.hpp"
+#include "test_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace ripples;
+using namespace ripples::splash;
+
+namespace {
+TransportLaws planet(const std::string& name) { return io::load_params(test::params_path(name)).laws(); }
+
+std::vector<double> sine_bed(const Automaton& a, double lambda, double amplitude) {
+    std::vector<double> bed(a.cells());
+    for (int i = 0; i < a.cells(); ++i) bed[i] = amplitude * std::cos(2 * M_PI / lambda * (i + 0.5) * a.dx());
+    return bed;
+}
+}  // namespace
+
+TEST(SplashRng, PhiloxKnownAnswers) {
+    // Random123's known-answer vectors for Philox4x32-10.
+    EXPECT_EQ(philox4x32_10({0, 0, 0, 0}, {0, 0}), (Block{0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}));
+    EXPECT_EQ(philox4x32_10({0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff}, {0xffffffff, 0xffffffff}),
+              (Block{0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}));
+    EXPECT_EQ(philox4x32_10({0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344}, {0xa4093822, 0x299f31d0}),
+              (Block{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
+}
+
+TEST(SplashRng, LanesMatchScalar) {
+    const Stream s(12345, 7);
+    std::uint32_t out[4][16];
+    s.blocks<16>(1000, 3, out);
+    for (int i = 0; i < 16; ++i) {
+        const Block b = s.block(1000 + i, 3);
+        for (int w = 0; w < 4; ++w) EXPECT_EQ(out[w][i], b[w]);
+    }
+}
+
+TEST(Splash, BedPlusGrainsInFlightIsConservedExactly) {
+    Settings s;
+    s.length = 500;
+    Automaton a(planet("earth.toml"), s);
+    a.set_bed(sine_bed(a, 250, 3.0));
+    const std::int64_t before = a.conserved_grains();
+    a.run(2'000'000);
+    EXPECT_EQ(a.conserved_grains(), before);
+    EXPECT_GT(a.in_flight(), 0u);
+}
+
+TEST(Splash, SameSeedSameBed) {
+    Settings s;
+    s.length = 300;
+    s.seed = 99;
+    Automaton a(planet("venus.toml"), s), b(planet("venus.toml"), s);
+    a.run(300'000);
+    b.run(300'000);
+    EXPECT_EQ(a.heights(), b.heights());
+    s.seed = 100;
+    Automaton c(planet("venus.toml"), s);
+    c.run(300'000);
+    EXPECT_NE(a.heights(), c.heights());
+}
+
+TEST(Splash, RestoredStateContinuesExactly) {
+    Settings s;
+    s.length = 400;
+    Automaton a(planet("earth.toml"), s), b(planet("earth.toml"), s);
+    a.set_bed(sine_bed(a, 200, 1.0));
+    b.set_bed(sine_bed(b, 200, 1.0));
+    a.run(250'000);
+    b.run(100'000);
+    Automaton c(planet("earth.toml"), s);
+    c.restore(b.save());
+    c.run(150'000);
+    EXPECT_EQ(a.heights(), c.heights());
+    EXPECT_EQ(a.events(), c.events());
+    EXPECT_DOUBLE_EQ(a.time(), c.time());
+}
+
+TEST(Splash, FastLandingMatchesReferenceWalk) {
+    Settings s;
+    s.length = 500;
+    Automaton a(planet("earth.toml"), s);
+    a.set_bed(sine_bed(a, 100, 5.0));
+    std::mt19937_64 g(3);
+    std::uniform_real_distribution<double> U(0, 1);
+    for (int n = 0; n < 200000; ++n) {
+        const double x = U(g) * 500, l0 = std::exp(U(g) * 10 - 3), cot = 0.3 + 5 * U(g);
+        ASSERT_NEAR(a.hop_on_bed(x, l0, cot), a.hop_on_bed_reference(x, l0, cot), 1e-9 * (1 + l0))
+            << "x=" << x << " l0=" << l0 << " cot=" << cot;
+    }
+}
+
+TEST(Splash, HopChangeIsGeometric) {
+    // On a bed of slope 0.01 (lambda >> hop) dl = cot (Z_up - Z_down) = -cot Z' l / (1 + cot Z').
+    Settings s;
+    s.length = 20000;
+    s.resolution.quantum = 1e-4;
+    Automaton a(planet("earth.toml"), s);
+    a.set_bed(sine_bed(a, 20000, 20000 * 0.01 / (2 * M_PI)));
+    // near x = 3 lambda/4 the bed rises with slope ~ +0.01
+    const double x = 0.75 * 20000, l0 = 40, cot = 2;
+    const double slope = (a.height_at(x + 1) - a.height_at(x - 1)) / 2;
+    const double expected = l0 / (1 + cot * slope);
+    EXPECT_NEAR(a.hop_on_bed(x, l0, cot), expected, 2e-3 * l0);
+    EXPECT_LT(a.hop_on_bed(x, l0, cot), l0);  // shortened on the upwind face
+}
+
+namespace {
+// Flat-bed event statistics, binned in ln l.
+struct Stats {
+    static constexpr int kBins = 8;
+    double edges[kBins + 1];
+    double hops = 0, hop_sum = 0, hop_sq = 0;
+    double below[kBins + 1] = {};          // count of hops below each edge
+    double n_sum[kBins] = {}, mu_sum[kBins] = {}, impacts[kBins] = {};
+    double eps_sum[kBins] = {}, eps_mean_sum[kBins] = {}, eps_sq[kBins] = {}, ejecta_count[kBins] = {};
+    int current = 0;
+    int bin(double l) const {
+        for (int b = 0; b < kBins; ++b)
+            if (l < edges[b + 1]) return b;
+        return kBins - 1;
+    }
+    void landed(double, double, double l, int ejecta, double mean) {
+        hops += 1;
+        hop_sum += l;
+        hop_sq += l * l;
+        for (int e = 0; e <= kBins; ++e) below[e] += l < edges[e];
+        current = bin(l);
+        n_sum[current] += ejecta;
+        mu_sum[current] += mean;
+        impacts[current] += 1;
+    }
+    void ejected(double, double eps, double eps_mean) {
+        // called before landed() for the same impact: bin by the stored mean instead
+        const int b = eps_bin(eps_mean);
+        eps_sum[b] += eps;
+        eps_mean_sum[b] += eps_mean;
+        eps_sq[b] += (eps - eps_mean) * (eps - eps_mean);
+        ejecta_count[b] += 1;
+    }
+    double eps_edges[kBins + 1];
+    int eps_bin(double m) const {
+        for (int b = 0; b < kBins; ++b)
+            if (m < eps_edges[b + 1]) return b;
+        return kBins - 1;
+    }
+};
+}  // namespace
+
+// Issue 3, item 3: on a flat bed the hop lengths, replacement capacity and lags reproduce the inputs.
+TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
+    for (const char* name : {"earth.toml", "venus.toml"}) {
+        const TransportLaws laws = planet(name);
+        Settings s;
+        s.length = 2000;
+        s.resolution.quantum = 1e-6;  // a flat bed stays flat: Z changes by 1e-6 d per grain
+        Automaton a(laws, s);
+        Stats st;
+        const double lo = std::max(laws.support_lower(), 0.05), hi = 20 * laws.moments().mean_hop;
+        for (int e = 0; e <= Stats::kBins; ++e) st.edges[e] = lo * std::pow(hi / lo, double(e) / Stats::kBins);
+        const double elo = laws.mean_lag(lo), ehi = laws.mean_lag(hi);
+        for (int e = 0; e <= Stats::kBins; ++e) st.eps_edges[e] = elo * std::pow(ehi / elo, double(e) / Stats::kBins);
+        const double n = 2'000'000;
+        a.run(static_cast<std::uint64_t>(n), st);
+
+        // mean hop: the sample mean against <l>, within 5 standard errors
+        const double mean = st.hop_sum / st.hops, sd = std::sqrt(st.hop_sq / st.hops - mean * mean);
+        EXPECT_NEAR(mean, laws.moments().mean_hop, 5 * sd / std::sqrt(st.hops)) << name;
+        // CDF at the bin edges against \int P0, binomial standard errors
+        for (int e = 1; e < Stats::kBins; ++e) {
+            const double p = test::integrate([&](double l) { return laws.hop_length_pdf(l); }, laws.support_lower(), st.edges[e]);
+            EXPECT_NEAR(st.below[e] / st.hops, p, 5 * std::sqrt(p * (1 - p) / st.hops) + 2e-4) << name << " edge " << st.edges[e];
+        }
+        // ejecta per impact: Poisson counts against their means, per bin of the actual hop
+        for (int b = 0; b < Stats::kBins; ++b) {
+            if (st.impacts[b] < 1000) continue;
+            EXPECT_NEAR(st.n_sum[b], st.mu_sum[b], 5 * std::sqrt(st.mu_sum[b])) << name << " bin " << b;
+        }
+        // the regulation factor averages to one: mean Poisson mean over impacts vs <n_up> = 1
+        double mu = 0, count = 0;
+        for (int b = 0; b < Stats::kBins; ++b) {
+            mu += st.mu_sum[b];
+            count += st.impacts[b];
+        }
+        EXPECT_NEAR(mu / count, 1.0, 0.01) << name;
+        // lags: exponential with mean eps(l), standard error eps/sqrt(count)
+        for (int b = 0; b < Stats::kBins; ++b) {
+            if (st.ejecta_count[b] < 1000) continue;
+            EXPECT_NEAR(st.eps_sum[b] / st.ejecta_count[b], st.eps_mean_sum[b] / st.ejecta_count[b],
+                        5 * std::sqrt(st.eps_sq[b]) / st.ejecta_count[b])
+                << name << " lag bin " << b;
+        }
+    }
+}
