@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libgsl-dev libeigen3-dev libfftw3-dev libcli11-dev libtomlplusplus-dev libnetcdf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-netcdf4
 )
 missing=()
 for p in "${packages[@]}"; do

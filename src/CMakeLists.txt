@@ -19,17 +19,23 @@ add_library(ripples
   splash/automaton.cpp
   splash/growth.cpp
   splash/fluxes.cpp
+  splash/emergence.cpp
+  io/netcdf.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus ripples_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(netCDF REQUIRED)
+target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 
 add_executable(ripples_cli
   cli/main.cpp
   cli/dispersion_command.cpp
   cli/sweep_command.cpp
+  cli/splash_command.cpp
 )
 target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 find_package(Threads REQUIRED)

@@ -7,5 +7,6 @@ namespace ripples::cli {
 
 void add_dispersion_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_splash_command(CLI::App& app);
 
 }  // namespace ripples::cli

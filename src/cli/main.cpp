@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", ripples::io::version());
     ripples::cli::add_dispersion_command(app);
     ripples::cli::add_sweep_command(app);
+    ripples::cli::add_splash_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

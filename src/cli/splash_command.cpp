@@ -1,0 +1,215 @@
+// ripples splash: the kinetic splash automaton. Three jobs: the growth of one mode (--lambda),
+// the emergence of ripples from a flat bed (--flat), the flux modulations of a frozen bed (--frozen).
+#include "commands.hpp"
+
+#include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/dispersion/summary.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/journal.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/io/params.hpp"
+#include "ripples/splash/emergence.hpp"
+#include "ripples/splash/fluxes.hpp"
+#include "ripples/splash/growth.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace ripples::cli {
+namespace {
+
+struct SplashArgs {
+    std::string params, laws = "power-law", out, checkpoint, surface = "linear";
+    double lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 0.05;
+    int members = 16, window = 1, snapshots = 200;
+    double events = 4e7;
+    std::uint64_t seed = 1;
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool flat = false, frozen = false, summary = false, plot = true;
+};
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+dispersion::DispersionRelation theory(const TransportLaws& laws) {
+    return dispersion::DispersionRelation(laws, {.lag = laws.lag_shape() == LagShape::exponential
+                                                            ? dispersion::LagModel::exponential
+                                                            : dispersion::LagModel::fixed});
+}
+
+std::string describe(const SplashArgs& a, const splash::Settings& s) {
+    std::ostringstream d;
+    d << "dx=" << s.resolution.dx << " quantum=" << s.resolution.quantum << " surface=" << a.surface
+      << " window=" << a.window << " flight_density=" << s.flight_density << " length=" << s.length;
+    return d.str();
+}
+
+void plot_spacetime(const std::string& dir) {
+    const char* env_scripts = std::getenv("RIPPLES_SCRIPTS_DIR");
+    const char* env_python = std::getenv("RIPPLES_PYTHON");
+    const std::string script = std::string(env_scripts ? env_scripts : RIPPLES_SCRIPTS_DIR) + "/plot_spacetime.py";
+    const std::string python = env_python ? env_python : "/usr/bin/python3";
+    if (!std::filesystem::exists(script) || !std::filesystem::exists(python)) {
+        std::cerr << "splash: no PNG (" << python << " or " << script << " not found)\n";
+        return;
+    }
+    const std::string cmd = "'" + python + "' '" + script + "' '" + dir + "/spacetime.nc' '" + dir + "/spacetime.png'";
+    if (std::system(cmd.c_str()) != 0) std::cerr << "splash: the plotting script failed; the NetCDF file is complete\n";
+}
+
+void run(const SplashArgs& a) {
+    const io::Params params = io::load_params(a.params);
+    const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
+    const int modes = (a.lambda > 0) + a.flat;
+    if (modes != 1) throw InputError("--lambda", "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
+    if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
+    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads must lie in [1, 1024]");
+
+    splash::Settings s;
+    s.resolution.dx = a.dx;
+    s.resolution.quantum = a.quantum;
+    s.resolution.surface = splash::surface_from_string(a.surface);
+    s.resolution.window = a.window;
+    s.flight_density = a.flight_density;
+    s.seed = a.seed;
+
+    std::ostringstream config;
+    config << read_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat
+           << "|frozen=" << a.frozen << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length
+           << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
+           << "|density=" << a.flight_density << "|members=" << a.members << "|snapshots=" << a.snapshots
+           << "|events=" << a.events << "|seed=" << a.seed;
+    const std::string fingerprint = io::fnv1a_hex(config.str());
+    if (!a.out.empty()) std::filesystem::create_directories(a.out);
+    const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
+    const auto rel = theory(laws);
+
+    io::JsonObject j;
+    j.add("params", a.params).add("seed", static_cast<long long>(a.seed)).add("version", io::version());
+
+    if (a.frozen) {
+        s.length = a.length > 0 ? a.length : 1000;
+        if (!(a.events >= 1000)) throw InputError("--events", "--events must be >= 1000");
+        const auto f = splash::measure_flux_modulation(laws, s, a.lambda, a.slope, static_cast<std::uint64_t>(a.events));
+        const auto m = rel.at_wavelength(a.lambda);
+        j.add("lambda", a.lambda)
+            .add("flux_down_re", f.flux_down.real()).add("flux_down_im", f.flux_down.imag()).add("flux_down_err", f.flux_down_err)
+            .add("flux_up_re", f.flux_up.real()).add("flux_up_im", f.flux_up.imag()).add("flux_up_err", f.flux_up_err)
+            .add("theory_flux_down_re", m.flux_down.real()).add("theory_flux_down_im", m.flux_down.imag())
+            .add("theory_flux_up_re", m.flux_up.real()).add("theory_flux_up_im", m.flux_up.imag())
+            .add("events", static_cast<long long>(f.events));
+    } else if (a.lambda > 0) {
+        splash::GrowthOptions o;
+        o.lambda = a.lambda;
+        o.members = a.members;
+        o.slope = a.slope;
+        o.duration = a.duration;
+        if (a.length > 0) o.min_length = a.length;
+        o.settings = s;
+        o.threads = a.threads;
+        o.checkpoint = checkpoint;
+        o.fingerprint = fingerprint;
+        o.progress = true;
+        const splash::GrowthResult r = splash::measure_growth(laws, o);
+        const auto m = rel.at_wavelength(a.lambda);
+        j.add("lambda", a.lambda).add("sigma", r.sigma).add("sigma_err", r.sigma_err).add("c", r.c).add("c_err", r.c_err)
+            .add("sigma_theory", m.sigma).add("c_theory", m.c)
+            .add("members", static_cast<long long>(a.members)).add("length", r.length).add("duration", r.duration)
+            .add("amplitude", r.amplitude).add("events", static_cast<long long>(r.events));
+        if (!a.out.empty()) {
+            io::Header h("splash growth");
+            h.add("units", "sigma in phi0/d; c in phi0; time in d/phi0; lengths in d")
+                .add("params", a.params)
+                .add("lambda", io::format_number(a.lambda))
+                .add("resolution", describe(a, s))
+                .add("slope", io::format_number(a.slope))
+                .add("duration", io::format_number(r.duration))
+                .add("seed", std::to_string(a.seed));
+            std::ostringstream csv;
+            csv << h.render() << "member,sigma,c,final_slope,events\n";
+            for (std::size_t i = 0; i < r.members.size(); ++i)
+                csv << i << ',' << io::format_number(r.members[i].sigma) << ',' << io::format_number(r.members[i].c) << ','
+                    << io::format_number(r.members[i].final_slope) << ',' << r.members[i].events << '\n';
+            io::write_atomically(a.out + "/growth.csv", csv.str());
+        }
+    } else {
+        if (a.out.empty()) throw InputError("--out", "--flat needs --out DIR for the NetCDF space-time file");
+        const auto sum = dispersion::summarize(rel);
+        s.length = a.length > 0 ? a.length : 4096;
+        splash::EmergenceOptions o;
+        o.settings = s;
+        o.duration = a.duration;
+        o.snapshots = a.snapshots;
+        o.checkpoint = checkpoint;
+        o.fingerprint = fingerprint;
+        o.progress = true;
+        splash::EmergenceResult r = splash::run_emergence(laws, o);
+        r.spacetime.attributes = {{"title", "bed height Z(x, t) from a flat bed, ripples splash automaton"},
+                                  {"source", "ripples " + io::version()},
+                                  {"params", a.params},
+                                  {"resolution", describe(a, s)},
+                                  {"seed", std::to_string(a.seed)},
+                                  {"comment", "lengths in grain diameters d, time in d/phi0"}};
+        io::write_spacetime(a.out + "/spacetime.nc", r.spacetime);
+        std::ostringstream csv;
+        csv << io::Header("splash spectrum").add("units", "wavelength in d; power |Z^_n|^2 in d^2 (mean over the late quarter)")
+                   .add("params", a.params).add("seed", std::to_string(a.seed)).render()
+            << "wavelength,power\n";
+        for (std::size_t n = 0; n < r.power.size(); ++n) csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
+        io::write_atomically(a.out + "/spectrum.csv", csv.str());
+        if (a.plot) plot_spacetime(a.out);
+        j.add("lambda_emergent", r.lambda_emergent).add("c_emergent", r.c_emergent)
+            .add("lambda_max_theory", sum.lambda_max).add("c_at_lambda_max_theory", sum.c_at_lambda_max)
+            .add("length", s.length).add("duration", r.duration).add("events", static_cast<long long>(r.events))
+            .add("netcdf", a.out + "/spacetime.nc");
+    }
+    if (a.summary) std::cout << j.str() << "\n";
+}
+
+}  // namespace
+
+void add_splash_command(CLI::App& app) {
+    auto args = std::make_shared<SplashArgs>();
+    CLI::App* c = app.add_subcommand(
+        "splash",
+        "Kinetic splash automaton (reduced Monte Carlo surface model). --lambda L: growth rate sigma (phi0/d) and speed c "
+        "(phi0) of one mode from an ensemble; --flat: ripples emerging from a flat bed (NetCDF Z(x,t), PNG, spectrum); "
+        "--frozen --lambda L: flux modulations F_down, F_up of a frozen sinusoidal bed. Time in d/phi0, lengths in d.");
+    c->add_option("--params", args->params, "params TOML file")->required()->check(CLI::ExistingFile);
+    c->add_option("--laws", args->laws, "power-law or table")->capture_default_str();
+    c->add_option("--lambda", args->lambda, "wavelength of the mode to grow (d)");
+    c->add_flag("--flat", args->flat, "start from a flat bed and let ripples emerge");
+    c->add_flag("--frozen", args->frozen, "with --lambda: measure F_down, F_up on a frozen bed");
+    c->add_option("--members", args->members, "ensemble members for --lambda")->capture_default_str();
+    c->add_option("--slope", args->slope, "initial slope k A of the mode")->capture_default_str();
+    c->add_option("--duration", args->duration, "run time (d/phi0); 0: 1/sigma_max (--lambda) or 5/sigma_max (--flat)")
+        ->capture_default_str();
+    c->add_option("--length", args->length,
+                  "domain length (d); 0: >= 1000 d of whole wavelengths (--lambda), 4096 (--flat), 1000 (--frozen)")
+        ->capture_default_str();
+    c->add_option("--dx", args->dx, "lattice spacing (d)")->capture_default_str();
+    c->add_option("--quantum", args->quantum, "bed-height change per grain (d)")->capture_default_str();
+    c->add_option("--surface", args->surface, "surface used for dl: linear, cell or smoothed")->capture_default_str();
+    c->add_option("--window", args->window, "cells averaged by --surface smoothed")->capture_default_str();
+    c->add_option("--flight-density", args->flight_density, "grains in flight per d of bed (regulation target)")
+        ->capture_default_str();
+    c->add_option("--snapshots", args->snapshots, "snapshots of Z for --flat")->capture_default_str();
+    c->add_option("--events", args->events, "impacts for --frozen")->capture_default_str();
+    c->add_option("--seed", args->seed, "random seed; same seed, same result, whatever --threads")->capture_default_str();
+    c->add_option("--threads", args->threads, "threads for ensemble members")->capture_default_str();
+    c->add_option("--out", args->out, "output directory (growth.csv, or spacetime.nc, spectrum.csv, spacetime.png)");
+    c->add_option("--checkpoint", args->checkpoint, "checkpoint file (default DIR/splash.checkpoint with --out)");
+    c->add_flag("!--no-plot", args->plot, "skip the PNG");
+    c->add_flag("--summary", args->summary,
+                "JSON on stdout: --lambda: sigma, sigma_err, c, c_err (+ theory); --flat: lambda_emergent, c_emergent");
+    c->callback([args] { run(*args); });
+}
+
+}  // namespace ripples::cli

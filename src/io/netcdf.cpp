@@ -1,0 +1,76 @@
+#include "ripples/io/netcdf.hpp"
+
+#include "ripples/error.hpp"
+
+#include <netcdf.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace ripples::io {
+namespace {
+
+void ok(int status, const std::string& path, const char* what) {
+    if (status != NC_NOERR) throw InputError(path + ": NetCDF " + what + ": " + nc_strerror(status));
+}
+
+void text(int nc, int var, const char* name, const std::string& value, const std::string& path) {
+    ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()), path, "attribute");
+}
+
+}  // namespace
+
+void write_spacetime(const std::string& path, const SpaceTime& d) {
+    if (d.z.size() != d.x.size() * d.t.size()) throw InputError(path + ": space-time array has the wrong size");
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    int nc, dim_t, dim_x, var_t, var_x, var_z;
+    ok(nc_create(tmp.c_str(), NC_CLOBBER | NC_NETCDF4, &nc), path, "create");
+    ok(nc_def_dim(nc, "time", d.t.size(), &dim_t), path, "dimension");
+    ok(nc_def_dim(nc, "x", d.x.size(), &dim_x), path, "dimension");
+    ok(nc_def_var(nc, "time", NC_DOUBLE, 1, &dim_t, &var_t), path, "variable");
+    ok(nc_def_var(nc, "x", NC_DOUBLE, 1, &dim_x, &var_x), path, "variable");
+    const int dims[2] = {dim_t, dim_x};
+    ok(nc_def_var(nc, "Z", NC_FLOAT, 2, dims, &var_z), path, "variable");
+    ok(nc_def_var_deflate(nc, var_z, 1, 1, 4), path, "compression");
+    // Lengths are in grain diameters and time in d/phi0: dimensionless for UDUNITS ("1").
+    text(nc, var_t, "units", "1", path);
+    text(nc, var_t, "long_name", "time in units of d/phi0 (surface-model time)", path);
+    text(nc, var_t, "axis", "T", path);
+    text(nc, var_x, "units", "1", path);
+    text(nc, var_x, "long_name", "along-wind position in grain diameters d (cell centres)", path);
+    text(nc, var_x, "axis", "X", path);
+    text(nc, var_z, "units", "1", path);
+    text(nc, var_z, "long_name", "bed height Z in grain diameters d", path);
+    text(nc, NC_GLOBAL, "Conventions", "CF-1.8", path);
+    for (const auto& [k, v] : d.attributes) text(nc, NC_GLOBAL, k.c_str(), v, path);
+    ok(nc_enddef(nc), path, "define");
+    ok(nc_put_var_double(nc, var_t, d.t.data()), path, "write");
+    ok(nc_put_var_double(nc, var_x, d.x.data()), path, "write");
+    ok(nc_put_var_float(nc, var_z, d.z.data()), path, "write");
+    ok(nc_close(nc), path, "close");
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot rename the NetCDF file into place");
+}
+
+SpaceTime read_spacetime(const std::string& path) {
+    SpaceTime d;
+    int nc, dim_t, dim_x, var_t, var_x, var_z;
+    std::size_t nt, nx;
+    ok(nc_open(path.c_str(), NC_NOWRITE, &nc), path, "open");
+    ok(nc_inq_dimid(nc, "time", &dim_t), path, "dimension time");
+    ok(nc_inq_dimid(nc, "x", &dim_x), path, "dimension x");
+    ok(nc_inq_dimlen(nc, dim_t, &nt), path, "dimension");
+    ok(nc_inq_dimlen(nc, dim_x, &nx), path, "dimension");
+    ok(nc_inq_varid(nc, "time", &var_t), path, "variable time");
+    ok(nc_inq_varid(nc, "x", &var_x), path, "variable x");
+    ok(nc_inq_varid(nc, "Z", &var_z), path, "variable Z");
+    d.t.resize(nt);
+    d.x.resize(nx);
+    d.z.resize(nt * nx);
+    ok(nc_get_var_double(nc, var_t, d.t.data()), path, "read");
+    ok(nc_get_var_double(nc, var_x, d.x.data()), path, "read");
+    ok(nc_get_var_float(nc, var_z, d.z.data()), path, "read");
+    nc_close(nc);
+    return d;
+}
+
+}  // namespace ripples::io
