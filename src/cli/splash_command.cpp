@@ -25,8 +25,8 @@ namespace {
 
 struct SplashArgs {
     std::string params, laws = "power-law", out, checkpoint, surface = "linear";
-    double lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 0.05;
-    int members = 16, window = 1, snapshots = 200;
+    double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 0.05;
+    int members = 16, window = 1, snapshots = 200, stop_after = 0;
     double events = 4e7;
     std::uint64_t seed = 1;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -47,7 +47,8 @@ dispersion::DispersionRelation theory(const TransportLaws& laws) {
 std::string describe(const SplashArgs& a, const splash::Settings& s) {
     std::ostringstream d;
     d << "dx=" << s.resolution.dx << " quantum=" << s.resolution.quantum << " surface=" << a.surface
-      << " window=" << a.window << " flight_density=" << s.flight_density << " length=" << s.length;
+      << " window=" << a.window << " flight_density=" << s.flight_density << " repose_slope=" << s.repose_slope
+      << " length=" << s.length;
     return d.str();
 }
 
@@ -67,6 +68,8 @@ void plot_spacetime(const std::string& dir) {
 void run(const SplashArgs& a) {
     const io::Params params = io::load_params(a.params);
     const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
+    if (a.lambda < 0 || !std::isfinite(a.lambda))
+        throw InputError("--lambda", "--lambda " + io::format_number(a.lambda) + ": lambda must be a finite wavelength > 0 (d)");
     const int modes = (a.lambda > 0) + a.flat;
     if (modes != 1) throw InputError("--lambda", "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
     if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
@@ -78,6 +81,7 @@ void run(const SplashArgs& a) {
     s.resolution.surface = splash::surface_from_string(a.surface);
     s.resolution.window = a.window;
     s.flight_density = a.flight_density;
+    s.repose_slope = a.repose_slope;
     s.seed = a.seed;
 
     std::ostringstream config;
@@ -85,7 +89,7 @@ void run(const SplashArgs& a) {
            << "|frozen=" << a.frozen << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length
            << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
            << "|density=" << a.flight_density << "|members=" << a.members << "|snapshots=" << a.snapshots
-           << "|events=" << a.events << "|seed=" << a.seed;
+           << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope;
     const std::string fingerprint = io::fnv1a_hex(config.str());
     if (!a.out.empty()) std::filesystem::create_directories(a.out);
     const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
@@ -150,6 +154,7 @@ void run(const SplashArgs& a) {
         o.checkpoint = checkpoint;
         o.fingerprint = fingerprint;
         o.progress = true;
+        o.stop_after = a.stop_after;
         splash::EmergenceResult r = splash::run_emergence(laws, o);
         r.spacetime.attributes = {{"title", "bed height Z(x, t) from a flat bed, ripples splash automaton"},
                                   {"source", "ripples " + io::version()},
@@ -200,6 +205,10 @@ void add_splash_command(CLI::App& app) {
     c->add_option("--window", args->window, "cells averaged by --surface smoothed")->capture_default_str();
     c->add_option("--flight-density", args->flight_density, "grains in flight per d of bed (regulation target)")
         ->capture_default_str();
+    c->add_option("--repose-slope", args->repose_slope,
+                  "angle-of-repose relaxation: largest slope between neighbouring cells (0 = off)")
+        ->capture_default_str();
+    c->add_option("--stop-after", args->stop_after, "testing: checkpoint and exit as if killed after N snapshots")->group("");
     c->add_option("--snapshots", args->snapshots, "snapshots of Z for --flat")->capture_default_str();
     c->add_option("--events", args->events, "impacts for --frozen")->capture_default_str();
     c->add_option("--seed", args->seed, "random seed; same seed, same result, whatever --threads")->capture_default_str();

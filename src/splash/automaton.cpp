@@ -40,6 +40,9 @@ Automaton::Automaton(const TransportLaws& laws, const Settings& s)
     inv_length_ = 1.0 / length_;
     quantum_ = r.quantum;
     dt_ = quantum_ * dx_ / length_;
+    if (!(s.repose_slope >= 0)) throw InputError("--repose-slope", "--repose-slope must be >= 0 (0 = no avalanches)");
+    if (s.repose_slope > 0)
+        repose_quanta_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(s.repose_slope * dx_ / quantum_)));
     target_ = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(s.flight_density * length_)));
     count_.assign(cells_, 0);
     queue_.assign(64, 0.0);
@@ -173,12 +176,49 @@ void Automaton::deposit(int cell) {
     if (frozen_) return;
     ++count_[cell];
     if (tracking_) mode_sum_ += phase_[cell];
+    if (repose_quanta_) relax(cell);
 }
 
 void Automaton::erode(int cell) {
     if (frozen_) return;
     --count_[cell];
     if (tracking_) mode_sum_ -= phase_[cell];
+    if (repose_quanta_) relax(cell);
+}
+
+void Automaton::move_grain(int from, int to) {
+    --count_[from];
+    ++count_[to];
+    if (tracking_) mode_sum_ += phase_[to] - phase_[from];
+    ++avalanches_;
+}
+
+// One grain at a time rolls to the lower neighbour while a neighbour difference exceeds the
+// repose limit; each move can only unsettle the two cells it touched, so a small stack suffices.
+void Automaton::relax(int cell) {
+    int stack[64];
+    int top = 0;
+    stack[top++] = cell;
+    while (top > 0) {
+        const int c = stack[--top];
+        for (int side : {-1, 1}) {
+            int nb = c + side;
+            nb = nb < 0 ? nb + cells_ : (nb >= cells_ ? nb - cells_ : nb);
+            const std::int64_t diff = count_[c] - count_[nb];
+            if (diff > repose_quanta_) {
+                move_grain(c, nb);
+            } else if (-diff > repose_quanta_) {
+                move_grain(nb, c);
+            } else {
+                continue;
+            }
+            if (top + 2 <= 64) {
+                stack[top++] = c;
+                stack[top++] = nb;
+            }
+            break;
+        }
+    }
 }
 
 void Automaton::push(double x) {
@@ -227,6 +267,7 @@ std::vector<char> Automaton::save() const {
     put(out, time_);
     put(out, events_);
     put(out, steep_);
+    put(out, avalanches_);
     return out;
 }
 
@@ -245,6 +286,7 @@ void Automaton::restore(const std::vector<char>& in) {
     time_ = take<double>(in, pos);
     events_ = take<std::uint64_t>(in, pos);
     steep_ = take<std::uint64_t>(in, pos);
+    avalanches_ = take<std::uint64_t>(in, pos);
     if (tracking_) {
         mode_sum_ = 0;
         for (int i = 0; i < cells_; ++i) mode_sum_ += static_cast<double>(count_[i]) * phase_[i];

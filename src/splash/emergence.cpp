@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -139,8 +140,10 @@ EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions&
         r.spacetime.t.push_back(a.time());
         for (double z : a.heights()) r.spacetime.z.push_back(static_cast<float>(z));
         const int done = static_cast<int>(r.spacetime.t.size()) - 1;
-        if (!o.checkpoint.empty() && done > 0 && done % o.checkpoint_every == 0 && done < o.snapshots)
+        if (!o.checkpoint.empty() && done > 0 && done < o.snapshots &&
+            (done % o.checkpoint_every == 0 || done == o.stop_after))
             save_checkpoint(o.checkpoint, o.fingerprint, r, a);
+        if (o.stop_after > 0 && done == o.stop_after) std::_Exit(3);
         if (o.progress && done > 0 && (done % 10 == 0 || done == o.snapshots)) {
             const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double rate = (a.events() - e0) / std::max(secs, 1e-9);

@@ -31,8 +31,7 @@ LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid) : quant
     }
     for (double& c : cdf) c /= cdf.back();
 
-    hop_.resize(quantiles_ + 1);
-    cot_.resize(quantiles_ + 1);
+    hops_.resize(quantiles_ + 1);
     for (int j = 0; j <= quantiles_; ++j) {
         const double u = double(j) / quantiles_;
         double q;
@@ -46,19 +45,16 @@ LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid) : quant
             const double f = (u - cdf[i - 1]) / std::max(cdf[i] - cdf[i - 1], 1e-300);
             q = std::exp(std::log(l[i - 1]) + f * (std::log(l[i]) - std::log(l[i - 1])));
         }
-        hop_[j] = q;
-        cot_[j] = laws.cot_impact_angle(std::max(q, lo));
+        hops_[j] = {q, laws.cot_impact_angle(std::max(q, lo))};
     }
 
     const double glo = from_zero ? lo : std::max(lo, 1e-6);
-    log_lo_ = std::log(glo);
-    inv_step_ = (grid_ - 1) / std::log(hi / glo);
-    n_up_.resize(grid_);
-    eps_.resize(grid_);
+    log_lo_ = pseudo_log2(glo);
+    inv_step_ = (grid_ - 1) / (pseudo_log2(hi) - log_lo_);
+    ejection_.resize(grid_);
     for (int j = 0; j < grid_; ++j) {
-        const double x = glo * std::exp(j / inv_step_);
-        n_up_[j] = laws.replacement_capacity(x);
-        eps_[j] = laws.mean_lag(x);
+        const double x = inverse_pseudo_log2(log_lo_ + j / inv_step_);
+        ejection_[j] = {laws.replacement_capacity(x), laws.mean_lag(x)};
     }
 }
 

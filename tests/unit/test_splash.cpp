@@ -3,6 +3,7 @@
 // are multiples of the measured standard errors).
 #include "ripples/io/params.hpp"
 #include "ripples/splash/automaton.hpp"
+#include "ripples/splash/growth.hpp"
 #include "ripples/splash/rng.hpp"
 #include "test_helpers.hpp"
 
@@ -199,4 +200,37 @@ TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
                 << name << " lag bin " << b;
         }
     }
+}
+
+TEST(SplashEnsemble, ResultsDoNotDependOnThreads) {
+    splash::GrowthOptions o;
+    o.lambda = 300;
+    o.members = 3;
+    o.duration = 20;
+    o.samples = 16;
+    o.settings.resolution.quantum = 0.05;
+    o.threads = 1;
+    const auto a = splash::measure_growth(planet("earth.toml"), o);
+    o.threads = 3;
+    const auto b = splash::measure_growth(planet("earth.toml"), o);
+    EXPECT_EQ(a.sigma, b.sigma);
+    EXPECT_EQ(a.c, b.c);
+    EXPECT_EQ(a.events, b.events);
+    EXPECT_GT(a.sigma_err, 0);
+}
+
+TEST(SplashRelaxation, AvalanchesCapTheSlopeAndConserveGrains) {
+    Settings s;
+    s.length = 200;
+    s.repose_slope = 0.6;
+    Automaton a(planet("earth.toml"), s);
+    std::vector<double> bed(a.cells(), 0.0);
+    bed[100] = -30.0;  // a pit far steeper than the angle of repose
+    a.set_bed(bed);
+    const std::int64_t before = a.conserved_grains();
+    a.run(200'000);
+    EXPECT_EQ(a.conserved_grains(), before);
+    const auto h = a.heights();
+    for (int i = 0; i < a.cells(); ++i) EXPECT_LE(std::abs(h[i] - h[(i + 1) % a.cells()]), 0.6 * a.dx() + 1e-9) << i;
+    EXPECT_GT(a.avalanche_moves(), 0u);
 }

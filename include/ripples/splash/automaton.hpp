@@ -49,6 +49,11 @@ struct Settings {
     Resolution resolution;
     double flight_density = 0.05;   // target grains in flight per d of bed (sets M_target)
     bool frozen_bed = false;        // no bed update: for the flux-modulation test
+    // Angle-of-repose relaxation: where the slope between neighbouring cells exceeds this, grains
+    // roll downhill until it does not (0 = off). tan 31 deg ~ 0.6. Far steeper than any slope of
+    // the linear regime, it only stops the grain-scale pits that ejections dig where landing
+    // grains, flying over a narrow hole, never fill it.
+    double repose_slope = 0.6;
     std::uint64_t seed = 1;
     std::uint32_t member = 0;       // ensemble member: its own random stream
 };
@@ -89,6 +94,7 @@ public:
     std::size_t in_flight() const { return queue_size_; }
     std::int64_t conserved_grains() const;           // bed grains + grains in flight
     std::uint64_t steep_landings() const { return steep_; }  // landings where the ray search hit its cap
+    std::uint64_t avalanche_moves() const { return avalanches_; }  // grains moved by relaxation
     int cells() const { return cells_; }
     double dx() const { return dx_; }
     double length() const { return length_; }
@@ -105,6 +111,8 @@ private:
     const Block& random_block();  // word 0 of the current event, generated 16 events at a time
     void deposit(int cell);
     void erode(int cell);
+    void relax(int cell);  // avalanches around a changed cell
+    void move_grain(int from, int to);
     void push(double x);
     double pop();
     // floor without a libm call (the portable x86-64 baseline has no roundsd)
@@ -129,6 +137,8 @@ private:
     Surface surface_;
     int window_;
     bool frozen_;
+    std::int64_t repose_quanta_ = 0;  // largest neighbour difference in grains (0 = no relaxation)
+    std::uint64_t avalanches_ = 0;
     std::size_t target_;
     std::vector<std::int64_t> count_;  // grains per cell (relative)
     std::vector<double> queue_;        // ring buffer of take-off positions

@@ -21,6 +21,7 @@ struct EmergenceOptions {
     std::string fingerprint;
     int checkpoint_every = 10;    // snapshots between checkpoints
     bool progress = false;
+    int stop_after = 0;           // testing: checkpoint and exit (status 3, as if killed) after this snapshot
 };
 
 struct EmergenceResult {

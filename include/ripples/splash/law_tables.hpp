@@ -5,6 +5,8 @@
 #include "ripples/transport_laws.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace ripples::splash {
@@ -24,25 +26,47 @@ public:
         int j = static_cast<int>(x);
         if (j >= quantiles_) j = quantiles_ - 1;
         const double f = x - j;
-        return {hop_[j] + f * (hop_[j + 1] - hop_[j]), cot_[j] + f * (cot_[j + 1] - cot_[j])};
+        const Hop& a = hops_[j];
+        const Hop& b = hops_[j + 1];
+        return {a.length + f * (b.length - a.length), a.cot_theta + f * (b.cot_theta - a.cot_theta)};
     }
     // n_up(l) and eps(l) of the actual hop, linear in ln l between grid points, held at the ends.
+    // The grid is uniform in pseudo_log2(l), a piecewise-linear log2 read off the bits of l
+    // (exact at powers of two): no libm call, and the table is just as fine as a log grid.
     void ejection(double l, double& n_up, double& eps) const {
-        double x = (std::log(std::max(l, 1e-300)) - log_lo_) * inv_step_;
-        if (x < 0) x = 0;
+        double x = (pseudo_log2(l) - log_lo_) * inv_step_;
+        if (!(x > 0)) x = 0;
         if (x > grid_ - 1.000001) x = grid_ - 1.000001;
         const int j = static_cast<int>(x);
         const double f = x - j;
-        n_up = n_up_[j] + f * (n_up_[j + 1] - n_up_[j]);
-        eps = eps_[j] + f * (eps_[j + 1] - eps_[j]);
+        const Ejection& a = ejection_[j];
+        const Ejection& b = ejection_[j + 1];
+        n_up = a.n_up + f * (b.n_up - a.n_up);
+        eps = a.eps + f * (b.eps - a.eps);
+    }
+    static double pseudo_log2(double l) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &l, sizeof bits);
+        const int exponent = static_cast<int>((bits >> 52) & 0x7ff) - 1023;
+        bits = (bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull;  // mantissa in [1, 2)
+        double m;
+        std::memcpy(&m, &bits, sizeof m);
+        return exponent + (m - 1.0);
+    }
+    static double inverse_pseudo_log2(double y) {
+        const double e = std::floor(y);
+        return std::ldexp(1.0 + (y - e), static_cast<int>(e));
     }
     LagShape lag_shape() const { return lag_; }
 
 private:
     int quantiles_, grid_;
-    std::vector<double> hop_, cot_;   // quantiles_ + 1 entries
-    double log_lo_ = 0, inv_step_ = 0;
-    std::vector<double> n_up_, eps_;  // grid_ entries
+    std::vector<Hop> hops_;  // quantiles_ + 1 entries
+    struct Ejection {
+        double n_up, eps;
+    };
+    double log_lo_ = 0, inv_step_ = 0;  // in pseudo_log2 units
+    std::vector<Ejection> ejection_;   // grid_ entries
     LagShape lag_;
 };
 

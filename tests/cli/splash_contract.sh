@@ -1,0 +1,35 @@
+# ripples splash: bad input exits 2; --summary JSON; an interrupted --flat run resumes to the same result.
+bin=$1; src=$2
+source "$src/tests/cli/lib.bash"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+p="$src/params/earth.toml"
+py=/usr/bin/python3
+
+expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p"
+expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p" --lambda 200 --flat --out "$tmp/x"
+expect_exit 2 'quantum must be > 0' -- "$bin" splash --params "$p" --lambda 200 --quantum 0
+expect_exit 2 'lattice spacing must be > 0' -- "$bin" splash --params "$p" --lambda 200 --dx -1
+expect_exit 2 'allowed are linear, cell, smoothed' -- "$bin" splash --params "$p" --lambda 200 --surface bumpy
+expect_exit 2 'members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 1
+expect_exit 2 'slope' -- "$bin" splash --params "$p" --lambda 200 --slope 2
+expect_exit 2 'lambda must be a finite' -- "$bin" splash --params "$p" --lambda -200
+expect_exit 2 'needs --out' -- "$bin" splash --params "$p" --flat
+expect_exit 2 'repose' -- "$bin" splash --params "$p" --lambda 200 --repose-slope -1
+
+json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --summary 2>/dev/null)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys; j=json.loads(sys.argv[1])
+for k in ['sigma','sigma_err','c','c_err','sigma_theory','c_theory']: assert k in j and j[k] == j[k], k
+print('ok')" "$json"
+
+# Kill a flat-bed run after 12 of 24 snapshots, rerun the same command: identical NetCDF data.
+args=(splash --params "$p" --flat --length 256 --duration 40 --snapshots 24 --quantum 0.05 --no-plot)
+"$bin" "${args[@]}" --out "$tmp/full" >/dev/null 2>&1
+"$bin" "${args[@]}" --out "$tmp/cut" --stop-after 12 >/dev/null 2>&1; rc=$?
+[[ $rc -eq 3 && -s $tmp/cut/splash.checkpoint ]] && echo "ok: stopped with a checkpoint" || { echo "FAIL: stop-after rc=$rc"; fails=$((fails+1)); }
+"$bin" "${args[@]}" --out "$tmp/cut" >/dev/null 2>&1
+expect_exit 0 'identical' -- "$py" -c "
+from netCDF4 import Dataset; import numpy as np, sys
+a, b = Dataset(sys.argv[1]), Dataset(sys.argv[2])
+assert np.array_equal(a['Z'][:], b['Z'][:]) and np.array_equal(a['time'][:], b['time'][:]); print('identical')" "$tmp/full/spacetime.nc" "$tmp/cut/spacetime.nc"
+finish
