@@ -172,20 +172,6 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
     return l0 + t0;
 }
 
-void Automaton::deposit(int cell) {
-    if (frozen_) return;
-    ++count_[cell];
-    if (tracking_) mode_sum_ += phase_[cell];
-    if (repose_quanta_) relax(cell);
-}
-
-void Automaton::erode(int cell) {
-    if (frozen_) return;
-    --count_[cell];
-    if (tracking_) mode_sum_ -= phase_[cell];
-    if (repose_quanta_) relax(cell);
-}
-
 void Automaton::move_grain(int from, int to) {
     --count_[from];
     ++count_[to];

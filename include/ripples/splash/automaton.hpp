@@ -109,8 +109,23 @@ private:
     double surface(double x) const;
     double node_height(int i) const { return quantum_ * static_cast<double>(count_[i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)]); }
     const Block& random_block();  // word 0 of the current event, generated 16 events at a time
-    void deposit(int cell);
-    void erode(int cell);
+    void deposit(int cell) {
+        if (frozen_) return;
+        ++count_[cell];
+        if (tracking_) mode_sum_ += phase_[cell];
+        if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
+    }
+    void erode(int cell) {
+        if (frozen_) return;
+        --count_[cell];
+        if (tracking_) mode_sum_ -= phase_[cell];
+        if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
+    }
+    bool steeper_than_repose(int c) const {
+        const std::int64_t z = count_[c];
+        const std::int64_t left = count_[c == 0 ? cells_ - 1 : c - 1], right = count_[c + 1 == cells_ ? 0 : c + 1];
+        return z - left > repose_quanta_ || left - z > repose_quanta_ || z - right > repose_quanta_ || right - z > repose_quanta_;
+    }
     void relax(int cell);  // avalanches around a changed cell
     void move_grain(int from, int to);
     void push(double x);

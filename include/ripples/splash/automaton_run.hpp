@@ -4,13 +4,22 @@
 namespace ripples::splash {
 
 namespace detail {
+// 1/n for the Poisson recursion: a multiplication instead of a division per step.
+struct Reciprocals {
+    double value[1024];
+    constexpr Reciprocals() : value{} {
+        for (int n = 1; n < 1024; ++n) value[n] = 1.0 / n;
+    }
+};
+inline constexpr Reciprocals kReciprocal{};
+
 // Poisson(mean) by inversion from one uniform; ejecta counts are small (mean n_up <~ 20).
 inline int poisson(double u, double mean) {
     double p = std::exp(-mean), cdf = p;
     int n = 0;
-    while (u > cdf && n < 1000) {
+    while (u > cdf && n < 1023) {
         ++n;
-        p *= mean / n;
+        p *= mean * kReciprocal.value[n];
         cdf += p;
         if (p < 1e-300 && cdf < u) break;  // rounding guard at the far tail
     }
