@@ -15,6 +15,7 @@ add_library(ripples
   sweep/grid.cpp
   sweep/runner.cpp
   sweep/critical_hop.cpp
+  sweep/engines.cpp
   splash/law_tables.cpp
   splash/automaton.cpp
   splash/growth.cpp
@@ -42,3 +43,12 @@ find_package(Threads REQUIRED)
 target_link_libraries(ripples PUBLIC Threads::Threads)
 target_link_libraries(ripples_cli PRIVATE ripples CLI11::CLI11 ripples_warnings)
 set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The sweep over MPI ranks, when OpenMPI (or another MPI) is installed.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp)
+  target_link_libraries(ripples_mpi PRIVATE ripples CLI11::CLI11 MPI::MPI_CXX ripples_warnings)
+  target_compile_definitions(ripples_mpi PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

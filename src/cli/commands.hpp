@@ -3,7 +3,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace ripples::cli {
+
+// How a sweep is spread over processes: one process by default; ripples-mpi sets its rank,
+// size and a gather that brings every rank's rows to rank 0.
+struct Distribution {
+    int rank = 0, size = 1;
+    std::function<void(std::vector<std::string>& rows)> gather;
+};
+Distribution& distribution();
 
 void add_dispersion_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);

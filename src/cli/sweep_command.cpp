@@ -8,6 +8,7 @@
 #include "ripples/io/output.hpp"
 #include "ripples/io/params.hpp"
 #include "ripples/sweep/critical_hop.hpp"
+#include "ripples/sweep/engines.hpp"
 #include "ripples/sweep/runner.hpp"
 
 #include <chrono>
@@ -28,12 +29,12 @@ struct SweepArgs {
     std::vector<std::string> vary;
     bool summary = false, plot = true;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    double lambda_min = 2, lambda_max = 1e5;
+    double lambda_min = 2, lambda_max = 1e5, quantum = 0.01;
+    int members = 8;
+    std::uint64_t seed = 1;
     std::size_t stop_after = 0;
 };
 
-const std::vector<std::string> kResultColumns = {"mean_hop", "lambda_max", "sigma_max", "c_at_lambda_max",
-                                                  "lambda_marginal", "eps_theta"};
 
 std::string read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -53,6 +54,15 @@ void plot(const std::string& dir) {
     if (std::system(cmd.c_str()) != 0) std::cerr << "sweep: the plotting script failed; the CSV is complete\n";
 }
 
+}  // namespace
+
+Distribution& distribution() {
+    static Distribution d;
+    return d;
+}
+
+namespace {
+
 void run(const SweepArgs& a) {
     const auto t0 = std::chrono::steady_clock::now();
     const io::Params base = io::load_params(a.params);
@@ -62,9 +72,8 @@ void run(const SweepArgs& a) {
         base.get_number(axes.back().key);  // unknown key -> InputError
     }
     const sweep::Grid grid(axes);
-    if (a.engine == "splash")
-        throw InputError("--engine", "--engine splash: the splash automaton engine is not available in this version; use analytic");
-    if (a.engine != "analytic") throw InputError("--engine", "--engine " + a.engine + ": allowed are analytic, splash");
+    if (a.engine != "analytic" && a.engine != "splash")
+        throw InputError("--engine", "--engine " + a.engine + ": allowed are analytic, splash");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads " + std::to_string(a.threads) + ": need 1..1024");
 
     dispersion::Options opt;
@@ -76,26 +85,34 @@ void run(const SweepArgs& a) {
     range.lambda_max = a.lambda_max;
     if (!(range.lambda_min > 0) || !(range.lambda_max > range.lambda_min))
         throw InputError("--lambda-min", "--lambda-min/--lambda-max: need 0 < min < max (in d)");
-
-    const sweep::Engine engine = [&](const io::Params& p, std::size_t) {
-        const dispersion::DispersionRelation rel(p.laws(form), opt);
-        const dispersion::Summary s = dispersion::summarize(rel, range);
-        auto v = [](std::optional<double> x) { return x ? *x : NAN; };
-        return std::vector<double>{s.mean_hop, v(s.lambda_max), v(s.sigma_max), v(s.c_at_lambda_max),
-                                   v(s.lambda_marginal), s.eps_theta};
-    };
+    sweep::SplashSweep sp;
+    sp.members = a.members;
+    sp.settings.resolution.quantum = a.quantum;
+    sp.settings.seed = a.seed;
+    if (a.members < 2) throw InputError("--members", "--members must be >= 2");
+    const sweep::EngineSpec engine = a.engine == "analytic" ? sweep::analytic_engine(form, opt, range) : sweep::splash_engine(form, sp);
 
     std::filesystem::create_directories(a.out);
     std::ostringstream config;
-    config << read_file(a.params) << "|engine=" << a.engine << "|laws=" << a.laws << "|lag=" << a.lag
+    config << read_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed << "|laws=" << a.laws << "|lag=" << a.lag
            << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
     for (const auto& v : a.vary) config << "|vary=" << v;
+    const Distribution& dist = distribution();
     sweep::RunOptions ro;
     ro.threads = a.threads;
-    ro.checkpoint = a.out + "/sweep.checkpoint";
+    ro.rank = dist.rank;
+    ro.ranks = dist.size;
+    ro.checkpoint = a.out + "/sweep.checkpoint" + (dist.size > 1 ? ".rank" + std::to_string(dist.rank) : std::string());
     ro.fingerprint = io::fnv1a_hex(config.str());
     ro.stop_after = a.stop_after;
-    const sweep::Rows rows = sweep::run(grid, base, kResultColumns.size(), engine, ro);
+    ro.progress = dist.rank == 0;
+    sweep::Rows rows = sweep::run(grid, base, engine.columns.size(), engine.evaluate, ro);
+    if (dist.size > 1) {
+        dist.gather(rows.text);
+        std::filesystem::remove(ro.checkpoint);
+        if (dist.rank != 0) return;
+        sweep::parse_values(rows);
+    }
 
     std::string axes_text, columns;
     for (const auto& ax : axes) {
@@ -104,9 +121,9 @@ void run(const SweepArgs& a) {
                      sweep::csv_number(ax.stop) + (ax.log ? " (log, " : " (lin, ") + std::to_string(ax.count) + " points)";
         columns += ax.key + ",";
     }
-    for (std::size_t j = 0; j < kResultColumns.size(); ++j) {
+    for (std::size_t j = 0; j < engine.columns.size(); ++j) {
         if (j) columns += ',';
-        columns += kResultColumns[j];
+        columns += engine.columns[j];
     }
     io::Header h("sweep");
     h.add("units", "lengths (mean_hop, lambda_max, lambda_marginal, eps_theta) in d; sigma_max in phi0/d; c_at_lambda_max in phi0")
@@ -114,7 +131,9 @@ void run(const SweepArgs& a) {
         .add("axes", axes_text)
         .add("engine", a.engine + " (laws " + a.laws + ", lag " + a.lag + ", model " + a.model + ")")
         .add("search", "lambda in [" + sweep::csv_number(a.lambda_min) + ", " + sweep::csv_number(a.lambda_max) + "] d; nan = no interior maximum")
-        .add("seed", "none (deterministic)")
+        .add("seed", a.engine == "splash" ? std::to_string(a.seed) + " (splash: " + std::to_string(a.members) +
+                                                " members per wavelength, quantum " + io::format_number(a.quantum) + ")"
+                                          : std::string("none (deterministic)"))
         .add("fingerprint", ro.fingerprint);
     std::string csv = h.render() + columns + "\n";
     for (const auto& r : rows.text) csv += r + "\n";
@@ -176,6 +195,9 @@ void add_sweep_command(CLI::App& app) {
     c->add_option("--model", args->model, "full or salton-repton")->capture_default_str();
     c->add_option("--lambda-min", args->lambda_min, "smallest wavelength searched for lambda_max (d)")->capture_default_str();
     c->add_option("--lambda-max", args->lambda_max, "largest wavelength searched (d)")->capture_default_str();
+    c->add_option("--members", args->members, "splash engine: ensemble members per wavelength")->capture_default_str();
+    c->add_option("--quantum", args->quantum, "splash engine: grain quantum (d)")->capture_default_str();
+    c->add_option("--seed", args->seed, "splash engine: random seed")->capture_default_str();
     c->add_flag("!--no-plot", args->plot, "skip the PNGs");
     c->add_flag("--summary", args->summary,
                 "JSON on stdout: points, and for 1-D sweeps that move <l> mean_hop_critical (d, where c(lambda_max) "

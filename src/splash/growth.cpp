@@ -50,6 +50,7 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     Automaton a(laws, s);
     const double k = 2 * M_PI / o.lambda;
     const double amplitude = o.slope / k;
+    const double cot_n = laws.moments().mean_cot_theta_n;
     std::vector<double> bed(a.cells());
     for (int i = 0; i < a.cells(); ++i) bed[i] = amplitude * std::cos(k * (i + 0.5) * a.dx());
     a.set_bed(bed);
@@ -77,7 +78,7 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
             log_amp.push_back(std::log(std::abs(z)));
             phase.push_back(unwrap);
         }
-        if (out.final_slope > o.max_slope) break;  // leaving the linear regime
+        if (out.final_slope * cot_n > o.max_nonlinearity) break;  // leaving the linear regime
     }
     out.events = a.events();
     if (t.size() < 4) throw InputError("--slope", "the mode left the linear regime before 4 samples; lower --slope or --duration");

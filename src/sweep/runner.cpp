@@ -125,10 +125,14 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
 
-    rows.values.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        if (!rows.text[i].empty()) rows.values[i] = parse_row(rows.text[i]);
+    parse_values(rows);
     return rows;
+}
+
+void parse_values(Rows& rows) {
+    rows.values.assign(rows.text.size(), {});
+    for (std::size_t i = 0; i < rows.text.size(); ++i)
+        if (!rows.text[i].empty()) rows.values[i] = parse_row(rows.text[i]);
 }
 
 }  // namespace ripples::sweep

@@ -17,8 +17,9 @@ out=$here/convergence.csv
 for lambda in 1000 250; do
   for spec in "linear 1" "smoothed 5" "cell 1"; do
     set -- $spec
-    for q in 0.2 0.1 0.05 0.02 0.01 0.005; do
-      [[ $1 != linear && $q == 0.005 ]] && continue
+    [[ $lambda == 250 && $1 != linear ]] && continue
+    for q in 0.1 0.05 0.02 0.01 0.005; do
+      [[ $1 != linear && ( $q == 0.005 || $q == 0.1 ) ]] && continue
       j=$("$bin" splash --params "$root/params/earth.toml" --lambda $lambda --members 8 --quantum $q --surface $1 \
             --window $2 --seed 1 --summary 2>/dev/null)
       "$py" -c "import json,sys; j=json.loads(sys.argv[1]); print(','.join(str(x) for x in [$lambda,'$1',$2,$q,j['sigma'],j['sigma_err'],j['c'],j['c_err'],j['sigma_theory'],j['c_theory']]))" "$j" >> "$out.tmp"

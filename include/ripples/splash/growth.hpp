@@ -18,7 +18,9 @@ struct GrowthOptions {
     double slope = 0.02;        // initial k A
     double duration = 0;        // d/phi0; 0: 1 / sigma_max of the analytic relation (exponential lag)
     double min_length = 1000;   // the domain is the smallest whole number of wavelengths >= this (d)
-    double max_slope = 0.15;    // a member stops once k|Z^| exceeds this (end of the linear regime)
+    // A member stops once <cot theta>_n k|Z^| exceeds this: the hop change dl = cot theta dZ is
+    // then no longer small next to the wavelength (the end of the linear regime).
+    double max_nonlinearity = 0.1;
     int samples = 120;          // points of Z^(t) per member
     Settings settings;          // resolution, regulation, seed (member is set per member)
     int threads = 1;

@@ -34,6 +34,9 @@ struct Rows {
 Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, const Engine& engine,
          const RunOptions& options);
 
+// Fill rows.values from rows.text (after rows were gathered from other processes).
+void parse_values(Rows& rows);
+
 // Apply point index's coordinates to a copy of base (throws InputError for invalid values).
 io::Params point_params(const Grid& grid, const io::Params& base, std::size_t index);
 
