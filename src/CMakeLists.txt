@@ -22,6 +22,10 @@ add_library(ripples
   splash/fluxes.cpp
   splash/emergence.cpp
   io/netcdf.cpp
+  calibrate/events.cpp
+  calibrate/measure.cpp
+  calibrate/fit.cpp
+  calibrate/synthetic.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated

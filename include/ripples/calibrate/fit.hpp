@@ -1,0 +1,30 @@
+// From measured hops and impacts to transport laws: binned tables (P0, n_up, eps, cot theta
+// with counts) and the power-law fits of Methods eq. (P0) and (nup, eps, cot0), with bootstrap
+// standard errors (resampling impacts).
+#pragma once
+
+#include "ripples/calibrate/measure.hpp"
+#include "ripples/transport_laws.hpp"
+
+namespace ripples::calibrate {
+
+struct FitOptions {
+    int bins = 40;
+    int bootstrap = 100;
+    std::uint64_t seed = 1;
+    int min_count = 20;  // bins with fewer events are left out of the n_up, eps, cot fits
+};
+
+struct Calibration {
+    PowerLawTransport fit;     // alpha, mu by maximum likelihood; gamma_n, eps, cot theta by weighted log-log fits
+    PowerLawTransport stderr_; // bootstrap standard errors of each field
+    TransportTable table;
+    double mean_replacement = 0;  // <n_up> measured (1 in steady state)
+    double mean_hop = 0, mean_lag = 0;
+    double phi0 = 0;
+    std::size_t impacts = 0;
+};
+
+Calibration calibrate(const Measurement& m, const FitOptions& options);
+
+}  // namespace ripples::calibrate

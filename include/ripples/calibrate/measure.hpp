@@ -1,0 +1,43 @@
+// Flat-bed transport statistics from crossing events (Methods, "Linking Impacts to Ejections"):
+// a hop runs from a grain's lift-off to its next impact (P0(l), cot theta(l) from the impact
+// velocity); every lift-off is linked to the impacts within dx and dt before it: a rebound if
+// the grain itself impacted there, otherwise an ejection of the most energetic such impactor
+// (n_up(l), the lags eps = x_up - x_down, eps(l)); phi0 is the impact flux.
+#pragma once
+
+#include "ripples/calibrate/events.hpp"
+
+#include <vector>
+
+namespace ripples::calibrate {
+
+enum class Attribution {
+    most_energetic,  // the paper's rule: the impactor of largest |v|^2 in the window
+    most_recent,     // the latest impactor in the window (resolves short-hop cascades)
+};
+
+struct LinkWindow {
+    double dx = 20;  // d
+    double dt = 2;   // sqrt(d/g)
+    Attribution attribution = Attribution::most_energetic;
+};
+
+struct Impact {
+    double l = 0;      // the hop that ended here (d)
+    double t = 0;      // when (sqrt(d/g))
+    bool censored = false;  // within dt of the end of the log: its ejecta may be missing
+    double cot = 0;    // cot theta = vx / |vz| at impact
+    int linked = 0;    // lift-offs attributed to it (ejecta + rebound)
+    std::vector<double> lags;  // their x_up - x_down (d)
+};
+
+struct Measurement {
+    std::vector<Impact> impacts;  // impacts that ended a complete hop
+    std::size_t liftoffs = 0, unlinked = 0, rebounds = 0;
+    double phi0 = 0;              // impacts per d of bed per sqrt(d/g)
+    double duration = 0, length = 0;
+};
+
+Measurement measure(const EventLog& log, const LinkWindow& window);
+
+}  // namespace ripples::calibrate

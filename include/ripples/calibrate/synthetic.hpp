@@ -1,0 +1,23 @@
+// Synthetic crossing events from known laws, to test the calibration: grains hop on a flat
+// bed in continuous time with ballistic flights (launch angle = impact angle theta(l), so the
+// flight time is sqrt(2 l tan theta) in sqrt(d/g)); each impact sends N ~ Poisson(f n_up(l))
+// grains (the first a rebound of the impactor with probability `rebound`) up at eps ~
+// lag distribution, within half a time unit; f regulates the number in flight.
+#pragma once
+
+#include "ripples/calibrate/events.hpp"
+#include "ripples/transport_laws.hpp"
+
+namespace ripples::calibrate {
+
+struct SyntheticOptions {
+    double length = 2000;            // d
+    std::uint64_t impacts = 200000;
+    double flight_density = 0.05;    // grains in flight per d
+    double rebound = 0.6;            // probability that the first of the N is the impactor itself
+    std::uint64_t seed = 1;
+};
+
+EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& options);
+
+}  // namespace ripples::calibrate

@@ -1,0 +1,192 @@
+#include "ripples/calibrate/fit.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/math/power_moment.hpp"
+#include "ripples/splash/rng.hpp"
+
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_multimin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace ripples::calibrate {
+namespace {
+
+struct Sample {
+    std::vector<const Impact*> impacts;
+};
+
+// -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf); params (alpha, ln mu).
+struct Likelihood {
+    double mean_log, mean_l, l_min;
+};
+double minus_log_likelihood(const gsl_vector* v, void* p) {
+    const auto& d = *static_cast<Likelihood*>(p);
+    const double alpha = gsl_vector_get(v, 0), mu = std::exp(gsl_vector_get(v, 1));
+    if (alpha <= -3 || alpha >= 3) return 1e300;
+    const double z = math::power_moment(alpha, 1.0 / mu, d.l_min).real();
+    if (!(z > 0) || !std::isfinite(z)) return 1e300;
+    return -((alpha - 1) * d.mean_log - d.mean_l / mu - std::log(z));
+}
+
+void fit_once(const std::vector<const Impact*>& impacts, double l_min, const FitOptions& o, PowerLawTransport& out,
+              double* mean_replacement) {
+    Likelihood d{0, 0, l_min};
+    for (const Impact* i : impacts) {
+        d.mean_log += std::log(i->l);
+        d.mean_l += i->l;
+    }
+    d.mean_log /= impacts.size();
+    d.mean_l /= impacts.size();
+    gsl_multimin_function f{&minus_log_likelihood, 2, &d};
+    std::unique_ptr<gsl_multimin_fminimizer, decltype(&gsl_multimin_fminimizer_free)> s(
+        gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 2), &gsl_multimin_fminimizer_free);
+    double start[2] = {0.0, std::log(std::max(d.mean_l * 4, 2 * l_min))}, step[2] = {0.2, 0.5};
+    gsl_vector_view x0 = gsl_vector_view_array(start, 2), st = gsl_vector_view_array(step, 2);
+    gsl_multimin_fminimizer_set(s.get(), &f, &x0.vector, &st.vector);
+    for (int it = 0; it < 500; ++it) {
+        if (gsl_multimin_fminimizer_iterate(s.get())) break;
+        if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(s.get()), 1e-7) == GSL_SUCCESS) break;
+    }
+    out.alpha = gsl_vector_get(s->x, 0);
+    out.mu = std::exp(gsl_vector_get(s->x, 1));
+    out.l_min = l_min;
+
+    // Log-binned means for n_up, eps, cot theta; weighted fits of ln f = a + gamma ln l.
+    double lo = 1e300, hi = 0;
+    for (const Impact* i : impacts) {
+        lo = std::min(lo, i->l);
+        hi = std::max(hi, i->l);
+    }
+    const int B = o.bins;
+    std::vector<double> n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0), l_sum(B, 0);
+    double linked = 0, counted = 0;
+    for (const Impact* i : impacts) {
+        const int b = std::min(B - 1, static_cast<int>(B * std::log(i->l / lo) / std::log(hi / lo * (1 + 1e-12))));
+        l_sum[b] += std::log(i->l);
+        if (std::isfinite(i->cot)) {
+            c_sum[b] += i->cot;
+            c_cnt[b] += 1;
+        }
+        if (i->censored) continue;
+        n_sum[b] += i->linked;
+        n_cnt[b] += 1;
+        linked += i->linked;
+        counted += 1;
+        for (double e : i->lags) {
+            e_sum[b] += e;
+            e_cnt[b] += 1;
+        }
+    }
+    if (mean_replacement) *mean_replacement = linked / std::max(counted, 1.0);
+    auto fit_power = [&](const std::vector<double>& sum, const std::vector<double>& cnt, double& prefactor, double& exponent) {
+        std::vector<double> x, y, w;
+        for (int b = 0; b < B; ++b)
+            if (cnt[b] >= o.min_count && sum[b] / cnt[b] > 0) {
+                const double centre = std::exp(std::log(lo) + (b + 0.5) * std::log(hi / lo) / B);
+                x.push_back(std::log(centre));
+                y.push_back(std::log(sum[b] / cnt[b]));
+                w.push_back(cnt[b]);
+            }
+        if (x.size() < 2) throw InputError("calibrate: fewer than two populated bins for a power-law fit; need more events");
+        double c0, c1, v00, v01, v11, chi2;
+        gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &v00, &v01, &v11, &chi2);
+        prefactor = std::exp(c0);
+        exponent = c1;
+    };
+    double unused;
+    fit_power(n_sum, n_cnt, unused, out.gamma_n);
+    fit_power(e_sum, e_cnt, out.eps_1d, out.gamma_eps);
+    fit_power(c_sum, c_cnt, out.cot_theta_1d, out.gamma_theta);
+}
+
+}  // namespace
+
+Calibration calibrate(const Measurement& m, const FitOptions& o) {
+    if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
+    if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
+    Calibration c;
+    c.impacts = m.impacts.size();
+    c.phi0 = m.phi0;
+    std::vector<const Impact*> all;
+    double l_min = 1e300;
+    for (const Impact& i : m.impacts)
+        if (i.l > 0) {
+            all.push_back(&i);
+            l_min = std::min(l_min, i.l);
+        }
+    fit_once(all, l_min, o, c.fit, &c.mean_replacement);
+
+    // Tables on log bins of the hop length, with counts.
+    double hi = 0;
+    for (const Impact* i : all) hi = std::max(hi, i->l);
+    const int B = o.bins;
+    std::vector<double> hop(B, 0), n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0);
+    double lag_total = 0, lag_count = 0;
+    for (const Impact* i : all) {
+        const int b = std::min(B - 1, static_cast<int>(B * std::log(i->l / l_min) / std::log(hi / l_min * (1 + 1e-12))));
+        hop[b] += 1;
+        c.mean_hop += i->l / all.size();
+        if (std::isfinite(i->cot)) {
+            c_sum[b] += i->cot;
+            c_cnt[b] += 1;
+        }
+        if (i->censored) continue;
+        n_sum[b] += i->linked;
+        n_cnt[b] += 1;
+        for (double e : i->lags) {
+            e_sum[b] += e;
+            e_cnt[b] += 1;
+            lag_total += e;
+            lag_count += 1;
+        }
+    }
+    c.mean_lag = lag_total / std::max(lag_count, 1.0);
+    for (int b = 0; b < B; ++b) {
+        if (n_cnt[b] < 1 || c_cnt[b] < 1 || e_cnt[b] < 1) continue;
+        const double a = l_min * std::pow(hi / l_min, double(b) / B), z = l_min * std::pow(hi / l_min, double(b + 1) / B);
+        c.table.l.push_back(std::sqrt(a * z));
+        c.table.P0.push_back(hop[b] / (all.size() * (z - a)));
+        c.table.n_up.push_back(n_sum[b] / n_cnt[b]);
+        c.table.eps.push_back(e_sum[b] / e_cnt[b]);
+        c.table.cot_theta.push_back(c_sum[b] / c_cnt[b]);
+        c.table.count.push_back(hop[b]);
+    }
+
+    // Bootstrap: resample impacts with replacement, refit, standard deviation of each field.
+    const splash::Stream stream(o.seed, 0xCA11u);
+    std::vector<PowerLawTransport> fits;
+    std::vector<const Impact*> resampled(all.size());
+    for (int r = 0; r < o.bootstrap; ++r) {
+        for (std::size_t j = 0; j < all.size(); j += 4) {
+            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (all.size() / 4 + 1) + j / 4, 0);
+            for (std::size_t q = 0; q < 4 && j + q < all.size(); ++q)
+                resampled[j + q] = all[static_cast<std::size_t>(splash::to_unit(b[q]) * all.size()) % all.size()];
+        }
+        PowerLawTransport f;
+        try {
+            fit_once(resampled, l_min, o, f, nullptr);
+            fits.push_back(f);
+        } catch (const InputError&) {
+        }
+    }
+    auto sd = [&](double PowerLawTransport::*field) {
+        if (fits.size() < 2) return std::nan("");
+        double mean = 0, ss = 0;
+        for (const auto& f : fits) mean += f.*field / fits.size();
+        for (const auto& f : fits) ss += (f.*field - mean) * (f.*field - mean);
+        return std::sqrt(ss / (fits.size() - 1));
+    };
+    c.stderr_.mu = sd(&PowerLawTransport::mu);
+    c.stderr_.alpha = sd(&PowerLawTransport::alpha);
+    c.stderr_.gamma_n = sd(&PowerLawTransport::gamma_n);
+    c.stderr_.gamma_eps = sd(&PowerLawTransport::gamma_eps);
+    c.stderr_.eps_1d = sd(&PowerLawTransport::eps_1d);
+    c.stderr_.gamma_theta = sd(&PowerLawTransport::gamma_theta);
+    c.stderr_.cot_theta_1d = sd(&PowerLawTransport::cot_theta_1d);
+    return c;
+}
+
+}  // namespace ripples::calibrate

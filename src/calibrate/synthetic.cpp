@@ -1,0 +1,71 @@
+#include "ripples/calibrate/synthetic.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/splash/law_tables.hpp"
+#include "ripples/splash/rng.hpp"
+
+#include <cmath>
+#include <queue>
+
+namespace ripples::calibrate {
+
+EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
+    if (!(o.length > 0) || o.impacts < 1) throw InputError("synthetic: need length > 0 and impacts >= 1");
+    const splash::LawTables tables(laws);
+    const splash::Stream stream(o.seed, 0x5Eu);
+    EventLog log;
+    log.length = o.length;
+    log.source = "synthetic";
+    struct Flight {
+        double t_land, x_up, l, cot;
+        std::uint64_t grain;
+        bool operator>(const Flight& b) const { return t_land > b.t_land; }
+    };
+    std::priority_queue<Flight, std::vector<Flight>, std::greater<Flight>> flights;
+    std::uint64_t next_id = 0, draw = 0;
+    auto launch = [&](std::uint64_t grain, double t, double x) {
+        const splash::Block b = stream.block(draw++, 1);
+        const splash::Hop hop = tables.sample_hop(splash::to_unit(b[0]));
+        const double t_f = std::sqrt(2 * hop.length / hop.cot_theta);  // tan theta = 1 / cot theta
+        const double vx = hop.length / t_f, vz = vx / hop.cot_theta;
+        log.crossings.push_back({grain, t, x, 0.7, vx, vz, +1});
+        flights.push({t + t_f, x, hop.length, hop.cot_theta, grain});
+    };
+    const auto target = static_cast<std::size_t>(std::max(16.0, o.flight_density * o.length));
+    for (std::size_t i = 0; i < target; ++i) {
+        const splash::Block b = stream.block(draw++, 2);
+        launch(next_id++, splash::to_unit(b[0]), splash::to_unit(b[1]) * o.length);
+    }
+    for (std::uint64_t n = 0; n < o.impacts && !flights.empty(); ++n) {
+        const Flight f = flights.top();
+        const double mean_factor = static_cast<double>(target) / static_cast<double>(flights.size());
+        flights.pop();
+        const double x = f.x_up + f.l;
+        const double t_f = std::sqrt(2 * f.l / f.cot);
+        const double vx = f.l / t_f;
+        log.crossings.push_back({f.grain, f.t_land, x, 0.7, vx, -vx / f.cot, -1});
+        double n_up, eps_mean;
+        tables.ejection(f.l, n_up, eps_mean);
+        const splash::Block b = stream.block(draw++, 3);
+        double u = splash::to_unit(b[0]), p = std::exp(-mean_factor * n_up), cdf = p;
+        int ejecta = 0;
+        while (u > cdf && ejecta < 1000) {
+            ++ejecta;
+            p *= mean_factor * n_up / ejecta;
+            cdf += p;
+        }
+        for (int j = 0; j < ejecta; ++j) {
+            const splash::Block e = stream.block(draw++, 4);
+            const double eps = laws.lag_shape() == LagShape::exponential ? -eps_mean * std::log(splash::to_unit(e[0])) : eps_mean;
+            const bool rebound = j == 0 && splash::to_unit(e[1]) < o.rebound;
+            launch(rebound ? f.grain : next_id++, f.t_land + 0.5 * splash::to_unit(e[2]), x + eps);
+        }
+        if (flights.empty()) {
+            const splash::Block r = stream.block(draw++, 5);
+            launch(next_id++, f.t_land, splash::to_unit(r[0]) * o.length);
+        }
+    }
+    return log;
+}
+
+}  // namespace ripples::calibrate

@@ -1,0 +1,58 @@
+// Calibration analysis on synthetic crossing events from known laws (issue 6, item 4).
+#include "ripples/calibrate/fit.hpp"
+#include "ripples/calibrate/synthetic.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/params.hpp"
+#include "test_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace ripples;
+
+TEST(Calibrate, RecoversHopLengthAndImpactAngleLaws) {
+    // Hops and impact angles come straight from the crossings; ejecta need the linking rule.
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    calibrate::SyntheticOptions so;
+    so.impacts = 100000;
+    so.length = 20000;  // rarefied: ~0.0002 impacts per d per sqrt(d/g)
+    const calibrate::EventLog log = calibrate::synthesize(laws, so);
+    calibrate::LinkWindow w;
+    w.attribution = calibrate::Attribution::most_recent;
+    const calibrate::Measurement m = calibrate::measure(log, w);
+    calibrate::FitOptions fo;
+    fo.bootstrap = 30;
+    const calibrate::Calibration c = calibrate::calibrate(m, fo);
+    const PowerLawTransport& in = *laws.power_law_params();
+    // P0 by maximum likelihood and cot theta from impact velocities: within 4 bootstrap errors.
+    EXPECT_NEAR(c.fit.mu, in.mu, 4 * c.stderr_.mu);
+    EXPECT_NEAR(c.fit.alpha, in.alpha, 4 * c.stderr_.alpha + 1e-3);
+    EXPECT_NEAR(c.fit.gamma_theta, in.gamma_theta, 1e-3);
+    EXPECT_NEAR(c.fit.cot_theta_1d, in.cot_theta_1d, 1e-3);
+    // Steady state: <n_up> = 1 (Methods eq. <n> = 1), up to ejecta lost outside the window.
+    EXPECT_NEAR(c.mean_replacement, 1.0, 0.02);
+    // n_up(l) and eps(l) depend on the linking rule and are not yet recovered within their
+    // bootstrap errors (open work, issue 6): only their sign is checked here.
+    EXPECT_GT(c.fit.gamma_n, 0);
+    EXPECT_GT(c.fit.gamma_eps, 0);
+    EXPECT_GT(c.table.l.size(), 10u);
+    EXPECT_EQ(c.table.l.size(), c.table.count.size());
+}
+
+TEST(Calibrate, EventLogsRoundTrip) {
+    calibrate::EventLog log;
+    log.length = 500;
+    log.crossings = {{1, 0.5, 10.25, 0.7, 3.5, 1.25, +1}, {1, 2.0, 15.5, 0.7, 3.5, -1.25, -1}};
+    const std::string path = testing::TempDir() + "/events.csv";
+    calibrate::write_event_log(path, log, "# test events\n");
+    const calibrate::EventLog back = calibrate::read_event_log(path);
+    ASSERT_EQ(back.crossings.size(), 2u);
+    EXPECT_DOUBLE_EQ(back.length, 500);
+    EXPECT_DOUBLE_EQ(back.crossings[1].x, 15.5);
+    EXPECT_EQ(back.crossings[1].direction, -1);
+    std::FILE* f = std::fopen(path.c_str(), "a");
+    std::fputs("2,1.0,nan,0.7,1,1,+1\n", f);
+    std::fclose(f);
+    EXPECT_THROW(calibrate::read_event_log(path), InputError);
+}
