@@ -197,7 +197,8 @@ TransportLaws Params::laws(LawsForm form) const {
 }
 
 namespace {
-double* number_slot(Params& p, const std::string& key) {
+// The field behind a dotted key; optional fields are created only when `create` (for set_number).
+double* number_slot(Params& p, const std::string& key, bool create) {
     PowerLawTransport& t = p.transport;
     const std::pair<const char*, double*> fields[] = {
         {"transport.mu", &t.mu}, {"transport.alpha", &t.alpha}, {"transport.l_min", &t.l_min},
@@ -206,19 +207,32 @@ double* number_slot(Params& p, const std::string& key) {
         {"transport.cot_theta_1d", &t.cot_theta_1d}};
     for (const auto& [name, slot] : fields)
         if (key == name) return slot;
+    static double unset = NAN;
     if (key == "fit.sigma_dem_over_pred") {
-        if (!p.sigma_dem_over_pred) p.sigma_dem_over_pred = 1.0;
+        if (!p.sigma_dem_over_pred) {
+            if (!create) return &unset;
+            p.sigma_dem_over_pred = 1.0;
+        }
         return &*p.sigma_dem_over_pred;
     }
     if (key.rfind("planet.", 0) == 0) {
-        if (!p.planet) p.planet = Planet{};
+        if (!p.planet) {
+            if (!create) return key == "planet.density_ratio" || key == "planet.galileo" || key == "planet.shields" ||
+                                        key == "planet.mean_cot_theta"
+                                    ? &unset
+                                    : nullptr;
+            p.planet = Planet{};
+        }
         Planet& pl = *p.planet;
         const std::pair<const char*, std::optional<double>*> opt[] = {
             {"planet.density_ratio", &pl.density_ratio}, {"planet.galileo", &pl.galileo},
             {"planet.shields", &pl.shields}, {"planet.mean_cot_theta", &pl.mean_cot_theta}};
         for (const auto& [name, slot] : opt)
             if (key == name) {
-                if (!*slot) *slot = 0.0;
+                if (!*slot) {
+                    if (!create) return &unset;
+                    *slot = 0.0;
+                }
                 return &**slot;
             }
     }
@@ -227,13 +241,14 @@ double* number_slot(Params& p, const std::string& key) {
 }  // namespace
 
 void Params::set_number(const std::string& key, double value) {
-    double* slot = number_slot(*this, key);
+    double* slot = number_slot(*this, key, true);
     if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
     *slot = value;
 }
 
 double Params::get_number(const std::string& key) const {
-    double* slot = number_slot(const_cast<Params&>(*this), key);
+    Params copy = *this;  // number_slot hands out writable fields; never write through *this
+    double* slot = number_slot(copy, key, false);
     if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
     return *slot;
 }

@@ -60,7 +60,7 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     const double per_event = s.resolution.quantum * a.dx() / a.length();
     const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(duration / o.samples / per_event)));
     std::vector<double> t, log_amp, phase;
-    double unwrap = 0, last = std::arg(a.mode());
+    double last = std::arg(a.mode());
     MemberGrowth out;
     for (int j = 0; j <= o.samples; ++j) {
         if (j > 0) a.run(chunk);
@@ -69,14 +69,13 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
         while (ph - last > M_PI) { ph -= 2 * M_PI; }
         while (ph - last < -M_PI) { ph += 2 * M_PI; }
         last = ph;
-        unwrap = ph;
         if (series) series->emplace_back(a.time(), z);
         out.final_slope = k * std::abs(z);
         // Skip the first 5 % (the flux modulation settling into its modulated equilibrium).
         if (j >= o.samples / 20) {
             t.push_back(a.time());
             log_amp.push_back(std::log(std::abs(z)));
-            phase.push_back(unwrap);
+            phase.push_back(ph);
         }
         if (out.final_slope * cot_n > o.max_nonlinearity) break;  // leaving the linear regime
     }

@@ -19,4 +19,15 @@ cmp -s "$tmp/one/sweep.csv" "$tmp/two/sweep.csv" && echo "ok: 1 and 2 threads id
 "$bin" "${args[@]}" --out "$tmp/cut" --threads 2 2>"$tmp/err"
 grep -q "resumed 77 points" "$tmp/err" && echo "ok: resumed" || { echo "FAIL: no resume"; cat "$tmp/err"; fails=$((fails+1)); }
 cmp -s "$tmp/one/sweep.csv" "$tmp/cut/sweep.csv" && echo "ok: resumed CSV identical" || { echo "FAIL: resumed CSV differs"; fails=$((fails+1)); }
+# The splash engine: errors for every reported quantity (tiny effort: 2 members, coarse quantum).
+"$bin" sweep --params "$src/params/earth.toml" --vary transport.mu=600:900:2 --engine splash --members 2 --quantum 0.1 \
+  --no-plot --out "$tmp/splash" 2>/dev/null
+expect_exit 0 'ok' -- /usr/bin/python3 -c "
+import sys
+rows = [l.strip().split(',') for l in open(sys.argv[1]) if not l.startswith('#')]
+head, data = rows[0], rows[1:]
+assert 'sigma_max_err' in head and 'lambda_max_err' in head and len(data) == 2, head
+v = dict(zip(head, map(float, data[0])))
+assert 100 < v['lambda_max'] < 600 and v['sigma_max'] > 0 and v['sigma_max_err'] > 0, v
+print('ok')" "$tmp/splash/sweep.csv"
 finish

@@ -10,6 +10,7 @@ root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 for planet in earth venus; do
+  mkdir -p "$here/$planet"
   "$bin" splash --params "$root/params/$planet.toml" --flat --seed 1 --out "$here/$planet" --summary > "$here/$planet/summary.json.tmp" 2>/dev/null
   mv "$here/$planet/summary.json.tmp" "$here/$planet/summary.json"
 done
