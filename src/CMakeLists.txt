@@ -26,6 +26,7 @@ add_library(ripples
   calibrate/measure.cpp
   calibrate/fit.cpp
   calibrate/synthetic.cpp
+  calibrate/writer.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
@@ -41,6 +42,7 @@ add_executable(ripples_cli
   cli/dispersion_command.cpp
   cli/sweep_command.cpp
   cli/splash_command.cpp
+  cli/calibrate_command.cpp
 )
 target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 find_package(Threads REQUIRED)

@@ -133,11 +133,16 @@ void read_all(const Reader& r, const toml::table& root) {
     }
     if (const toml::node* n = root.get("fit")) {
         const auto& t = r.table(*n, "fit");
-        r.known_keys(t, "fit", {"sigma_dem_over_pred"});
+        r.known_keys(t, "fit", {"sigma_dem_over_pred", "mu_stderr", "alpha_stderr", "gamma_n_stderr", "gamma_eps_stderr",
+                                "eps_1d_stderr", "gamma_theta_stderr", "cot_theta_1d_stderr", "mean_replacement", "phi0",
+                                "impacts", "mean_hop", "mean_lag"});
         if (const toml::node* v = t.get("sigma_dem_over_pred")) {
             r.out.sigma_dem_over_pred = r.number(*v, "fit.sigma_dem_over_pred");
             if (!(*r.out.sigma_dem_over_pred > 0)) r.fail(*v, "fit.sigma_dem_over_pred must be > 0");
         }
+        // Calibration statistics: kept for provenance, not used by the consumers.
+        for (const auto& [key, node] : t)
+            if (key.str() != "sigma_dem_over_pred") r.out.fit_statistics[std::string(key.str())] = r.number(node, "fit." + std::string(key.str()));
     }
     if (const toml::node* n = root.get("table")) read_table(r, r.table(*n, "table"));
     if (const toml::node* n = root.get("provenance")) {

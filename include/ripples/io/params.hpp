@@ -4,7 +4,7 @@
 //   [transport]  mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d  (lengths in d)
 //   [lag]        shape = "exponential" | "fixed"
 //   [planet]     name, density_ratio (rho_p/rho_f), galileo (Ga), shields (Theta), mean_cot_theta
-//   [fit]        sigma_dem_over_pred
+//   [fit]        sigma_dem_over_pred; from calibration: <key>_stderr, mean_replacement, phi0, impacts, mean_hop, mean_lag
 //   [table]      l, P0, n_up, eps, cot_theta, count  (arrays on a hop-length grid, d)
 //   [provenance] source, command, version, date, note
 //
@@ -35,6 +35,7 @@ struct Params {
     LagShape lag = LagShape::exponential;
     std::optional<Planet> planet;
     std::optional<double> sigma_dem_over_pred;
+    std::map<std::string, double> fit_statistics;  // [fit] *_stderr, mean_replacement, phi0, ... from calibration
     std::map<std::string, std::string> provenance;
     std::map<std::string, std::string> locations;  // dotted key -> "file:line:col"
 

@@ -1,0 +1,68 @@
+#include "ripples/calibrate/writer.hpp"
+
+#include "ripples/io/output.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <sstream>
+
+namespace ripples::calibrate {
+namespace {
+std::string number(double v) {
+    const std::string s = io::format_number(v);
+    return s == "null" ? "nan" : s;
+}
+std::string array(const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i) s += ", ";
+        s += number(v[i]);
+    }
+    return s + "]";
+}
+std::string quoted(const std::string& s) {
+    std::string o = "\"";
+    for (char ch : s) o += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+    return o + "\"";
+}
+}  // namespace
+
+std::string params_toml(const Calibration& c, const std::string& source, const std::string& command) {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    char date[32];
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    const PowerLawTransport& f = c.fit;
+    const PowerLawTransport& e = c.stderr_;
+    std::ostringstream t;
+    t << "# Transport laws calibrated by `ripples calibrate` from " << source << "\n"
+      << "# Lengths in d; [table] holds the measured functions (count = hops per bin).\n\n"
+      << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha) << "\nl_min = " << number(f.l_min)
+      << "\ngamma_n = " << number(f.gamma_n) << "\ngamma_eps = " << number(f.gamma_eps) << "\neps_1d = " << number(f.eps_1d)
+      << "\ngamma_theta = " << number(f.gamma_theta) << "\ncot_theta_1d = " << number(f.cot_theta_1d) << "\n\n"
+      << "[fit]\n";
+    // Non-finite statistics (e.g. a bootstrap that could not refit) are left out: params files hold finite numbers.
+    auto line = [&t](const char* key, double v, const char* comment = "") {
+        if (std::isfinite(v)) t << key << " = " << number(v) << comment << "\n";
+    };
+    line("mu_stderr", e.mu);
+    line("alpha_stderr", e.alpha);
+    line("gamma_n_stderr", e.gamma_n);
+    line("gamma_eps_stderr", e.gamma_eps);
+    line("eps_1d_stderr", e.eps_1d);
+    line("gamma_theta_stderr", e.gamma_theta);
+    line("cot_theta_1d_stderr", e.cot_theta_1d);
+    line("mean_replacement", c.mean_replacement, "   # <n_up>, 1 in steady state");
+    line("phi0", c.phi0, "   # impacts per d per sqrt(d/g)");
+    line("impacts", static_cast<double>(c.impacts));
+    line("mean_hop", c.mean_hop);
+    line("mean_lag", c.mean_lag);
+    t << "\n"
+      << "[table]\nl = " << array(c.table.l) << "\nP0 = " << array(c.table.P0) << "\nn_up = " << array(c.table.n_up)
+      << "\neps = " << array(c.table.eps) << "\ncot_theta = " << array(c.table.cot_theta) << "\ncount = " << array(c.table.count)
+      << "\n\n[provenance]\nsource = " << quoted(source) << "\ncommand = " << quoted(command) << "\nversion = "
+      << quoted(io::version()) << "\ndate = " << quoted(date) << "\n";
+    return t.str();
+}
+
+}  // namespace ripples::calibrate

@@ -1,0 +1,105 @@
+// ripples calibrate: flat-bed crossing events -> P0, n_up, eps, cot theta -> a params file.
+#include "commands.hpp"
+
+#include "ripples/calibrate/fit.hpp"
+#include "ripples/calibrate/synthetic.hpp"
+#include "ripples/calibrate/writer.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/io/params.hpp"
+
+#include <iostream>
+
+namespace ripples::cli {
+namespace {
+
+struct CalibrateArgs {
+    std::string events, format = "ripples", out, synthetic, events_out, attribution = "most-energetic";
+    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000;
+    int bins = 40, bootstrap = 100;
+    std::uint64_t seed = 1;
+    bool summary = false;
+    std::string command;
+};
+
+void run(const CalibrateArgs& a) {
+    if (a.events.empty() == a.synthetic.empty())
+        throw InputError("--events", "give exactly one of --events FILE and --synthetic PARAMS");
+    if (a.format != "ripples")
+        throw InputError("--format", "--format " + a.format + ": only 'ripples' event logs are read in this version (LAMMPS dumps: not yet)");
+    calibrate::EventLog log;
+    std::string source;
+    if (!a.synthetic.empty()) {
+        const TransportLaws laws = io::load_params(a.synthetic).laws();
+        calibrate::SyntheticOptions so;
+        so.impacts = static_cast<std::uint64_t>(a.impacts);
+        so.length = a.length;
+        so.seed = a.seed;
+        log = calibrate::synthesize(laws, so);
+        source = "synthetic events from " + a.synthetic;
+        if (!a.events_out.empty())
+            calibrate::write_event_log(a.events_out, log,
+                                       io::Header("calibrate synthetic events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
+                                           .add("params", a.synthetic).add("seed", std::to_string(a.seed)).render());
+    } else {
+        log = calibrate::read_event_log(a.events);
+        source = a.events;
+    }
+    calibrate::LinkWindow w;
+    w.dx = a.window_dx;
+    w.dt = a.window_dt;
+    if (a.attribution == "most-recent") w.attribution = calibrate::Attribution::most_recent;
+    else if (a.attribution != "most-energetic") throw InputError("--attribution", "--attribution " + a.attribution + ": allowed are most-energetic, most-recent");
+    const calibrate::Measurement m = calibrate::measure(log, w);
+    calibrate::FitOptions fo;
+    fo.bins = a.bins;
+    fo.bootstrap = a.bootstrap;
+    fo.seed = a.seed;
+    const calibrate::Calibration c = calibrate::calibrate(m, fo);
+    const std::string toml = calibrate::params_toml(c, source, a.command);
+    io::parse_params(toml, a.out.empty() ? "calibration" : a.out);  // what we write must load
+    if (!a.out.empty()) io::write_atomically(a.out, toml);
+    else if (!a.summary) std::cout << toml;
+    if (a.summary) {
+        io::JsonObject j;
+        j.add("impacts", static_cast<long long>(c.impacts)).add("liftoffs", static_cast<long long>(m.liftoffs))
+            .add("unlinked_liftoffs", static_cast<long long>(m.unlinked)).add("rebounds", static_cast<long long>(m.rebounds))
+            .add("mean_replacement", c.mean_replacement).add("phi0", c.phi0).add("mean_hop", c.mean_hop).add("mean_lag", c.mean_lag)
+            .add("mu", c.fit.mu).add("mu_stderr", c.stderr_.mu).add("alpha", c.fit.alpha).add("alpha_stderr", c.stderr_.alpha)
+            .add("gamma_n", c.fit.gamma_n).add("gamma_n_stderr", c.stderr_.gamma_n)
+            .add("gamma_eps", c.fit.gamma_eps).add("gamma_eps_stderr", c.stderr_.gamma_eps)
+            .add("eps_1d", c.fit.eps_1d).add("eps_1d_stderr", c.stderr_.eps_1d)
+            .add("gamma_theta", c.fit.gamma_theta).add("gamma_theta_stderr", c.stderr_.gamma_theta)
+            .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d);
+        std::cout << j.str() << "\n";
+    }
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, int argc, char** argv) {
+    auto args = std::make_shared<CalibrateArgs>();
+    for (int i = 0; i < argc; ++i) args->command += (i ? " " : "") + std::string(argv[i]);
+    CLI::App* c = app.add_subcommand(
+        "calibrate",
+        "Flat-bed transport statistics from crossing events (0.7 d above the surface) -> fitted power laws and tables "
+        "in a params file (lengths in d, time in sqrt(d/g)). Hops give P0(l), cot theta(l); lift-offs linked to impacts "
+        "within the window give n_up(l), eps(l).");
+    c->add_option("--events", args->events, "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
+    c->add_option("--format", args->format, "event-log format")->capture_default_str();
+    c->add_option("--synthetic", args->synthetic, "instead of --events: synthesise events from the laws of this params file");
+    c->add_option("--impacts", args->impacts, "synthetic: number of impacts")->capture_default_str();
+    c->add_option("--length", args->length, "synthetic: domain length (d)")->capture_default_str();
+    c->add_option("--events-out", args->events_out, "synthetic: also write the event log here");
+    c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();
+    c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
+    c->add_option("--attribution", args->attribution, "ejecta to the most-energetic (paper) or most-recent impactor")->capture_default_str();
+    c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
+    c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
+    c->add_option("--seed", args->seed, "seed (bootstrap, synthetic events)")->capture_default_str();
+    c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
+    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors");
+    c->callback([args] { run(*args); });
+}
+
+}  // namespace ripples::cli
