@@ -43,6 +43,7 @@ add_executable(ripples_cli
   cli/sweep_command.cpp
   cli/splash_command.cpp
   cli/calibrate_command.cpp
+  cli/cli_util.cpp
 )
 target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 find_package(Threads REQUIRED)
@@ -53,7 +54,7 @@ set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_
 # The sweep over MPI ranks, when OpenMPI (or another MPI) is installed.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp)
+  add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp cli/cli_util.cpp)
   target_link_libraries(ripples_mpi PRIVATE ripples CLI11::CLI11 MPI::MPI_CXX ripples_warnings)
   target_compile_definitions(ripples_mpi PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
   set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -14,9 +14,10 @@
 namespace ripples::calibrate {
 namespace {
 
-struct Sample {
-    std::vector<const Impact*> impacts;
-};
+// Log bin of hop l among B bins spanning [lo, hi].
+int log_bin(double l, double lo, double hi, int B) {
+    return std::min(B - 1, static_cast<int>(B * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
+}
 
 // -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf); params (alpha, ln mu).
 struct Likelihood {
@@ -64,7 +65,7 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
     std::vector<double> n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0), l_sum(B, 0);
     double linked = 0, counted = 0;
     for (const Impact* i : impacts) {
-        const int b = std::min(B - 1, static_cast<int>(B * std::log(i->l / lo) / std::log(hi / lo * (1 + 1e-12))));
+        const int b = log_bin(i->l, lo, hi, B);
         l_sum[b] += std::log(i->l);
         if (std::isfinite(i->cot)) {
             c_sum[b] += i->cot;
@@ -126,7 +127,7 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     std::vector<double> hop(B, 0), n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0);
     double lag_total = 0, lag_count = 0;
     for (const Impact* i : all) {
-        const int b = std::min(B - 1, static_cast<int>(B * std::log(i->l / l_min) / std::log(hi / l_min * (1 + 1e-12))));
+        const int b = log_bin(i->l, l_min, hi, B);
         hop[b] += 1;
         c.mean_hop += i->l / all.size();
         if (std::isfinite(i->cot)) {

@@ -1,5 +1,6 @@
 // ripples splash: the kinetic splash automaton. Three jobs: the growth of one mode (--lambda),
 // the emergence of ripples from a flat bed (--flat), the flux modulations of a frozen bed (--frozen).
+#include "cli_util.hpp"
 #include "commands.hpp"
 
 #include "ripples/dispersion/dispersion_relation.hpp"
@@ -11,6 +12,7 @@
 #include "ripples/splash/emergence.hpp"
 #include "ripples/splash/fluxes.hpp"
 #include "ripples/splash/growth.hpp"
+#include "ripples/splash/theory.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -33,36 +35,12 @@ struct SplashArgs {
     bool flat = false, frozen = false, summary = false, plot = true;
 };
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-dispersion::DispersionRelation theory(const TransportLaws& laws) {
-    return dispersion::DispersionRelation(laws, {.lag = laws.lag_shape() == LagShape::exponential
-                                                            ? dispersion::LagModel::exponential
-                                                            : dispersion::LagModel::fixed});
-}
-
 std::string describe(const SplashArgs& a, const splash::Settings& s) {
     std::ostringstream d;
     d << "dx=" << s.resolution.dx << " quantum=" << s.resolution.quantum << " surface=" << a.surface
       << " window=" << a.window << " flight_density=" << s.flight_density << " repose_slope=" << s.repose_slope
       << " length=" << s.length;
     return d.str();
-}
-
-void plot_spacetime(const std::string& dir) {
-    const char* env_scripts = std::getenv("RIPPLES_SCRIPTS_DIR");
-    const char* env_python = std::getenv("RIPPLES_PYTHON");
-    const std::string script = std::string(env_scripts ? env_scripts : RIPPLES_SCRIPTS_DIR) + "/plot_spacetime.py";
-    const std::string python = env_python ? env_python : "/usr/bin/python3";
-    if (!std::filesystem::exists(script) || !std::filesystem::exists(python)) {
-        std::cerr << "splash: no PNG (" << python << " or " << script << " not found)\n";
-        return;
-    }
-    const std::string cmd = "'" + python + "' '" + script + "' '" + dir + "/spacetime.nc' '" + dir + "/spacetime.png'";
-    if (std::system(cmd.c_str()) != 0) std::cerr << "splash: the plotting script failed; the NetCDF file is complete\n";
 }
 
 void run(const SplashArgs& a) {
@@ -85,7 +63,7 @@ void run(const SplashArgs& a) {
     s.seed = a.seed;
 
     std::ostringstream config;
-    config << read_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat
+    config << read_text_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat
            << "|frozen=" << a.frozen << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length
            << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
            << "|density=" << a.flight_density << "|members=" << a.members << "|snapshots=" << a.snapshots
@@ -93,7 +71,7 @@ void run(const SplashArgs& a) {
     const std::string fingerprint = io::fnv1a_hex(config.str());
     if (!a.out.empty()) std::filesystem::create_directories(a.out);
     const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
-    const auto rel = theory(laws);
+    const auto rel = splash::matching_theory(laws);
 
     io::JsonObject j;
     j.add("params", a.params).add("seed", static_cast<long long>(a.seed)).add("version", io::version());
@@ -169,7 +147,7 @@ void run(const SplashArgs& a) {
             << "wavelength,power\n";
         for (std::size_t n = 0; n < r.power.size(); ++n) csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
         io::write_atomically(a.out + "/spectrum.csv", csv.str());
-        if (a.plot) plot_spacetime(a.out);
+        if (a.plot) run_plot_script("plot_spacetime.py", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
         j.add("lambda_emergent", r.lambda_emergent).add("c_emergent", r.c_emergent)
             .add("lambda_max_theory", sum.lambda_max).add("c_at_lambda_max_theory", sum.c_at_lambda_max)
             .add("length", s.length).add("duration", r.duration).add("events", static_cast<long long>(r.events))

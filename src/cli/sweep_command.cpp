@@ -1,4 +1,5 @@
 // ripples sweep: maps of the fastest-growing wavelength and its speed over params keys.
+#include "cli_util.hpp"
 #include "commands.hpp"
 
 #include "ripples/dispersion/dispersion_relation.hpp"
@@ -35,24 +36,6 @@ struct SweepArgs {
     std::size_t stop_after = 0;
 };
 
-
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void plot(const std::string& dir) {
-    const char* env_scripts = std::getenv("RIPPLES_SCRIPTS_DIR");
-    const char* env_python = std::getenv("RIPPLES_PYTHON");
-    const std::string script = std::string(env_scripts ? env_scripts : RIPPLES_SCRIPTS_DIR) + "/plot_sweep.py";
-    const std::string python = env_python ? env_python : "/usr/bin/python3";
-    if (!std::filesystem::exists(script) || !std::filesystem::exists(python)) {
-        std::cerr << "sweep: no PNGs (" << python << " or " << script << " not found; set RIPPLES_PYTHON / RIPPLES_SCRIPTS_DIR)\n";
-        return;
-    }
-    const std::string cmd = "'" + python + "' '" + script + "' '" + dir + "'";
-    if (std::system(cmd.c_str()) != 0) std::cerr << "sweep: the plotting script failed; the CSV is complete\n";
-}
 
 }  // namespace
 
@@ -94,7 +77,7 @@ void run(const SweepArgs& a) {
 
     std::filesystem::create_directories(a.out);
     std::ostringstream config;
-    config << read_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed << "|laws=" << a.laws << "|lag=" << a.lag
+    config << read_text_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed << "|laws=" << a.laws << "|lag=" << a.lag
            << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
     for (const auto& v : a.vary) config << "|vary=" << v;
     const Distribution& dist = distribution();
@@ -169,7 +152,7 @@ void run(const SweepArgs& a) {
     }
     j.add("elapsed_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     j.add("threads", static_cast<long long>(a.threads));
-    if (a.plot) plot(a.out);
+    if (a.plot) run_plot_script("plot_sweep.py", {a.out}, "sweep");
     std::filesystem::remove(ro.checkpoint);
     if (a.summary) std::cout << j.str() << "\n";
 }

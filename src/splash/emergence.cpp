@@ -1,7 +1,6 @@
 #include "ripples/splash/emergence.hpp"
 
-#include "ripples/dispersion/dispersion_relation.hpp"
-#include "ripples/dispersion/summary.hpp"
+#include "ripples/splash/theory.hpp"
 #include "ripples/error.hpp"
 #include "ripples/io/output.hpp"
 
@@ -19,15 +18,6 @@
 
 namespace ripples::splash {
 namespace {
-
-double default_duration(const TransportLaws& laws) {
-    const dispersion::DispersionRelation rel(laws, {.lag = laws.lag_shape() == LagShape::exponential
-                                                               ? dispersion::LagModel::exponential
-                                                               : dispersion::LagModel::fixed});
-    const auto s = dispersion::summarize(rel);
-    if (!s.sigma_max || !(*s.sigma_max > 0)) throw InputError("--duration", "no unstable mode to set the duration from; give --duration");
-    return 5.0 / *s.sigma_max;
-}
 
 // Checkpoint: fingerprint, snapshots taken, their times and rows, then the automaton state.
 void save_checkpoint(const std::string& path, const std::string& fingerprint, const EmergenceResult& r, const Automaton& a) {
@@ -123,7 +113,7 @@ EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions&
     if (o.snapshots < 8) throw InputError("--snapshots", "--snapshots must be >= 8");
     if (!(o.duration >= 0) || !std::isfinite(o.duration)) throw InputError("--duration", "--duration must be >= 0 (d/phi0)");
     EmergenceResult r;
-    r.duration = o.duration > 0 ? o.duration : default_duration(laws);
+    r.duration = o.duration > 0 ? o.duration : 5.0 / fastest_growth_rate(laws);
     Automaton a(laws, o.settings);
     const std::size_t nx = static_cast<std::size_t>(a.cells());
     r.spacetime.x.resize(nx);

@@ -1,7 +1,6 @@
 #include "ripples/splash/growth.hpp"
 
-#include "ripples/dispersion/dispersion_relation.hpp"
-#include "ripples/dispersion/summary.hpp"
+#include "ripples/splash/theory.hpp"
 #include "ripples/error.hpp"
 #include "ripples/io/journal.hpp"
 
@@ -21,16 +20,6 @@ namespace {
 
 double domain_length(const GrowthOptions& o) { return o.lambda * std::max(1.0, std::ceil(o.min_length / o.lambda - 1e-9)); }
 
-double default_duration(const TransportLaws& laws) {
-    const dispersion::DispersionRelation rel(laws, {.lag = laws.lag_shape() == LagShape::exponential
-                                                               ? dispersion::LagModel::exponential
-                                                               : dispersion::LagModel::fixed});
-    const dispersion::Summary s = dispersion::summarize(rel);
-    if (!s.sigma_max || !(*s.sigma_max > 0))
-        throw InputError("--duration", "no unstable mode in the analytic relation to set the duration from; give --duration");
-    return 1.0 / *s.sigma_max;
-}
-
 void check(const GrowthOptions& o) {
     if (!(o.lambda > 0) || !std::isfinite(o.lambda)) throw InputError("--lambda", "--lambda must be a finite wavelength > 0 (d)");
     if (o.members < 2 || o.members > 100000) throw InputError("--members", "--members must lie in [2, 100000] (standard errors need two)");
@@ -41,6 +30,13 @@ void check(const GrowthOptions& o) {
 }
 
 }  // namespace
+
+double fastest_growth_rate(const TransportLaws& laws) {
+    const dispersion::Summary s = dispersion::summarize(matching_theory(laws));
+    if (!s.sigma_max || !(*s.sigma_max > 0))
+        throw InputError("--duration", "no unstable mode in the analytic relation to set the duration from; give --duration");
+    return *s.sigma_max;
+}
 
 MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std::uint32_t member, double duration,
                          std::vector<std::pair<double, std::complex<double>>>* series) {
@@ -93,7 +89,7 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
     check(o);
     GrowthResult r;
     r.length = domain_length(o);
-    r.duration = o.duration > 0 ? o.duration : default_duration(laws);
+    r.duration = o.duration > 0 ? o.duration : 1.0 / fastest_growth_rate(laws);
     r.amplitude = o.slope * o.lambda / (2 * M_PI);
     r.members.resize(o.members);
     std::vector<char> done(o.members, 0);

@@ -1,6 +1,7 @@
 #include "ripples/sweep/engines.hpp"
 
 #include "ripples/splash/growth.hpp"
+#include "ripples/splash/theory.hpp"
 #include "ripples/splash/rng.hpp"
 
 #include <cmath>
@@ -51,10 +52,7 @@ EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
     for (const char* c : {"lambda_max_err", "sigma_max_err", "c_at_lambda_max_err", "lambda_marginal_err"}) e.columns.push_back(c);
     e.evaluate = [=](const io::Params& p, std::size_t index) {
         const TransportLaws laws = p.laws(form);
-        const dispersion::DispersionRelation rel(laws, {.lag = laws.lag_shape() == LagShape::exponential
-                                                                  ? dispersion::LagModel::exponential
-                                                                  : dispersion::LagModel::fixed});
-        const dispersion::Summary guide = dispersion::summarize(rel);
+        const dispersion::Summary guide = dispersion::summarize(splash::matching_theory(laws));
         std::vector<double> out{laws.moments().mean_hop, NAN, NAN, NAN, NAN, laws.moments().eps_theta, NAN, NAN, NAN, NAN};
         if (!guide.lambda_max) return out;
         double x[3], s[3], se[3], c[3], ce[3];
