@@ -59,7 +59,7 @@ public:
     const PowerLawTransport* power_law() const override { return &p_; }
 
     // \int_{l_min}^inf l^{a-1} e^{-l/mu} dl = mu^a Gamma(a, l_min/mu). Not GSL's gamma_inc: for
-    // a < 0 it is off by up to ~1e-4 relative (measured against quadrature, tests/unit/test_power_moment).
+    // a < 0 it is off by up to ~4e-4 relative at small x (measured against quadrature, tests/unit/test_power_moment).
     double moment(double a) const { return math::power_moment(a, 1.0 / p_.mu, p_.l_min).real(); }
 
 private:

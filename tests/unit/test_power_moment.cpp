@@ -46,8 +46,8 @@ complex by_quadrature(double a, complex s, double l0) {
 
 }  // namespace
 
-// GSL's gsl_sf_gamma_inc is the reference for a > 0 only: for a < 0 it is off by up to ~1e-4
-// relative (e.g. a = -0.36, x = 0.0016), which the quadrature test below exposes.
+// GSL's gsl_sf_gamma_inc is the reference for a > 0 only: for a < 0 it is off by up to ~4e-4
+// relative (a = -0.36: 3e-5 at x = 0.0016, 4e-4 at x = 2e-5), which the quadrature test below exposes.
 TEST(PowerMoment, RealArgumentMatchesGslForPositiveExponents) {
     for (double a : {1e-7, 0.38, 1.0, 1.64, 3.5})
         for (double l0 : {0.1, 0.5, 3.0})
