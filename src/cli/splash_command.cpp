@@ -27,7 +27,7 @@ namespace {
 
 struct SplashArgs {
     std::string params, laws = "power-law", out, checkpoint, surface = "linear";
-    double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 0.05;
+    double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 1.0;
     int members = 16, window = 1, snapshots = 200, stop_after = 0;
     double events = 4e7;
     std::uint64_t seed = 1;

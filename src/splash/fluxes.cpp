@@ -56,6 +56,9 @@ FluxModulation measure_flux_modulation(const TransportLaws& laws, Settings setti
     };
     mean_err(fd, out.flux_down, out.flux_down_err);
     mean_err(fu, out.flux_up, out.flux_up_err);
+    std::vector<std::complex<double>> om(fd.size());
+    for (std::size_t b = 0; b < fd.size(); ++b) om[b] = fd[b] - fu[b];
+    mean_err(om, out.omega, out.omega_err);
     return out;
 }
 

@@ -40,19 +40,24 @@ TEST(SplashPhysics, FrozenBedFluxModulationsMatchTheory) {
     }
 }
 
-// The homogeneous regulation of the grains in flight does not bias the modes k != 0: the flux
-// modulations do not change when the number in flight changes fifty-fold.
+// The homogeneous regulation of the grains in flight does not bias the modes k != 0 at the default
+// number in flight: Omega = F_down - F_up (the sensitive difference; Venus, where rho_n is small)
+// does not change when the number in flight grows four-fold beyond the default.
 TEST(SplashPhysics, RegulationDoesNotBiasTheModes) {
-    const TransportLaws laws = planet("earth.toml");
-    splash::Settings sparse, dense;
-    sparse.length = dense.length = 1000;
-    sparse.flight_density = 0.01;
-    dense.flight_density = 0.5;
-    const auto a = splash::measure_flux_modulation(laws, sparse, 250, 0.04, 30'000'000);
-    const auto b = splash::measure_flux_modulation(laws, dense, 250, 0.04, 30'000'000);
-    const double se = std::hypot(a.flux_up_err, b.flux_up_err);
-    EXPECT_LT(std::abs(a.flux_up - b.flux_up), 4 * se);
-    EXPECT_LT(std::abs(a.flux_down - b.flux_down), 4 * std::hypot(a.flux_down_err, b.flux_down_err));
+    const TransportLaws laws = planet("venus.toml");
+    splash::Settings normal, dense;
+    normal.length = dense.length = 1000;
+    dense.flight_density = 4 * normal.flight_density;
+    const auto a = splash::measure_flux_modulation(laws, normal, 500, 0.02, 30'000'000);
+    const auto b = splash::measure_flux_modulation(laws, dense, 500, 0.02, 30'000'000);
+    const double se = std::hypot(a.omega_err, b.omega_err);
+    const auto omega_a = a.omega, omega_b = b.omega;
+    std::printf("Omega default %.4f%+.4fi, dense %.4f%+.4fi, combined standard error %.4f\n", omega_a.real(), omega_a.imag(),
+                omega_b.real(), omega_b.imag(), se);
+    EXPECT_LT(std::abs(omega_a - omega_b), 4 * se);
+    // and both agree with SI eq. Omega(k)
+    const auto m = theory(laws, 500);
+    EXPECT_LT(std::abs(omega_a - m.omega_over_kphi), 4 * a.omega_err + 0.03 * std::abs(m.omega_over_kphi));
 }
 
 // Growth of a sinusoidal bed: sigma and c within the agreement bounds.

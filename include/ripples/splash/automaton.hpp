@@ -12,7 +12,8 @@
 // Regulation: f = M_target / M is one number for the whole bed, standing in for the wind's
 // feedback that holds the flat bed at threshold (<n_up> = 1 makes the bare process a critical
 // branching process that would die out or explode). Being x-independent it acts on the k = 0
-// mode only; its mean is 1 in steady state, so at linear order the modes k != 0 see n_up itself.
+// mode only; its mean is 1 in steady state, so at linear order the modes k != 0 see n_up itself,
+// up to the O(1/M) correlation of its fluctuations with the impacts (Settings::flight_density).
 //
 // Time: each landing advances t by q dx / L, so that the impact flux is phi0 = 1 and t is in
 // d/phi0 (surface-model time).
@@ -47,7 +48,10 @@ struct Resolution {
 struct Settings {
     double length = 1000;           // domain length L (d), periodic; rounded to whole cells
     Resolution resolution;
-    double flight_density = 0.05;   // target grains in flight per d of bed (sets M_target)
+    // Target grains in flight per d of bed (M_target = flight_density L). f = M_target/M correlates with
+    // where the current impacts are at order 1/M: with M ~ 50 this biased Venus' F_up by ~1 % and its
+    // sigma by 40 %; with M ~ 1000 the bias is below the noise (validation/splash_agreement).
+    double flight_density = 1.0;
     bool frozen_bed = false;        // no bed update: for the flux-modulation test
     // Angle-of-repose relaxation: where the slope between neighbouring cells exceeds this, grains
     // roll downhill until it does not (0 = off). tan 31 deg ~ 0.6. Far steeper than any slope of
