@@ -19,6 +19,35 @@ int log_bin(double l, double lo, double hi, int B) {
     return std::min(B - 1, static_cast<int>(B * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
 }
 
+// Per log bin of the hop: hops, cot theta (all impacts), ejecta per impact and lags (uncensored impacts).
+struct BinnedImpacts {
+    std::vector<double> hops, n_sum, n_cnt, e_sum, e_cnt, c_sum, c_cnt;
+    double linked = 0, counted = 0, lag_total = 0, lag_count = 0, hop_total = 0;
+    BinnedImpacts(const std::vector<const Impact*>& impacts, double lo, double hi, int B)
+        : hops(B, 0), n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0) {
+        for (const Impact* i : impacts) {
+            const int b = log_bin(i->l, lo, hi, B);
+            hops[b] += 1;
+            hop_total += i->l;
+            if (std::isfinite(i->cot)) {
+                c_sum[b] += i->cot;
+                c_cnt[b] += 1;
+            }
+            if (i->censored) continue;
+            n_sum[b] += i->linked;
+            n_cnt[b] += 1;
+            linked += i->linked;
+            counted += 1;
+            for (double e : i->lags) {
+                e_sum[b] += e;
+                e_cnt[b] += 1;
+                lag_total += e;
+                lag_count += 1;
+            }
+        }
+    }
+};
+
 // -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf); params (alpha, ln mu).
 struct Likelihood {
     double mean_log, mean_l, l_min;
@@ -62,26 +91,8 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
         hi = std::max(hi, i->l);
     }
     const int B = o.bins;
-    std::vector<double> n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0), l_sum(B, 0);
-    double linked = 0, counted = 0;
-    for (const Impact* i : impacts) {
-        const int b = log_bin(i->l, lo, hi, B);
-        l_sum[b] += std::log(i->l);
-        if (std::isfinite(i->cot)) {
-            c_sum[b] += i->cot;
-            c_cnt[b] += 1;
-        }
-        if (i->censored) continue;
-        n_sum[b] += i->linked;
-        n_cnt[b] += 1;
-        linked += i->linked;
-        counted += 1;
-        for (double e : i->lags) {
-            e_sum[b] += e;
-            e_cnt[b] += 1;
-        }
-    }
-    if (mean_replacement) *mean_replacement = linked / std::max(counted, 1.0);
+    const BinnedImpacts bins(impacts, lo, hi, B);
+    if (mean_replacement) *mean_replacement = bins.linked / std::max(bins.counted, 1.0);
     auto fit_power = [&](const std::vector<double>& sum, const std::vector<double>& cnt, double& prefactor, double& exponent) {
         std::vector<double> x, y, w;
         for (int b = 0; b < B; ++b)
@@ -98,9 +109,9 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
         exponent = c1;
     };
     double unused;
-    fit_power(n_sum, n_cnt, unused, out.gamma_n);
-    fit_power(e_sum, e_cnt, out.eps_1d, out.gamma_eps);
-    fit_power(c_sum, c_cnt, out.cot_theta_1d, out.gamma_theta);
+    fit_power(bins.n_sum, bins.n_cnt, unused, out.gamma_n);
+    fit_power(bins.e_sum, bins.e_cnt, out.eps_1d, out.gamma_eps);
+    fit_power(bins.c_sum, bins.c_cnt, out.cot_theta_1d, out.gamma_theta);
 }
 
 }  // namespace
@@ -124,35 +135,18 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     double hi = 0;
     for (const Impact* i : all) hi = std::max(hi, i->l);
     const int B = o.bins;
-    std::vector<double> hop(B, 0), n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0);
-    double lag_total = 0, lag_count = 0;
-    for (const Impact* i : all) {
-        const int b = log_bin(i->l, l_min, hi, B);
-        hop[b] += 1;
-        c.mean_hop += i->l / all.size();
-        if (std::isfinite(i->cot)) {
-            c_sum[b] += i->cot;
-            c_cnt[b] += 1;
-        }
-        if (i->censored) continue;
-        n_sum[b] += i->linked;
-        n_cnt[b] += 1;
-        for (double e : i->lags) {
-            e_sum[b] += e;
-            e_cnt[b] += 1;
-            lag_total += e;
-            lag_count += 1;
-        }
-    }
-    c.mean_lag = lag_total / std::max(lag_count, 1.0);
+    const BinnedImpacts bins(all, l_min, hi, B);
+    c.mean_hop = bins.hop_total / all.size();
+    c.mean_lag = bins.lag_total / std::max(bins.lag_count, 1.0);
+    const auto& hop = bins.hops;
     for (int b = 0; b < B; ++b) {
-        if (n_cnt[b] < 1 || c_cnt[b] < 1 || e_cnt[b] < 1) continue;
+        if (bins.n_cnt[b] < 1 || bins.c_cnt[b] < 1 || bins.e_cnt[b] < 1) continue;
         const double a = l_min * std::pow(hi / l_min, double(b) / B), z = l_min * std::pow(hi / l_min, double(b + 1) / B);
         c.table.l.push_back(std::sqrt(a * z));
         c.table.P0.push_back(hop[b] / (all.size() * (z - a)));
-        c.table.n_up.push_back(n_sum[b] / n_cnt[b]);
-        c.table.eps.push_back(e_sum[b] / e_cnt[b]);
-        c.table.cot_theta.push_back(c_sum[b] / c_cnt[b]);
+        c.table.n_up.push_back(bins.n_sum[b] / bins.n_cnt[b]);
+        c.table.eps.push_back(bins.e_sum[b] / bins.e_cnt[b]);
+        c.table.cot_theta.push_back(bins.c_sum[b] / bins.c_cnt[b]);
         c.table.count.push_back(hop[b]);
     }
 
