@@ -27,6 +27,15 @@ add_library(ripples
   calibrate/fit.cpp
   calibrate/synthetic.cpp
   calibrate/writer.cpp
+  dem/conditions.cpp
+  dem/bed.cpp
+  dem/cell_grid.cpp
+  dem/wind.cpp
+  dem/surface.cpp
+  dem/forces.cpp
+  dem/simulation.cpp
+  dem/simulation_state.cpp
+  dem/run.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
@@ -43,11 +52,13 @@ add_executable(ripples_cli
   cli/sweep_command.cpp
   cli/splash_command.cpp
   cli/calibrate_command.cpp
+  cli/dem_command.cpp
   cli/cli_util.cpp
 )
 target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 find_package(Threads REQUIRED)
-target_link_libraries(ripples PUBLIC Threads::Threads)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(ripples PUBLIC Threads::Threads PRIVATE OpenMP::OpenMP_CXX)
 target_link_libraries(ripples_cli PRIVATE ripples CLI11::CLI11 ripples_warnings)
 set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

@@ -21,5 +21,6 @@ void add_dispersion_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_splash_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app, int argc, char** argv);
+void add_dem_command(CLI::App& app, int argc, char** argv);
 
 }  // namespace ripples::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     ripples::cli::add_sweep_command(app);
     ripples::cli::add_splash_command(app);
     ripples::cli::add_calibrate_command(app, argc, argv);
+    ripples::cli::add_dem_command(app, argc, argv);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

@@ -34,7 +34,7 @@ void write_spacetime(const std::string& path, const SpaceTime& d) {
     ok(nc_def_var_deflate(nc, var_z, 1, 1, 4), path, "compression");
     // Lengths are in grain diameters and time in d/phi0: dimensionless for UDUNITS ("1").
     text(nc, var_t, "units", "1", path);
-    text(nc, var_t, "long_name", "time in units of d/phi0 (surface-model time)", path);
+    text(nc, var_t, "long_name", d.time_long_name, path);
     text(nc, var_t, "axis", "T", path);
     text(nc, var_x, "units", "1", path);
     text(nc, var_x, "long_name", "along-wind position in grain diameters d (cell centres)", path);

@@ -9,7 +9,8 @@ namespace ripples::io {
 
 struct SpaceTime {
     std::vector<double> x;  // cell centres (d)
-    std::vector<double> t;  // snapshot times (d/phi0)
+    std::vector<double> t;  // snapshot times (d/phi0 for the automaton, sqrt(d/g) for the DEM)
+    std::string time_long_name = "time in units of d/phi0 (surface-model time)";
     std::vector<float> z;   // bed heights (d), t.size() rows of x.size()
     std::map<std::string, std::string> attributes;  // global attributes (units, parameters, seed, ...)
 };

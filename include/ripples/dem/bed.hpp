@@ -1,0 +1,28 @@
+// Initial beds: a fixed rough bottom layer under `depth` loose layers of grains with
+// diameters uniform in [1 - polydispersity, 1 + polydispersity] d, optionally with a
+// sinusoidal top (wavelength, amplitude) for growth-rate runs. Grains are placed on a
+// staggered lattice without overlaps; the simulation then lets them settle.
+#pragma once
+
+#include "ripples/dem/grains.hpp"
+
+#include <cstdint>
+
+namespace ripples::dem {
+
+struct BedSpec {
+    double length = 1000;        // periodic length L, d
+    double depth = 8;            // mean thickness of the loose bed, d
+    double polydispersity = 0.2; // half-width of the uniform diameter distribution, d
+    double wavelength = 0;       // sinusoidal top: wavelength (d); 0 = flat
+    double amplitude = 0;        // and amplitude (d)
+    std::uint64_t seed = 1;
+    void validate() const;
+};
+
+Grains make_bed(const BedSpec& spec);
+
+// Height of the lattice bed's top at x before settling (for the surface's first estimate).
+double bed_top(const BedSpec& spec, double x);
+
+}  // namespace ripples::dem

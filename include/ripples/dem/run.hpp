@@ -1,0 +1,54 @@
+// `ripples dem`: a DEM run from a params file's [planet] conditions to the outputs that
+// calibration reads. Phases: the lattice bed settles without wind (settle_time), then a few
+// surface grains are launched, the wind starts from its clear-fluid profile and transport
+// runs for `time`. Averages (wind profile, stresses, transport rate) start at average_after.
+//
+// Outputs in `out` (every file opens with a '#' header or CF attributes: units, parameters,
+// seed, version), all written atomically:
+//   events.csv    crossings of the plane 0.7 d above the coarse-grained surface (calibrate/events.hpp)
+//   surface.nc    Z(x, t) coarse-grained over surface_bin, every snapshot_interval (CF-1.8)
+//   wind.csv      z, u, tau_fluid, phi, drag density: time averages
+//   stress.csv    stress balance at the stress planes: tau_fluid + tau_grains vs rho_f u*^2
+//   checkpoint.bin  the whole state; a rerun of the same command resumes from it
+#pragma once
+
+#include "ripples/dem/simulation.hpp"
+#include "ripples/io/output.hpp"
+
+#include <string>
+
+namespace ripples::dem {
+
+struct RunOptions {
+    SimulationConfig config;
+    double time = 200;               // transport time after the wind starts, sqrt(d/g)
+    double settle_time = 30;         // longest settling without wind (ends when <= 1 % are awake), sqrt(d/g)
+    double average_after = -1;       // start of the averages; < 0 = time / 2
+    double snapshot_interval = 1;    // surface snapshots, sqrt(d/g)
+    double checkpoint_seconds = 60;  // wall-clock seconds between checkpoints
+    std::string out;                 // output directory
+    std::string command;             // the command line, for headers and the fingerprint
+    std::string params_source;
+    bool progress = true;
+    std::uint64_t stop_after_steps = 0;  // testing: stop (as if killed) after this many steps
+    void validate() const;
+};
+
+struct RunSummary {
+    std::size_t grains = 0;
+    std::uint64_t steps = 0;
+    double time = 0, dt = 0, stiffness = 0;
+    double loop_seconds = 0, particle_steps_per_second = 0, awake_particle_steps_per_second = 0;
+    double mean_awake = 0, max_overlap = 0, packing = 0;
+    double moving_grains_per_area = 0;  // grains above the crossing plane per d^2 of bed (width 1 d)
+    double mass_flux = 0;               // sum m vx / L, rho_p d sqrt(g d) (per unit width)
+    double crossings = 0, impacts = 0, lift_offs = 0;
+    double stress_balance_max_deviation = 0;  // max over planes |tau_f + tau_g - rho u*^2| / rho u*^2
+    double momentum_imbalance = 0;            // relative to the momentum put in at the top
+    bool resumed = false, finished = false;
+    io::JsonObject json(const RunOptions& o) const;
+};
+
+RunSummary run_dem(const RunOptions& options);
+
+}  // namespace ripples::dem

@@ -1,0 +1,148 @@
+// A DEM simulation as a short loop over small operations (HOOMD-blue style): each step
+//   forces (gravity, drag, contacts) -> integration (symplectic Euler) -> bookkeeping
+//   (cells, drag fed back to the wind, crossings, sleep/wake)
+// and, each on its own trigger, the wind update (wind.hpp) and the surface estimate.
+//
+// Grains resting deep in the bed are not integrated: an awake grain that has stayed slower
+// than sleep_speed while touching others for sleep_time falls asleep (velocity zeroed; it
+// still pushes on its neighbours as an immovable grain); it wakes when an awake neighbour
+// touches it faster than wake_speed or presses harder than wake_force weights, or when the
+// wind's drag on it exceeds wake_drag weights. Forces on a grain are summed over its own
+// neighbour list in a fixed order, so results do not depend on the number of threads.
+#pragma once
+
+#include "ripples/dem/bed.hpp"
+#include "ripples/dem/cell_grid.hpp"
+#include "ripples/dem/conditions.hpp"
+#include "ripples/dem/contact_law.hpp"
+#include "ripples/dem/grains.hpp"
+#include "ripples/dem/surface.hpp"
+#include "ripples/dem/wind.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace ripples::dem {
+
+struct SleepRule {
+    bool enabled = true;
+    double sleep_speed = 0.05;  // sqrt(g d)
+    double sleep_time = 0.5;    // sqrt(d/g)
+    double wake_speed = 0.2;    // sqrt(g d)
+    double wake_force = 50;     // weights of the pressing grain
+    double wake_drag = 0.25;    // weights of the grain
+};
+
+struct SimulationConfig {
+    Conditions conditions;
+    ContactLaw contact;
+    BedSpec bed;
+    SleepRule sleep;
+    double max_overlap = 0.03;     // target for the automatic stiffness, d
+    double time_step = 0;          // sqrt(d/g); 0 = contact time / 20
+    bool wind = true;
+    double wind_height = 0;        // d; 0 = automatic (300 d, 600 d above Ga < 5)
+    double wind_dz = 0.5;          // d
+    double wind_interval = 0.02;   // sqrt(d/g) between wind updates
+    double surface_bin = 10;       // coarse-graining of the surface Z(x), d
+    double surface_interval = 0.1; // sqrt(d/g)
+    double crossing_height = 0.7;  // crossing plane above the local surface, d
+    double launch_spacing = 20;    // at t = 0 one surface grain per this length is launched; 0 = none
+    std::vector<double> stress_planes;  // heights above the mean surface where the grain-borne stress is measured
+    int threads = 1;
+
+    double stiffness() const;      // contact.stiffness or the automatic choice
+    double step_length() const;    // time_step or the automatic choice
+    void validate() const;
+};
+
+struct Crossing {
+    std::uint32_t grain;
+    double t, x, z, vx, vz;
+    int direction;  // +1 up (lift-off), -1 down (impact)
+};
+
+// x-momentum (per unit cross-wind width 1 d) put in and taken out since t = 0, so that
+// (grains + fluid momentum now) - (when the wind started) = top - wall - fixed - resting - slept.
+struct MomentumBudget {
+    double grains0 = 0;  // grain momentum when the wind started
+    double top = 0;      // rho_f u*^2 L t
+    double wall = 0;     // viscous stress at the bottom wall
+    double fixed = 0;    // pushed into the fixed bottom layer by contacts
+    double resting = 0;  // into resting (asleep) grains by contacts and by the wind's drag
+    double slept = 0;    // carried by grains when they fell asleep
+    double drag_on_fluid = 0;  // the grains' drag fed back to the fluid (equals the drag impulse on the grains)
+};
+
+class Simulation {
+public:
+    explicit Simulation(const SimulationConfig& config);             // bed from config.bed
+    Simulation(const SimulationConfig& config, Grains grains);       // given grains (tests)
+
+    void step();
+    void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
+    void update_wind();
+    void start_wind();  // clear-fluid profile over the current surface; zeroes the budget
+    void set_wind(bool on) { config_.wind = on; }
+    // After settling: the clock restarts at 0, one surface grain per launch_spacing is thrown
+    // downwind (vx = u*, vz = 4 sqrt(g d)) to start transport, the wind starts.
+    void begin_transport();
+    void update_surface();
+
+    double time() const { return time_; }
+    std::uint64_t steps() const { return steps_; }
+    double dt() const { return dt_; }
+    const SimulationConfig& config() const { return config_; }
+    const Grains& grains() const { return g_; }
+    Grains& grains() { return g_; }
+    const WindColumn& wind() const { return wind_; }
+    WindColumn& wind() { return wind_; }
+    const Surface& surface() const { return surface_; }
+    std::size_t awake() const { return awake_.size(); }
+    double max_overlap() const { return max_overlap_; }
+    void reset_max_overlap() { max_overlap_ = 0; }
+    double packing() const { return packing_; }
+    const std::vector<double>& phi() const { return phi_; }  // grain volume fraction per wind cell (last wind update)
+    double settled_time(bool settled) const { return settled ? time_ : 0.0; }
+    const MomentumBudget& budget() const { return budget_; }
+    double grain_momentum() const;
+    double fluid_momentum_change() const { return fluid_change_; }
+    // Change of grain + fluid momentum minus the budget's sum: zero up to rounding.
+    double momentum_imbalance() const;
+    void wake_all();
+
+    // Crossings since the last drain (the caller logs them).
+    std::vector<Crossing>& crossings() { return crossings_; }
+    // Grain-borne shear stress through each stress plane: accumulated m vx (down minus up).
+    const std::vector<double>& plane_momentum() const { return plane_momentum_; }
+
+    std::vector<char> save() const;          // the complete state, for checkpoints
+    void restore(const std::vector<char>& state);
+
+private:
+    friend struct SimulationAccess;
+    void initialise();
+    void compute_forces();
+    void integrate();
+    void bookkeeping();
+    void rebuild_awake();
+
+    SimulationConfig config_;
+    Grains g_;
+    CellGrid cells_;
+    WindColumn wind_;
+    Surface surface_;
+    double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
+    std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1;
+    std::vector<int> awake_;
+    std::vector<double> fx_, fz_, torque_, drag_x_, fixed_x_, resting_x_, old_x_, old_z_;
+    std::vector<std::uint8_t> contacts_, wake_;
+    std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
+    std::uint64_t fluid_samples_ = 0;
+    double packing_ = 0.55, fluid_change_ = 0;
+    MomentumBudget budget_;
+    std::vector<Crossing> crossings_;
+    std::vector<double> plane_momentum_;
+};
+
+}  // namespace ripples::dem

@@ -1,0 +1,69 @@
+// The wind: horizontally averaged, one-dimensional in z, coupled both ways to the grains.
+//   rho_f (1 - phi) du/dt = d tau/dz - f(z),   tau = rho_f (nu + l^2 |du/dz|) du/dz
+// with the mixing length damped near the bed surface z_s (Duran et al. 2012):
+//   dl/dz = kappa [1 - exp(-sqrt(u l / (R_c nu)))],  l(z_s) = 0,  kappa = 0.4, R_c = 7,
+// u = 0 at the bottom wall (z = 0, under the fixed grains), tau = rho_f u*^2 imposed at the
+// top, f(z) the grains' drag per unit volume (phi: grain volume fraction, both from the
+// grains' volume slices in each cell). Time stepping is implicit in the stress and in the
+// drag of resting grains, so the step can be much longer than the grains' time step.
+#pragma once
+
+#include "ripples/dem/conditions.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace ripples::dem {
+
+constexpr double von_karman = 0.4;
+constexpr double mixing_reynolds = 7.0;  // R_c
+
+// Drag force on a sphere of diameter D moving at v in a fluid moving at u (Eq. of the issue:
+// (pi/8) rho_f D^2 C_d |u - v| (u - v), C_d = (sqrt(C_inf) + sqrt(24/Re))^2, C_inf = 0.5).
+// Written as a coefficient times (u - v) so that Re -> 0 is finite (Stokes drag).
+inline double drag_coefficient(double rho_f, double nu, double diameter, double relative_speed);
+
+// Momentum (per unit area) exchanged in one wind step: d(fluid momentum) = top - wall - resting - moving.
+struct WindStepBudget {
+    double change = 0, top = 0, wall = 0, resting = 0, moving = 0;
+};
+
+class WindColumn {
+public:
+    WindColumn() = default;
+    WindColumn(const Conditions& c, double height, double dz);
+
+    std::size_t cells() const { return u_.size(); }
+    double dz() const { return dz_; }
+    double height() const { return dz_ * static_cast<double>(u_.size()); }
+    const std::vector<double>& velocity() const { return u_; }       // at cell centres (k + 1/2) dz
+    std::vector<double>& velocity() { return u_; }
+    double at(double z) const;                                       // linear interpolation, constant above the top
+    std::vector<double> mixing_length(double surface) const;        // at the faces k dz, k = 0..cells
+    std::vector<double> fluid_stress(double surface) const;         // tau at the faces
+    // The steady clear-fluid profile over a surface at z_s (u = 0 below it): integrates
+    // (nu + l^2 u') u' = u*^2 together with the mixing-length equation (law of the wall).
+    void set_clear_fluid_profile(double surface);
+
+    // One implicit step of length dt. phi: volume fraction per cell; force: mean drag on
+    // moving grains per unit volume over the step (x); resting: per-cell coefficient beta
+    // with resting-grain drag = beta u (per unit volume).
+    WindStepBudget step(double dt, double surface, const std::vector<double>& phi, const std::vector<double>& force,
+              const std::vector<double>& resting);
+
+    double wall_stress() const;  // tau at z = 0, from the last profile
+    const Conditions& conditions() const { return c_; }
+
+private:
+    Conditions c_;
+    double dz_ = 0.5;
+    std::vector<double> u_;
+};
+
+inline double drag_coefficient(double rho_f, double nu, double diameter, double relative_speed) {
+    // C_d |u - v| = (sqrt(C_inf |u - v|) + sqrt(24 nu / D))^2
+    const double a = std::sqrt(0.5 * relative_speed) + std::sqrt(24.0 * nu / diameter);
+    return 0.125 * 3.14159265358979323846 * rho_f * diameter * diameter * a * a;
+}
+
+}  // namespace ripples::dem

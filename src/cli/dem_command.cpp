@@ -1,0 +1,83 @@
+// ripples dem: the discrete element model with two-way wind coupling (dem/run.hpp).
+#include "commands.hpp"
+
+#include "ripples/dem/run.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/params.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace ripples::cli {
+namespace {
+
+struct DemArgs {
+    std::string params;
+    dem::RunOptions run;
+    double shields = -1;
+    bool no_sleep = false, no_wind = false, summary = false;
+    std::vector<double> planes{1, 2, 5, 10, 20, 50};
+};
+
+void run(DemArgs& a) {
+    const io::Params p = io::load_params(a.params);
+    dem::RunOptions& o = a.run;
+    o.config.conditions = dem::conditions_from_params(p);
+    if (a.shields >= 0) o.config.conditions.shields = a.shields;
+    o.config.sleep.enabled = !a.no_sleep;
+    o.config.wind = !a.no_wind;
+    o.config.stress_planes = a.planes;
+    o.params_source = a.params;
+    const dem::RunSummary s = dem::run_dem(o);
+    if (a.summary) std::cout << s.json(o).str() << "\n";
+}
+
+}  // namespace
+
+void add_dem_command(CLI::App& app, int argc, char** argv) {
+    auto a = std::make_shared<DemArgs>();
+    for (int i = 0; i < argc; ++i) a->run.command += (i ? " " : "") + std::string(argv[i]);
+    dem::RunOptions& o = a->run;
+    dem::SimulationConfig& c = o.config;
+    CLI::App* cmd = app.add_subcommand(
+        "dem",
+        "Discrete element model of wind-blown grains with two-way wind coupling (quasi-2D, periodic in x). Units: lengths in "
+        "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's [planet] "
+        "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), surface.nc, wind.csv, "
+        "stress.csv, summary.json and checkpoint.bin in --out; rerunning the same command resumes.");
+    cmd->add_option("--params", a->params, "params TOML with a [planet] table")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--out", o.out, "output directory")->required();
+    cmd->add_option("--length", c.bed.length, "periodic length L (d)")->capture_default_str();
+    cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")->capture_default_str();
+    cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
+    cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")->capture_default_str();
+    cmd->add_option("--wavelength", c.bed.wavelength, "sinusoidal initial bed: wavelength (d, a divisor of L; 0 = flat)")->capture_default_str();
+    cmd->add_option("--amplitude", c.bed.amplitude, "sinusoidal initial bed: amplitude (d)")->capture_default_str();
+    cmd->add_option("--seed", c.bed.seed, "seed of the bed's sizes and roughness")->capture_default_str();
+    cmd->add_option("--shields", a->shields, "override [planet] shields (Theta)");
+    cmd->add_option("--stiffness", c.contact.stiffness, "k_n (rho_p d^2 g); 0 = automatic: overlap <= --max-overlap at 6 u*")->capture_default_str();
+    cmd->add_option("--max-overlap", c.max_overlap, "target largest overlap for the automatic stiffness (d)")->capture_default_str();
+    cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();
+    cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
+    cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")->capture_default_str();
+    cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 300 d (600 d if Ga < 5)")->capture_default_str();
+    cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
+    cmd->add_option("--wind-interval", c.wind_interval, "time between wind updates (sqrt(d/g))")->capture_default_str();
+    cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");
+    cmd->add_flag("--no-sleep", a->no_sleep, "integrate every grain every step (no resting grains)");
+    cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();
+    cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")->capture_default_str();
+    cmd->add_option("--average-after", o.average_after, "start of the time averages (sqrt(d/g); negative = time/2)")->capture_default_str();
+    cmd->add_option("--snapshot-interval", o.snapshot_interval, "surface snapshots for surface.nc (sqrt(d/g))")->capture_default_str();
+    cmd->add_option("--surface-bin", c.surface_bin, "coarse-graining length of the surface (d)")->capture_default_str();
+    cmd->add_option("--stress-planes", a->planes, "heights above the mean surface for the stress balance (d)")->capture_default_str();
+    cmd->add_option("--threads", c.threads, "threads of the force loop (results do not depend on it)")->capture_default_str();
+    cmd->add_option("--checkpoint-interval", o.checkpoint_seconds, "wall-clock seconds between checkpoints")->capture_default_str();
+    cmd->add_option("--stop-after", o.stop_after_steps, "testing: stop after this many steps as if killed")->group("");
+    cmd->add_flag("--summary", a->summary,
+                  "JSON on stdout: grains, steps, particle_steps_per_second (loop only), max_overlap (d), moving_grains_per_area (1/d^2), "
+                  "mass_flux (rho_p d sqrt(g d)), stress balance, momentum bookkeeping");
+    cmd->callback([a] { run(*a); });
+}
+
+}  // namespace ripples::cli

@@ -1,0 +1,81 @@
+#include "ripples/dem/bed.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/splash/rng.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace ripples::dem {
+
+void Grains::resize(std::size_t n) {
+    for (auto* v : {&x, &z, &vx, &vz, &spin, &radius, &mass, &inertia}) v->resize(n, 0.0);
+    motion.resize(n, Motion::awake);
+    calm_time.resize(n, 0.0f);
+}
+
+void Grains::add(double x0, double z0, double r, Motion m) {
+    const std::size_t i = size();
+    resize(i + 1);
+    x[i] = x0;
+    z[i] = z0;
+    radius[i] = r;
+    mass[i] = std::numbers::pi / 6.0 * 8.0 * r * r * r;
+    inertia[i] = 0.4 * mass[i] * r * r;  // solid sphere
+    motion[i] = m;
+}
+
+void BedSpec::validate() const {
+    auto fail = [](const std::string& key, double v, const char* allowed) {
+        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+    };
+    if (!(length >= 20 && length <= 1e6)) fail("length", length, "in [20, 1e6] d");
+    if (!(depth >= 2 && depth <= 200)) fail("bed-depth", depth, "in [2, 200] d");
+    if (!(polydispersity >= 0 && polydispersity <= 0.3)) fail("polydispersity", polydispersity, "in [0, 0.3] d");
+    if (!(wavelength == 0 || (wavelength >= 10 && wavelength <= length))) fail("wavelength", wavelength, "0 (flat) or in [10 d, length]");
+    if (wavelength > 0) {
+        const double n = length / wavelength;
+        if (std::abs(n - std::round(n)) > 1e-9) fail("wavelength", wavelength, "a divisor of the length (periodic bed)");
+    }
+    if (!(amplitude >= 0 && amplitude < depth - 1)) fail("amplitude", amplitude, "in [0, bed depth - 1) d");
+}
+
+double bed_top(const BedSpec& s, double x) {
+    double top = 1.0 + s.depth;  // fixed layer centred at 0.5 d, loose layers above it
+    if (s.wavelength > 0) top += s.amplitude * std::cos(2.0 * std::numbers::pi * x / s.wavelength);
+    return top;
+}
+
+Grains make_bed(const BedSpec& s) {
+    s.validate();
+    const splash::Stream rng(s.seed, 0x0DE3u);
+    std::uint64_t draw = 0;
+    auto uniform = [&]() { return splash::to_unit(rng.block(draw++, 0)[0]); };
+    const double dmax = 1.0 + s.polydispersity;
+    Grains g;
+    // Rough bottom: touching fixed grains of random size, centres jittered by 0.1 d.
+    const int n_fixed = static_cast<int>(std::floor(s.length));
+    for (int i = 0; i < n_fixed; ++i) {
+        const double r = 0.5 * (1.0 + s.polydispersity * (2.0 * uniform() - 1.0));
+        g.add((i + 0.5) * s.length / n_fixed, 0.5 + 0.1 * (2.0 * uniform() - 1.0), r, Motion::fixed);
+    }
+    // Loose grains on a staggered lattice with spacing dmax: no overlaps whatever the sizes.
+    const int per_row = static_cast<int>(std::floor(s.length / (dmax * 1.01)));
+    const double dx = s.length / per_row, dz = std::sqrt(dx * dx - 0.25 * dx * dx) * 1.01;
+    for (int row = 0;; ++row) {
+        const double zc = 0.65 + dmax + row * dz;  // clear of the fixed layer (centres <= 0.6 d)
+        bool any = false;
+        for (int i = 0; i < per_row; ++i) {
+            const double xc = (i + 0.5 * (row % 2)) * dx;
+            if (zc + 0.5 > bed_top(s, xc)) continue;
+            const double r = 0.5 * (1.0 + s.polydispersity * (2.0 * uniform() - 1.0));
+            g.add(std::fmod(xc + 0.25 * dx, s.length), zc, r, Motion::awake);
+            any = true;
+        }
+        if (!any && zc > 1.0 + s.depth + s.amplitude) break;
+    }
+    return g;
+}
+
+}  // namespace ripples::dem

@@ -1,0 +1,69 @@
+#include "ripples/dem/conditions.hpp"
+#include "ripples/dem/contact_law.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/io/params.hpp"
+#include "ripples/io/output.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace ripples::dem {
+
+double Conditions::viscosity() const { return std::sqrt(density_ratio - 1.0) / galileo; }
+double Conditions::shear_velocity() const { return std::sqrt(shields * (density_ratio - 1.0)); }
+
+void Conditions::validate() const {
+    auto check = [](const char* key, double v, bool ok, const char* allowed) {
+        if (!ok) throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " + io::format_number(v) + ": must be " + allowed);
+    };
+    check("density_ratio", density_ratio, std::isfinite(density_ratio) && density_ratio > 1.0, "> 1 (rho_p/rho_f)");
+    check("galileo", galileo, std::isfinite(galileo) && galileo > 0, "> 0");
+    check("shields", shields, std::isfinite(shields) && shields >= 0 && shields < 10, "in [0, 10)");
+}
+
+Conditions conditions_from_params(const io::Params& p) {
+    if (!p.planet) throw InputError("planet", p.source + ": the DEM needs a [planet] table with density_ratio, galileo, shields");
+    Conditions c;
+    auto need = [&](const char* key, const std::optional<double>& v) {
+        if (!v) throw InputError(std::string("planet.") + key, p.source + ": [planet] has no " + key + " (the DEM needs density_ratio, galileo, shields)");
+        return *v;
+    };
+    c.density_ratio = need("density_ratio", p.planet->density_ratio);
+    c.galileo = need("galileo", p.planet->galileo);
+    c.shields = need("shields", p.planet->shields);
+    c.validate();
+    return c;
+}
+
+double ContactLaw::damping_ratio() const {
+    const double le = std::log(restitution);
+    return -le / std::sqrt(std::numbers::pi * std::numbers::pi + le * le);
+}
+
+double ContactLaw::dashpot(double reduced_mass) const {
+    return 2.0 * damping_ratio() * std::sqrt(reduced_mass * stiffness);
+}
+
+double ContactLaw::contact_time(double reduced_mass) const {
+    const double z = damping_ratio();
+    return std::numbers::pi / (std::sqrt(stiffness / reduced_mass) * std::sqrt(1.0 - z * z));
+}
+
+void ContactLaw::validate() const {
+    auto fail = [](const std::string& key, double v, const char* allowed) {
+        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+    };
+    if (!(std::isfinite(stiffness) && stiffness >= 0)) fail("stiffness", stiffness, ">= 0 (0 = automatic)");
+    if (!(restitution > 0 && restitution <= 1)) fail("restitution", restitution, "in (0, 1]");
+    if (!(friction >= 0 && std::isfinite(friction))) fail("friction", friction, ">= 0");
+}
+
+double stiffness_for_overlap(double impact_speed, double max_overlap) {
+    const double m = std::numbers::pi / 6.0;
+    return m * impact_speed * impact_speed / (max_overlap * max_overlap);
+}
+
+double reference_impact_speed(const Conditions& c) { return 6.0 * c.shear_velocity(); }
+
+}  // namespace ripples::dem

@@ -1,0 +1,358 @@
+#include "ripples/dem/run.hpp"
+
+#include "ripples/calibrate/events.hpp"
+#include "ripples/error.hpp"
+#include "ripples/io/netcdf.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace ripples::dem {
+namespace {
+
+std::string describe(const RunOptions& o) {
+    const SimulationConfig& c = o.config;
+    std::ostringstream s;
+    s.precision(17);
+    s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta " << c.conditions.shields << " L "
+      << c.bed.length << " depth " << c.bed.depth << " poly " << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A "
+      << c.bed.amplitude << " seed " << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
+      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " " << c.sleep.sleep_speed << " "
+      << c.sleep.sleep_time << " " << c.sleep.wake_speed << " " << c.sleep.wake_force << " " << c.sleep.wake_drag << " wind "
+      << c.wind << " " << c.wind_height << " " << c.wind_dz << " " << c.wind_interval << " surface " << c.surface_bin << " "
+      << c.surface_interval << " h " << c.crossing_height << " launch " << c.launch_spacing << " T " << o.time << " settle "
+      << o.settle_time << " avg " << o.average_after << " snap " << o.snapshot_interval;
+    for (double p : c.stress_planes) s << " plane " << p;
+    return s.str();
+}
+
+std::string fingerprint(const std::string& text) {  // FNV-1a, stable across platforms
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+// Driver state beyond the simulation's own: what the outputs accumulate.
+struct Record {
+    bool settled = false;
+    std::vector<calibrate::Crossing> events;
+    std::vector<double> snapshot_t;
+    std::vector<float> snapshot_z;
+    double samples = 0, in_flight = 0, flux = 0, awake_sum = 0, steps_counted = 0, loop_seconds = 0;
+    std::vector<double> u, tau, phi, plane_start;
+    double average_start = -1;
+};
+
+template <class T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
+template <class T> void put_array(std::string& out, const std::vector<T>& v) {
+    put<std::uint64_t>(out, v.size());
+    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+struct Cursor {
+    const std::string& in;
+    std::size_t pos;
+    const std::string& path;
+    template <class T> void get(T& v) {
+        if (pos + sizeof v > in.size()) throw InputError(path + ": truncated checkpoint; delete it to start afresh");
+        std::memcpy(&v, in.data() + pos, sizeof v);
+        pos += sizeof v;
+    }
+    template <class T> void get_array(std::vector<T>& v) {
+        std::uint64_t n = 0;
+        get(n);
+        if (n > (in.size() - pos) / sizeof(T)) throw InputError(path + ": corrupt checkpoint; delete it to start afresh");
+        v.resize(n);
+        std::memcpy(v.data(), in.data() + pos, n * sizeof(T));
+        pos += n * sizeof(T);
+    }
+};
+
+void save_checkpoint(const std::string& path, const std::string& print, const Record& r, const Simulation& sim) {
+    std::string out = "RIPPLES-DEM " + print + "\n";
+    put(out, r.settled);
+    put_array(out, r.events);
+    put_array(out, r.snapshot_t);
+    put_array(out, r.snapshot_z);
+    for (double v : {r.samples, r.in_flight, r.flux, r.awake_sum, r.steps_counted, r.loop_seconds, r.average_start}) put(out, v);
+    put_array(out, r.u);
+    put_array(out, r.tau);
+    put_array(out, r.phi);
+    put_array(out, r.plane_start);
+    const std::vector<char> state = sim.save();
+    put_array(out, state);
+    io::write_atomically(path, out);
+}
+
+bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string head = "RIPPLES-DEM " + print + "\n";
+    if (all.compare(0, head.size(), head) != 0) {
+        std::fprintf(stderr, "dem: %s belongs to another command; starting afresh\n", path.c_str());
+        return false;
+    }
+    Cursor c{all, head.size(), path};
+    c.get(r.settled);
+    c.get_array(r.events);
+    c.get_array(r.snapshot_t);
+    c.get_array(r.snapshot_z);
+    for (double* v : {&r.samples, &r.in_flight, &r.flux, &r.awake_sum, &r.steps_counted, &r.loop_seconds, &r.average_start}) c.get(*v);
+    c.get_array(r.u);
+    c.get_array(r.tau);
+    c.get_array(r.phi);
+    c.get_array(r.plane_start);
+    std::vector<char> state;
+    c.get_array(state);
+    sim.restore(state);
+    return true;
+}
+
+io::Header make_header(const RunOptions& o, const Simulation& sim, const std::string& what) {
+    const SimulationConfig& c = o.config;
+    io::Header h("dem");
+    h.add("content", what)
+        .add("units", "lengths in d (mean grain diameter), time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3, stress in rho_p g d")
+        .add("params", o.params_source)
+        .add("conditions", "rho_p/rho_f = " + io::format_number(c.conditions.density_ratio) + ", Ga = " + io::format_number(c.conditions.galileo) +
+                               ", Theta = " + io::format_number(c.conditions.shields))
+        .add("bed", "L = " + io::format_number(c.bed.length) + " d, depth " + io::format_number(c.bed.depth) + " d, diameters uniform in [" +
+                        io::format_number(1 - c.bed.polydispersity) + ", " + io::format_number(1 + c.bed.polydispersity) + "] d" +
+                        (c.bed.wavelength > 0 ? ", sinusoid lambda = " + io::format_number(c.bed.wavelength) + " d, A = " + io::format_number(c.bed.amplitude) + " d" : ""))
+        .add("contacts", "k_n = " + io::format_number(sim.config().stiffness()) + " rho_p d^2 g, e_n = " + io::format_number(c.contact.restitution) +
+                             ", mu_c = " + io::format_number(c.contact.friction) + ", dt = " + io::format_number(sim.dt()))
+        .add("seed", std::to_string(c.bed.seed))
+        .add("command", o.command);
+    return h;
+}
+
+}  // namespace
+
+void RunOptions::validate() const {
+    config.validate();
+    auto fail = [](const std::string& key, double v, const char* allowed) {
+        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+    };
+    if (!(time > 0 && time <= 1e7)) fail("time", time, "in (0, 1e7] sqrt(d/g)");
+    if (!(settle_time >= 0 && settle_time <= 1e4)) fail("settle-time", settle_time, "in [0, 1e4] sqrt(d/g)");
+    if (!(average_after < time)) fail("average-after", average_after, "< --time (negative: time / 2)");
+    if (!(snapshot_interval > 0)) fail("snapshot-interval", snapshot_interval, "> 0 sqrt(d/g)");
+    if (!(checkpoint_seconds > 0)) fail("checkpoint-interval", checkpoint_seconds, "> 0 s");
+    if (out.empty()) throw InputError("out", "--out DIR is required");
+}
+
+RunSummary run_dem(const RunOptions& o) {
+    o.validate();
+    std::filesystem::create_directories(o.out);
+    const std::string print = fingerprint(describe(o));
+    const std::string checkpoint = o.out + "/checkpoint.bin";
+    Simulation sim(o.config);
+    Record rec;
+    RunSummary summary;
+    summary.resumed = load_checkpoint(checkpoint, print, rec, sim);
+    if (summary.resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.settled_time(rec.settled));
+    if (!rec.settled) {
+        sim.set_wind(false);
+        // Settle until at most 1 % of the grains are awake (or settle_time has passed).
+        const auto settle_steps = static_cast<std::uint64_t>(std::ceil(o.settle_time / sim.dt()));
+        const auto chunk = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.5 / sim.dt()));
+        if (o.progress) std::fprintf(stderr, "dem: %zu grains settling (at most %.1f sqrt(d/g))\n", sim.grains().size(), o.settle_time);
+        for (std::uint64_t done = 0; done < settle_steps;) {
+            const std::uint64_t n = std::min(chunk, settle_steps - done);
+            sim.run(n);
+            done += n;
+            if (o.config.sleep.enabled && static_cast<double>(sim.awake()) <= 0.01 * static_cast<double>(sim.grains().size())) break;
+        }
+        if (o.progress) std::fprintf(stderr, "dem: settled at t = %.2f sqrt(d/g), %zu grains awake\n", sim.time(), sim.awake());
+        sim.crossings().clear();
+        sim.set_wind(o.config.wind);
+        sim.begin_transport();
+        rec.settled = true;
+        rec.plane_start.assign(o.config.stress_planes.size(), 0.0);
+    }
+    const double dt = sim.dt(), L = o.config.bed.length;
+    const auto total = static_cast<std::uint64_t>(std::ceil(o.time / dt));
+    const auto snapshot_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.snapshot_interval / dt)));
+    const auto sample_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.config.surface_interval / dt)));
+    const double average_after = o.average_after < 0 ? 0.5 * o.time : o.average_after;
+    const auto average_step = static_cast<std::uint64_t>(std::llround(average_after / dt));
+    using clock = std::chrono::steady_clock;
+    auto last_checkpoint = clock::now(), last_report = clock::now();
+    const auto started = clock::now();
+    const std::uint64_t first = sim.steps();
+    std::uint64_t done_here = 0;
+    bool stopped = false;
+    while (sim.steps() < total) {
+        const auto t0 = clock::now();
+        const std::uint64_t chunk = std::min<std::uint64_t>(sample_every - sim.steps() % sample_every, total - sim.steps());
+        for (std::uint64_t s = 0; s < chunk; ++s) {
+            sim.step();
+            rec.awake_sum += static_cast<double>(sim.awake());
+        }
+        rec.steps_counted += static_cast<double>(chunk);
+        rec.loop_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+        for (const Crossing& c : sim.crossings()) rec.events.push_back({c.grain, c.t, c.x, c.z, c.vx, c.vz, c.direction});
+        sim.crossings().clear();
+        const std::uint64_t step = sim.steps();
+        if (step % snapshot_every == 0) {
+            rec.snapshot_t.push_back(sim.time());
+            for (double z : sim.surface().heights()) rec.snapshot_z.push_back(static_cast<float>(z));
+        }
+        if (step >= average_step && step % sample_every == 0) {
+            if (rec.average_start < 0) {
+                rec.average_start = sim.time();
+                rec.plane_start = sim.plane_momentum();
+            }
+            const Grains& g = sim.grains();
+            double flying = 0, flux = 0;
+            for (std::size_t i = 0; i < g.size(); ++i) {
+                if (g.motion[i] != Motion::awake) continue;
+                flux += g.mass[i] * g.vx[i];
+                if (g.z[i] > sim.surface().at(g.x[i]) + o.config.crossing_height) flying += 1;
+            }
+            rec.in_flight += flying;
+            rec.flux += flux / L;
+            const std::vector<double>& u = sim.wind().velocity();
+            const std::vector<double> tau = sim.wind().fluid_stress(sim.surface().mean());
+            const std::vector<double>& phi = sim.phi();
+            if (rec.u.empty()) {
+                rec.u.assign(u.size(), 0.0);
+                rec.tau.assign(tau.size(), 0.0);
+                rec.phi.assign(phi.size(), 0.0);
+            }
+            for (std::size_t k = 0; k < u.size(); ++k) rec.u[k] += u[k];
+            for (std::size_t k = 0; k < tau.size(); ++k) rec.tau[k] += tau[k];
+            for (std::size_t k = 0; k < phi.size(); ++k) rec.phi[k] += phi[k];
+            rec.samples += 1;
+        }
+        ++done_here;
+        const auto now = clock::now();
+        if (o.progress && (now - last_report > std::chrono::seconds(2) || step == total)) {
+            last_report = now;
+            const double elapsed = std::chrono::duration<double>(now - started).count();
+            const double rate = static_cast<double>(step - first) / std::max(elapsed, 1e-9);
+            std::fprintf(stderr, "dem: t = %.1f / %.1f sqrt(d/g) (%.1f%%), %zu awake, %zu crossings, %.0f steps/s, ETA %.0f s\n", sim.time(),
+                         o.time, 100.0 * step / total, sim.awake(), rec.events.size(), rate,
+                         static_cast<double>(total - step) / std::max(rate, 1e-9));
+        }
+        if (now - last_checkpoint > std::chrono::duration<double>(o.checkpoint_seconds)) {
+            save_checkpoint(checkpoint, print, rec, sim);
+            last_checkpoint = now;
+        }
+        if (o.stop_after_steps && step - first >= o.stop_after_steps) {
+            stopped = true;
+            break;
+        }
+    }
+    save_checkpoint(checkpoint, print, rec, sim);
+    summary.finished = !stopped;
+
+    const Grains& g = sim.grains();
+    summary.grains = g.size();
+    summary.steps = sim.steps();
+    summary.time = sim.time();
+    summary.dt = dt;
+    summary.stiffness = sim.config().stiffness();
+    summary.loop_seconds = rec.loop_seconds;
+    summary.mean_awake = rec.awake_sum / std::max(1.0, rec.steps_counted);
+    summary.particle_steps_per_second = static_cast<double>(g.size()) * rec.steps_counted / std::max(rec.loop_seconds, 1e-12);
+    summary.awake_particle_steps_per_second = rec.awake_sum / std::max(rec.loop_seconds, 1e-12);
+    summary.max_overlap = sim.max_overlap();
+    summary.packing = sim.packing();
+    const double samples = std::max(1.0, rec.samples);
+    summary.moving_grains_per_area = rec.in_flight / samples / L;
+    summary.mass_flux = rec.flux / samples;
+    for (const auto& e : rec.events) (e.direction > 0 ? summary.lift_offs : summary.impacts) += 1;
+    summary.crossings = static_cast<double>(rec.events.size());
+    const MomentumBudget& b = sim.budget();
+    summary.momentum_imbalance = b.top > 0 ? std::abs(sim.momentum_imbalance()) / b.top : 0.0;
+
+    // Outputs.
+    const double rho_us2 = o.config.conditions.top_stress();
+    const WindColumn& wind = sim.wind();
+    {
+        calibrate::EventLog log;
+        log.length = L;
+        log.crossings = rec.events;
+        calibrate::write_event_log(o.out + "/events.csv", log,
+                                   make_header(o, sim, "crossings of the plane " + io::format_number(o.config.crossing_height) +
+                                                           " d above the surface coarse-grained over " + io::format_number(o.config.surface_bin) + " d").render());
+    }
+    {
+        io::SpaceTime st;
+        st.time_long_name = "time in units of sqrt(d/g) (DEM time)";
+        const std::size_t nb = sim.surface().heights().size();
+        for (std::size_t b2 = 0; b2 < nb; ++b2) st.x.push_back((static_cast<double>(b2) + 0.5) * sim.surface().bin());
+        st.t = rec.snapshot_t;
+        st.z = rec.snapshot_z;
+        for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
+                 {"title", "ripples dem: coarse-grained bed surface Z(x, t)"}, {"source", "ripples " + io::version() + " dem"},
+                 {"units_note", "x and z in d, t in sqrt(d/g)"}, {"seed", std::to_string(o.config.bed.seed)}, {"command", o.command},
+                 {"params", o.params_source}})
+            st.attributes[k] = v;
+        if (!st.t.empty()) io::write_spacetime(o.out + "/surface.nc", st);
+    }
+    std::ostringstream wcsv, scsv;
+    io::Header wh = make_header(o, sim, "time-averaged wind over " + io::format_number(rec.samples) + " samples from t = " + io::format_number(rec.average_start));
+    wh.add("columns", "z (d, cell centre; tau at the cell's lower face), u (sqrt(g d)), tau_fluid (rho_p g d), phi (grain volume fraction)");
+    wcsv << wh.render() << "z,u,tau_fluid,phi\n";
+    for (std::size_t k = 0; k < rec.u.size(); ++k)
+        wcsv << io::format_number((k + 0.5) * wind.dz()) << ',' << io::format_number(rec.u[k] / samples) << ','
+             << io::format_number(rec.tau[k] / samples) << ',' << io::format_number(rec.phi[k] / samples) << '\n';
+    io::write_atomically(o.out + "/wind.csv", wcsv.str());
+    io::Header sh = make_header(o, sim, "stress balance over the averaging window");
+    sh.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (m vx carried down minus up, per area and time), their sum / (rho_f u*^2)");
+    scsv << sh.render() << "height,tau_fluid,tau_grains,sum_over_top\n";
+    const double window = sim.time() - rec.average_start;
+    for (std::size_t p = 0; p < o.config.stress_planes.size() && rec.samples > 0 && window > 0; ++p) {
+        const double zp = sim.surface().mean() + o.config.stress_planes[p];
+        const auto face = std::min(rec.tau.size() - 1, static_cast<std::size_t>(std::llround(zp / wind.dz())));
+        const double tf = rec.tau[face] / samples;
+        const double tg = (sim.plane_momentum()[p] - rec.plane_start[p]) / (L * window);
+        const double ratio = (tf + tg) / rho_us2;
+        summary.stress_balance_max_deviation = std::max(summary.stress_balance_max_deviation, std::abs(ratio - 1.0));
+        scsv << io::format_number(o.config.stress_planes[p]) << ',' << io::format_number(tf) << ',' << io::format_number(tg) << ','
+             << io::format_number(ratio) << '\n';
+    }
+    io::write_atomically(o.out + "/stress.csv", scsv.str());
+    io::write_atomically(o.out + "/summary.json", summary.json(o).str() + "\n");
+    return summary;
+}
+
+io::JsonObject RunSummary::json(const RunOptions& o) const {
+    io::JsonObject j;
+    j.add("grains", static_cast<long long>(grains))
+        .add("steps", static_cast<long long>(steps))
+        .add("time", time)
+        .add("dt", dt)
+        .add("stiffness", stiffness)
+        .add("particle_steps_per_second", particle_steps_per_second)
+        .add("awake_particle_steps_per_second", awake_particle_steps_per_second)
+        .add("loop_seconds", loop_seconds)
+        .add("mean_awake", mean_awake)
+        .add("max_overlap", max_overlap)
+        .add("packing", packing)
+        .add("moving_grains_per_area", moving_grains_per_area)
+        .add("mass_flux", mass_flux)
+        .add("impacts", impacts)
+        .add("lift_offs", lift_offs)
+        .add("stress_balance_max_deviation", stress_balance_max_deviation)
+        .add("momentum_imbalance", momentum_imbalance)
+        .add("resumed", resumed ? "true" : "false")
+        .add("finished", finished ? "true" : "false")
+        .add("shields", o.config.conditions.shields)
+        .add("out", o.out);
+    return j;
+}
+
+}  // namespace ripples::dem

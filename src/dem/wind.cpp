@@ -1,0 +1,157 @@
+#include "ripples/dem/wind.hpp"
+
+#include "ripples/error.hpp"
+
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_vector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ripples::dem {
+namespace {
+
+// d sqrt(l)/dz of the mixing-length equation, finite at l = 0 (the non-trivial branch):
+// with s = sqrt(l), q = s sqrt(u/(R_c nu)): ds/dz = (kappa/2) sqrt(u/(R_c nu)) (1 - e^-q)/q.
+double mixing_slope(double s, double u, double nu) {
+    const double a = std::sqrt(std::max(u, 0.0) / (mixing_reynolds * nu));
+    const double q = s * a;
+    const double g = q < 1e-8 ? 1.0 - 0.5 * q : -std::expm1(-q) / q;
+    return 0.5 * von_karman * a * g;
+}
+
+}  // namespace
+
+WindColumn::WindColumn(const Conditions& c, double height, double dz) : c_(c), dz_(dz) {
+    if (!(dz > 0 && height > 10 * dz)) throw InputError("wind-dz", "wind column: height must exceed 10 cells");
+    u_.assign(static_cast<std::size_t>(std::ceil(height / dz)), 0.0);
+}
+
+double WindColumn::at(double z) const {
+    const double s = z / dz_ - 0.5;
+    if (s <= 0) return std::max(0.0, u_[0] * (z / (0.5 * dz_)));  // linear to u = 0 at the wall
+    const std::size_t k = static_cast<std::size_t>(s);
+    if (k + 1 >= u_.size()) return u_.back();
+    const double w = s - static_cast<double>(k);
+    return u_[k] + w * (u_[k + 1] - u_[k]);
+}
+
+std::vector<double> WindColumn::mixing_length(double surface) const {
+    const std::size_t n = u_.size();
+    std::vector<double> l(n + 1, 0.0);
+    const double nu = c_.viscosity();
+    double s = 0, z = surface;
+    for (std::size_t k = 0; k <= n; ++k) {
+        const double face = static_cast<double>(k) * dz_;
+        if (face <= surface) continue;
+        // Midpoint steps from z to the face, u interpolated from the cell centres.
+        const int sub = 4;
+        const double h = (face - z) / sub;
+        for (int i = 0; i < sub; ++i) {
+            const double k1 = mixing_slope(s, at(z), nu);
+            const double k2 = mixing_slope(s + 0.5 * h * k1, at(z + 0.5 * h), nu);
+            s += h * k2;
+            z += h;
+        }
+        l[k] = s * s;
+    }
+    return l;
+}
+
+std::vector<double> WindColumn::fluid_stress(double surface) const {
+    const std::size_t n = u_.size();
+    const std::vector<double> l = mixing_length(surface);
+    const double rho = c_.fluid_density(), nu = c_.viscosity();
+    std::vector<double> tau(n + 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double grad = k == 0 ? u_[0] / (0.5 * dz_) : (u_[k] - u_[k - 1]) / dz_;
+        tau[k] = rho * (nu + l[k] * l[k] * std::abs(grad)) * grad;
+    }
+    tau[n] = c_.top_stress();
+    return tau;
+}
+
+double WindColumn::wall_stress() const {
+    return c_.fluid_density() * c_.viscosity() * u_[0] / (0.5 * dz_);
+}
+
+void WindColumn::set_clear_fluid_profile(double surface) {
+    // (nu + l^2 u') u' = u*^2  =>  u' = 2 u*^2 / (nu + sqrt(nu^2 + 4 l^2 u*^2)); RK4 in (u, s = sqrt l).
+    const double nu = c_.viscosity(), us2 = c_.shear_velocity() * c_.shear_velocity();
+    auto rhs = [&](double u, double s, double& du, double& ds) {
+        const double l = s * s;
+        du = 2.0 * us2 / (nu + std::sqrt(nu * nu + 4.0 * l * l * us2));
+        ds = mixing_slope(s, u, nu);
+    };
+    double z = surface, u = 0, s = 0;
+    for (std::size_t k = 0; k < u_.size(); ++k) {
+        const double centre = (static_cast<double>(k) + 0.5) * dz_;
+        if (centre <= surface) { u_[k] = 0; continue; }
+        const int sub = 16;
+        const double h = (centre - z) / sub;
+        for (int i = 0; i < sub; ++i) {
+            double a1, b1, a2, b2, a3, b3, a4, b4;
+            rhs(u, s, a1, b1);
+            rhs(u + 0.5 * h * a1, s + 0.5 * h * b1, a2, b2);
+            rhs(u + 0.5 * h * a2, s + 0.5 * h * b2, a3, b3);
+            rhs(u + h * a3, s + h * b3, a4, b4);
+            u += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+            s += h / 6 * (b1 + 2 * b2 + 2 * b3 + b4);
+            z += h;
+        }
+        u_[k] = u;
+    }
+}
+
+WindStepBudget WindColumn::step(double dt, double surface, const std::vector<double>& phi, const std::vector<double>& force,
+                                const std::vector<double>& resting) {
+    const std::size_t n = u_.size();
+    if (phi.size() != n || force.size() != n || resting.size() != n) throw std::logic_error("WindColumn::step: size mismatch");
+    const std::vector<double> l = mixing_length(surface);
+    const double rho = c_.fluid_density(), nu = c_.viscosity();
+    std::vector<double> coupling(n);  // D_k = rho nu_eff(face k) / (dz * distance between the nodes)
+    for (std::size_t k = 0; k < n; ++k) {
+        const double gap = k == 0 ? 0.5 * dz_ : dz_;
+        const double grad = (u_[k] - (k == 0 ? 0.0 : u_[k - 1])) / gap;
+        coupling[k] = rho * (nu + l[k] * l[k] * std::abs(grad)) / (dz_ * gap);
+    }
+    gsl_vector* diag = gsl_vector_alloc(n);
+    gsl_vector* off = gsl_vector_alloc(n - 1);
+    gsl_vector* rhs = gsl_vector_alloc(n);
+    gsl_vector* x = gsl_vector_alloc(n);
+    std::vector<double> inertia(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        inertia[k] = rho * std::max(0.1, 1.0 - phi[k]) / dt;
+        double d = inertia[k] + resting[k] + coupling[k];
+        if (k + 1 < n) {
+            d += coupling[k + 1];
+            gsl_vector_set(off, k, -coupling[k + 1]);
+        }
+        gsl_vector_set(diag, k, d);
+        double r = inertia[k] * u_[k] - force[k];
+        if (k + 1 == n) r += c_.top_stress() / dz_;
+        gsl_vector_set(rhs, k, r);
+    }
+    const int status = gsl_linalg_solve_symm_tridiag(diag, off, rhs, x);
+    WindStepBudget b;
+    if (status == 0) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const double un = gsl_vector_get(x, k);
+            b.change += inertia[k] * dt * (un - u_[k]) * dz_;
+            b.resting += resting[k] * un * dz_ * dt;
+            b.moving += force[k] * dz_ * dt;
+            u_[k] = un;
+        }
+        b.wall = coupling[0] * dz_ * u_[0] * dt;  // tau_0 = rho nu_eff u_0 / (dz/2)
+        b.top = c_.top_stress() * dt;
+    }
+    gsl_vector_free(diag);
+    gsl_vector_free(off);
+    gsl_vector_free(rhs);
+    gsl_vector_free(x);
+    if (status != 0) throw std::runtime_error("wind: tridiagonal solve failed");
+    return b;
+}
+
+}  // namespace ripples::dem

@@ -1,0 +1,237 @@
+// DEM: contact law, drag, wind profile, bookkeeping, determinism (issue 5, deliverable 2).
+#include "ripples/dem/run.hpp"
+#include "ripples/dem/simulation.hpp"
+#include "ripples/error.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ripples::dem;
+
+namespace {
+
+SimulationConfig quiet_config(double length = 50) {
+    SimulationConfig c;
+    c.conditions = {1e12, 1e6, 0.017};  // a fluid so thin that drag does not matter during a collision
+    c.bed.length = length;
+    c.wind = false;
+    c.sleep.enabled = false;
+    c.contact.stiffness = 2e5;
+    c.launch_spacing = 0;
+    return c;
+}
+
+// Overlap of grains 0 and 1 (no periodic wrap needed in these set-ups).
+double overlap(const Grains& g) {
+    return g.radius[0] + g.radius[1] - std::hypot(g.x[0] - g.x[1], g.z[0] - g.z[1]);
+}
+
+}  // namespace
+
+TEST(DemContact, BinaryCollisionRestitution) {
+    for (double e : {0.9, 0.5}) {
+        SimulationConfig c = quiet_config();
+        c.contact.restitution = e;
+        Grains g;
+        g.add(20.0, 30.0, 0.5, Motion::awake);
+        g.add(21.2, 30.0, 0.45, Motion::awake);  // unequal sizes: the reduced mass matters
+        g.vx[0] = 1.0;
+        g.vx[1] = -1.0;
+        Simulation sim(c, g);
+        bool touched = false;
+        for (int s = 0; s < 200000; ++s) {
+            sim.step();
+            if (overlap(sim.grains()) > 0) touched = true;
+            else if (touched) break;
+        }
+        ASSERT_TRUE(touched);
+        const Grains& a = sim.grains();
+        const double restitution = (a.vx[1] - a.vx[0]) / 2.0;
+        // Symplectic Euler at dt = t_c/20: the error is O(dt/t_c) ~ 1 %.
+        EXPECT_NEAR(restitution, e, 0.01 * e) << "e_n = " << e;
+        // Momentum conserved exactly by the pair forces.
+        EXPECT_NEAR(a.mass[0] * a.vx[0] + a.mass[1] * a.vx[1], a.mass[0] - a.mass[1], 1e-9);
+    }
+}
+
+TEST(DemContact, GrainOnFixedGrainRestitution) {
+    SimulationConfig c = quiet_config();
+    Grains g;
+    g.add(25.0, 0.5, 0.5, Motion::fixed);
+    g.add(25.0, 1.6, 0.5, Motion::awake);
+    g.vz[1] = -5.0;
+    Simulation sim(c, g);
+    double before = 0;
+    bool touched = false;
+    for (int s = 0; s < 200000; ++s) {
+        const double v = sim.grains().vz[1];
+        sim.step();
+        if (overlap(sim.grains()) > 0) {
+            if (!touched) before = v;
+            touched = true;
+        } else if (touched) {
+            break;
+        }
+    }
+    ASSERT_TRUE(touched);
+    EXPECT_NEAR(sim.grains().vz[1] / -before, 0.9, 0.009);
+    EXPECT_LT(sim.max_overlap(), 5.0 * std::sqrt(sim.grains().mass[1] / 2e5) * 1.01);  // v sqrt(m/k) bound
+}
+
+TEST(DemContact, CoulombCapOnSlidingGrain) {
+    // A grain sliding on a fixed grain's top feels at most mu F_n backwards.
+    SimulationConfig c = quiet_config();
+    Grains g;
+    g.add(25.0, 0.5, 0.5, Motion::fixed);
+    g.add(25.0, 1.4995, 0.5, Motion::awake);
+    g.vx[1] = 3.0;
+    Simulation sim(c, g);
+    const double v0 = sim.grains().vx[1];
+    sim.step();
+    const double dv = sim.grains().vx[1] - v0;
+    const double fn = 2e5 * 0.0005;
+    EXPECT_LT(dv, 0.0);
+    EXPECT_LE(std::abs(dv) * sim.grains().mass[1] / sim.dt(), 0.5 * fn * 1.05 + 1e-9);
+}
+
+TEST(DemDrag, FallingGrainReachesTerminalVelocity) {
+    SimulationConfig c = quiet_config(200);
+    c.conditions = {50, 40, 0.036};  // Venus: a short relaxation time
+    c.contact.stiffness = 1e3;       // no contacts here: a soft spring allows a long step
+    Grains g;
+    g.add(100.0, 5000.0, 0.5, Motion::awake);
+    Simulation sim(c, g);
+    const Conditions& k = c.conditions;
+    const double m = std::numbers::pi / 6.0;
+    // Terminal speed: drag_coefficient(v) v = m g' (Brent root).
+    gsl_function f;
+    struct P { double rho, nu, w; } p{k.fluid_density(), k.viscosity(), m * k.reduced_gravity()};
+    f.function = [](double v, void* q) {
+        const auto* pp = static_cast<const P*>(q);
+        return drag_coefficient(pp->rho, pp->nu, 1.0, v) * v - pp->w;
+    };
+    f.params = &p;
+    gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    gsl_root_fsolver_set(s, &f, 1e-6, 1e3);
+    for (int it = 0; it < 200; ++it) {
+        gsl_root_fsolver_iterate(s);
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-12) == GSL_SUCCESS) break;
+    }
+    const double terminal = gsl_root_fsolver_root(s);
+    gsl_root_fsolver_free(s);
+    const auto steps = static_cast<int>(300.0 / sim.dt());
+    sim.run(static_cast<std::uint64_t>(steps));
+    EXPECT_NEAR(-sim.grains().vz[0], terminal, 1e-3 * terminal);
+    EXPECT_GT(terminal, 1.0);
+}
+
+TEST(DemWind, ClearFluidProfileFollowsLawOfTheWall) {
+    const Conditions c{2000, 10, 0.017};
+    WindColumn w(c, 600, 0.05);
+    w.set_clear_fluid_profile(0.0);
+    const double us = c.shear_velocity(), nu = c.viscosity();
+    // Viscous sublayer z+ = z u*/nu < 0.5: u = u*^2 z / nu.
+    const double z1 = 0.3 * nu / us;
+    EXPECT_NEAR(w.at(z1), us * us * z1 / nu, 0.02 * us * us * z1 / nu);
+    // Log layer: z du/dz -> u*/kappa once z+ > 200.
+    for (double zp : {300.0, 600.0}) {
+        const double z = zp * nu / us, h = 0.5;
+        const double slope = z * (w.at(z + h) - w.at(z - h)) / (2 * h);
+        EXPECT_NEAR(slope, us / von_karman, 0.03 * us / von_karman) << "z+ = " << zp;
+    }
+    // Fluid stress equals rho u*^2 everywhere in the steady clear-fluid state.
+    const std::vector<double> tau = w.fluid_stress(0.0);
+    for (std::size_t k = 1; k < tau.size(); k += 97) EXPECT_NEAR(tau[k], c.top_stress(), 0.02 * c.top_stress()) << k;
+}
+
+TEST(DemWind, TimeSteppingConvergesToTheClearFluidProfile) {
+    const Conditions c{200, 14, 0.032};
+    WindColumn w(c, 100, 0.5), ref(c, 100, 0.5);
+    ref.set_clear_fluid_profile(0.0);
+    const std::vector<double> zero(w.cells(), 0.0);
+    double change = 0, input = 0, out = 0;
+    for (int s = 0; s < 4000; ++s) {
+        const WindStepBudget b = w.step(0.5, 0.0, zero, zero, zero);
+        change += b.change;
+        input += b.top;
+        out += b.wall;
+    }
+    for (std::size_t k = 0; k < w.cells(); k += 20) EXPECT_NEAR(w.velocity()[k], ref.velocity()[k], 0.01 * ref.velocity()[k] + 1e-9) << k;
+    EXPECT_NEAR(change, input - out, 1e-9 * input);  // the step's budget closes
+}
+
+TEST(DemBed, SinusoidalBedAndInputChecks) {
+    BedSpec b;
+    b.length = 200;
+    b.depth = 8;
+    b.wavelength = 100;
+    b.amplitude = 2;
+    const Grains g = make_bed(b);
+    double crest = 0, trough = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        if (g.x[i] < 5 || g.x[i] > 195) crest = std::max(crest, g.z[i]);
+        if (std::abs(g.x[i] - 50) < 5) trough = std::max(trough, g.z[i]);
+    }
+    EXPECT_NEAR(crest - trough, 4.0, 1.3);
+    b.wavelength = 70;  // not a divisor of 200
+    EXPECT_THROW(make_bed(b), ripples::InputError);
+    b.wavelength = 100;
+    b.amplitude = 9;
+    EXPECT_THROW(make_bed(b), ripples::InputError);
+}
+
+class DemTransport : public ::testing::Test {
+protected:
+    static SimulationConfig config(int threads) {
+        SimulationConfig c;
+        c.conditions = {2000, 10, 0.03};
+        c.bed.length = 60;
+        c.bed.depth = 6;
+        c.launch_spacing = 6;
+        c.threads = threads;
+        c.stress_planes = {1, 5};
+        return c;
+    }
+};
+
+TEST_F(DemTransport, MomentumAndMassBookkeepingClose) {
+    Simulation sim(config(1));
+    sim.run(3000);
+    sim.begin_transport();
+    const std::size_t n = sim.grains().size();
+    sim.run(6000);
+    EXPECT_EQ(sim.grains().size(), n);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(std::isfinite(sim.grains().x[i] + sim.grains().z[i]));
+    EXPECT_GT(sim.budget().top, 0.0);
+    const MomentumBudget& b = sim.budget();
+    EXPECT_LT(std::abs(sim.momentum_imbalance()), 1e-9 * sim.budget().top + 1e-12)
+        << "grains " << sim.grain_momentum() - b.grains0 << " fluid " << sim.fluid_momentum_change() << " top " << b.top << " wall " << b.wall
+        << " fixed " << b.fixed << " resting " << b.resting << " slept " << b.slept << " drag " << b.drag_on_fluid;
+}
+
+TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
+    SimulationConfig c = config(1);
+    c.bed.length = 160;  // > 512 awake grains while settling, so the parallel loops run
+    Simulation one(c);
+    c.threads = 2;
+    Simulation two(c);
+    one.run(1500);
+    two.run(1500);
+    EXPECT_GT(one.awake(), 512u);
+    ASSERT_EQ(one.grains().z, two.grains().z);
+    one.begin_transport();
+    two.begin_transport();
+    one.run(1000);
+    const std::vector<char> state = one.save();
+    one.run(1000);
+    Simulation resumed(c);
+    resumed.restore(state);
+    resumed.run(1000);
+    EXPECT_EQ(one.grains().x, resumed.grains().x);
+    EXPECT_EQ(one.grains().vz, resumed.grains().vz);
+    EXPECT_EQ(one.wind().velocity(), resumed.wind().velocity());
+}
