@@ -8,3 +8,7 @@ add_executable(ripples_bench_splash bench_splash.cpp)
 target_link_libraries(ripples_bench_splash PRIVATE ripples benchmark::benchmark ripples_warnings)
 target_compile_definitions(ripples_bench_splash PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(ripples_bench_splash PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(ripples_bench_dem bench_dem.cpp)
+target_link_libraries(ripples_bench_dem PRIVATE ripples benchmark::benchmark ripples_warnings)
+set_target_properties(ripples_bench_dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -36,6 +36,7 @@ add_library(ripples
   dem/simulation.cpp
   dem/simulation_state.cpp
   dem/run.cpp
+  dem/lammps_data.cpp
 )
 target_include_directories(ripples
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated

@@ -60,7 +60,8 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();
     cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
     cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")->capture_default_str();
-    cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 300 d (600 d if Ga < 5)")->capture_default_str();
+    cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 100 d (300 d if Ga < 5); grains above see u(top)")->capture_default_str();
+    cmd->add_option("--wind-start", c.wind_start, "initial wind: clear-fluid profile at this fraction of u*")->capture_default_str();
     cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
     cmd->add_option("--wind-interval", c.wind_interval, "time between wind updates (sqrt(d/g))")->capture_default_str();
     cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");

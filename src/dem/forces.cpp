@@ -1,17 +1,56 @@
-// The force kernel: gravity, drag and contacts on every awake grain (contact_law.hpp).
+// The force kernel: gravity, drag and contacts on every awake grain (contact_law.hpp), over
+// Verlet neighbour lists (all grains within r_i + r_j + skin, resting and fixed ones too),
+// rebuilt when some awake grain has moved more than skin/2 since its list was made.
 // Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
-// loop runs in parallel without races and the sums' order is that of the cell lists.
+// loops run in parallel without races and the sums' order does not depend on the threads.
 #include "ripples/dem/simulation.hpp"
 
-#include <atomic>
 #include <cmath>
+#include <stdexcept>
 
 namespace ripples::dem {
 
+void Simulation::build_list(int i) {
+    const auto si = static_cast<std::size_t>(i);
+    const double xi = g_.x[si], zi = g_.z[si], reach = g_.radius[si] + skin_, L = config_.bed.length, half = 0.5 * L;
+    int* out = &neighbours_[si * list_capacity];
+    int count = 0;
+    CellGrid::Neighbour nb[9];
+    const int nn = cells_.neighbours(cells_.cell_of(xi, zi), nb);
+    for (int c = 0; c < nn; ++c) {
+        for (int j = cells_.head(nb[c].cell); j >= 0; j = cells_.next(j)) {
+            if (j == i) continue;
+            const auto sj = static_cast<std::size_t>(j);
+            double dx = xi - g_.x[sj];
+            if (dx > half) dx -= L;
+            else if (dx < -half) dx += L;
+            const double dz = zi - g_.z[sj], r = reach + g_.radius[sj];
+            if (dx * dx + dz * dz >= r * r) continue;
+            if (count == list_capacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
+            out[count++] = j;
+        }
+    }
+    list_count_[si] = count;
+    ref_x_[si] = xi;
+    ref_z_[si] = zi;
+}
+
+void Simulation::rebuild_lists() {
+    for (const int i : awake_) {
+        const int c = cells_.cell_of(g_.x[static_cast<std::size_t>(i)], g_.z[static_cast<std::size_t>(i)]);
+        if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
+    }
+    const auto n_awake = static_cast<long>(awake_.size());
+#pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
+    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)]);
+    lists_stale_ = false;
+}
+
 void Simulation::compute_forces() {
+    if (lists_stale_) rebuild_lists();
     const double k = stiffness_, two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_), mu = config_.contact.friction;
     const double gr = config_.conditions.reduced_gravity(), rho_f = config_.conditions.fluid_density();
-    const double nu = config_.conditions.viscosity();
+    const double nu = config_.conditions.viscosity(), dt = dt_, L = config_.bed.length, half = 0.5 * L;
     const bool wind = config_.wind;
     const double wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed, wake_force = config_.sleep.wake_force * gr;
     const auto n_awake = static_cast<long>(awake_.size());
@@ -22,6 +61,7 @@ void Simulation::compute_forces() {
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
+        const auto si = static_cast<std::size_t>(i);
         const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = M[i];
         double fx = 0, fz = -mi * gr, tq = 0, fixed_x = 0, resting_x = 0;
         {  // drag; without wind the fluid is at rest
@@ -29,67 +69,102 @@ void Simulation::compute_forces() {
             const double c = drag_coefficient(rho_f, nu, 2.0 * ri, std::sqrt(rx * rx + rz * rz));
             fx += c * rx;
             fz += c * rz;
-            drag_x_[static_cast<std::size_t>(i)] = c * rx;
+            drag_sum_[si] += c * rx;
         }
         const bool fast = vxi * vxi + vzi * vzi > wake_speed2;
         int contacts = 0;
-        CellGrid::Neighbour nb[9];
-        const int nn = cells_.neighbours(cells_.cell(i), nb);
-        for (int c = 0; c < nn; ++c) {
-            for (int j = cells_.head(nb[c].cell); j >= 0; j = cells_.next(j)) {
-                if (j == i) continue;
-                const double dx = xi - (X[j] + nb[c].shift), dz = zi - Z[j], rs = ri + R[j];
-                const double d2 = dx * dx + dz * dz;
-                if (d2 >= rs * rs || d2 == 0.0) continue;
-                const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
-                const Motion mj = MO[j];
-                const double meff = mj == Motion::fixed ? mi : mi * M[j] / (mi + M[j]);
-                const double gamma = two_zeta_sqrt_k * std::sqrt(meff);
-                const double vrx = vxi - VX[j], vrz = vzi - VZ[j];
-                const double fn = k * delta - gamma * (vrx * nx + vrz * nz);
-                const double vt = -vrx * nz + vrz * nx - ri * wi - R[j] * W[j];  // tangent t = (-n_z, n_x)
-                const double ft = -std::copysign(std::fmin(gamma * std::fabs(vt), mu * std::fabs(fn)), vt);
-                const double Fx = fn * nx - ft * nz, Fz = fn * nz + ft * nx;
-                fx += Fx;
-                fz += Fz;
-                tq -= ri * ft;
-                ++contacts;
-                overlap = std::fmax(overlap, delta);
-                if (mj == Motion::fixed) fixed_x += Fx;
-                else if (mj == Motion::asleep) {
-                    resting_x += Fx;
-                    if (fast || fn > wake_force * mi) std::atomic_ref<std::uint8_t>(wake_[static_cast<std::size_t>(j)]).store(1, std::memory_order_relaxed);
-                }
+        std::uint32_t wakes = 0;
+        const int* list = &neighbours_[si * list_capacity];
+        const int count = list_count_[si];
+        for (int n = 0; n < count; ++n) {
+            const int j = list[n];
+            double dx = xi - X[j];
+            if (dx > half) dx -= L;
+            else if (dx < -half) dx += L;
+            const double dz = zi - Z[j], rs = ri + R[j];
+            const double d2 = dx * dx + dz * dz;
+            if (d2 >= rs * rs || d2 == 0.0) continue;
+            const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
+            const Motion mj = MO[j];
+            const double meff = mj == Motion::fixed ? mi : mi * M[j] / (mi + M[j]);
+            const double gamma = two_zeta_sqrt_k * std::sqrt(meff);
+            const double vrx = vxi - VX[j], vrz = vzi - VZ[j];
+            const double fn = k * delta - gamma * (vrx * nx + vrz * nz);
+            const double vt = -vrx * nz + vrz * nx - ri * wi - R[j] * W[j];  // tangent t = (-n_z, n_x)
+            const double viscous = gamma * std::fabs(vt), coulomb = mu * std::fabs(fn);
+            const double ft = -std::copysign(viscous < coulomb ? viscous : coulomb, vt);
+            const double Fx = fn * nx - ft * nz, Fz = fn * nz + ft * nx;
+            fx += Fx;
+            fz += Fz;
+            tq -= ri * ft;
+            ++contacts;
+            if (delta > overlap) overlap = delta;
+            if (mj == Motion::fixed) fixed_x += Fx;
+            else if (mj == Motion::asleep) {
+                resting_x += Fx;
+                if (fast || fn > wake_force * mi) wakes |= 1u << n;
             }
         }
-        const auto si = static_cast<std::size_t>(i);
         fx_[si] = fx;
         fz_[si] = fz;
         torque_[si] = tq;
-        fixed_x_[si] = fixed_x;
-        resting_x_[si] = resting_x;
+        fixed_sum_[si] += fixed_x * dt;
+        resting_sum_[si] += resting_x * dt;
         contacts_[si] = static_cast<std::uint8_t>(contacts > 255 ? 255 : contacts);
+        wake_mask_[si] = wakes;
     }
     max_overlap_ = overlap;
 }
 
 void Simulation::integrate() {
-    const double dt = dt_, L = config_.bed.length;
+    const double dt = dt_, L = config_.bed.length, half = 0.5 * L, limit = 0.25 * skin_ * skin_;
+    const double h = config_.crossing_height, lo = surface_.lowest() + h, hi = surface_.highest() + h;
+    const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
+    const float sleep_time = static_cast<float>(config_.sleep.sleep_time);
+    const bool sleep = config_.sleep.enabled, planes = !config_.stress_planes.empty();
+    const double plane_lo = surface_.mean() + (planes ? config_.stress_planes.front() : 0.0);
+    const double plane_hi = surface_.mean() + (planes ? config_.stress_planes.back() : 0.0);
     const auto n_awake = static_cast<long>(awake_.size());
-#pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
+    double moved = 0;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const auto i = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);
-        old_x_[i] = g_.x[i];
-        old_z_[i] = g_.z[i];
-        g_.vx[i] += fx_[i] / g_.mass[i] * dt;
-        g_.vz[i] += fz_[i] / g_.mass[i] * dt;
-        g_.spin[i] += torque_[i] / g_.inertia[i] * dt;
-        double x = g_.x[i] + g_.vx[i] * dt;
+        const double x0 = g_.x[i], z0 = g_.z[i];
+        old_x_[i] = x0;
+        old_z_[i] = z0;
+        const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
+        const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
+        g_.vx[i] = vx;
+        g_.vz[i] = vz;
+        g_.spin[i] = w;
+        double x = x0 + vx * dt;
         if (x >= L) x -= L;
         if (x < 0) x += L;
+        const double z = z0 + vz * dt;
         g_.x[i] = x;
-        g_.z[i] += g_.vz[i] * dt;
+        g_.z[i] = z;
+        double dx = x - ref_x_[i];
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz;
+        if (d2 > moved) moved = d2;
+        // Flags for the serial pass: near the crossing plane or a stress plane, falling asleep.
+        std::uint8_t f = 0;
+        const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
+        if (zh > lo && zl < hi) f |= 1;
+        if (planes && zh > plane_lo && zl < plane_hi) f |= 2;
+        if (sleep) {
+            const double rw = g_.radius[i] * w;
+            if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
+                g_.calm_time[i] += static_cast<float>(dt);
+                if (g_.calm_time[i] >= sleep_time) f |= 4;
+            } else {
+                g_.calm_time[i] = 0;
+            }
+        }
+        flags_[i] = f;
     }
+    if (moved > limit) lists_stale_ = true;
 }
 
 }  // namespace ripples::dem

@@ -8,6 +8,36 @@
 #include <numbers>
 
 namespace ripples::dem {
+namespace {
+
+// Spread `amount` over the wind cells a sphere (centre zc, radius r) occupies, in proportion
+// to its volume in each; the part above the column goes to the top cell.
+void deposit(std::vector<double>& cells, double zc, double r, double amount, double dz) {
+    const auto n = static_cast<long>(cells.size());
+    const double lo = zc - r > 0 ? zc - r : 0.0;
+    long k = static_cast<long>(lo / dz);
+    if (k >= n) {
+        cells[static_cast<std::size_t>(n - 1)] += amount;
+        return;
+    }
+    // Fraction of the volume below height a: F(s) = (2 + 3s/r - (s/r)^3)/4, s = a - zc.
+    auto below = [zc, r](double a) {
+        const double s = a - zc;
+        if (s <= -r) return 0.0;
+        if (s >= r) return 1.0;
+        const double q = s / r;
+        return 0.25 * (2.0 + 3.0 * q - q * q * q);
+    };
+    double prev = k == 0 ? 0.0 : below(static_cast<double>(k) * dz);  // any part below z = 0 goes to cell 0
+    for (; k < n; ++k) {
+        const double top = k == n - 1 ? 1.0 : below(static_cast<double>(k + 1) * dz);
+        cells[static_cast<std::size_t>(k)] += amount * (top - prev);
+        if (top >= 1.0) break;
+        prev = top;
+    }
+}
+
+}  // namespace
 
 double SimulationConfig::stiffness() const {
     return contact.stiffness > 0 ? contact.stiffness : stiffness_for_overlap(reference_impact_speed(conditions), max_overlap);
@@ -33,6 +63,7 @@ void SimulationConfig::validate() const {
     if (!(time_step >= 0 && time_step < 0.1)) fail("dt", time_step, "in [0, 0.1) sqrt(d/g) (0 = automatic)");
     if (!(wind_height >= 0)) fail("wind-height", wind_height, ">= 0 d (0 = automatic)");
     if (!(wind_dz > 0 && wind_dz <= 2)) fail("wind-dz", wind_dz, "in (0, 2] d");
+    if (!(wind_start > 0 && wind_start <= 1)) fail("wind-start", wind_start, "in (0, 1] (fraction of u*)");
     if (!(wind_interval > 0 && wind_interval <= 1)) fail("wind-interval", wind_interval, "in (0, 1] sqrt(d/g)");
     if (!(surface_bin >= 2 && surface_bin <= bed.length)) fail("surface-bin", surface_bin, "in [2 d, length]");
     if (!(launch_spacing >= 0)) fail("launch-spacing", launch_spacing, ">= 0 d");
@@ -61,15 +92,17 @@ void Simulation::initialise() {
     law.stiffness = stiffness_;
     zeta_ = law.damping_ratio();
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_x_, &fixed_x_, &resting_x_, &old_x_, &old_z_}) v->assign(n, 0.0);
-    contacts_.assign(n, 0);
-    wake_.assign(n, 0);
-    double top = 0;
-    for (std::size_t i = 0; i < n; ++i) top = std::max(top, g_.z[i]);
-    const double max_d = 2.0 * (1.0 + config_.bed.polydispersity) * 0.5;
-    cells_ = CellGrid(config_.bed.length, top + 40.0, std::max(max_d, 1.0) * 1.0001, n);
+    allocate_work_arrays();
+    double top = 0, r_max = 0.5;
+    for (std::size_t i = 0; i < n; ++i) {
+        top = std::max(top, g_.z[i]);
+        r_max = std::max(r_max, g_.radius[i]);
+    }
+    // Cells wide enough for every pair within the skin, even from an awake grain's cell entry
+    // that is up to skin/2 out of date.
+    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
-    const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 600.0 : 300.0);
+    const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
     wind_ = WindColumn(config_.conditions, height, config_.wind_dz);
     for (auto* v : {&fluid_force_, &phi_, &resting_beta_}) v->assign(wind_.cells(), 0.0);
     surface_ = Surface(config_.bed.length, config_.surface_bin);
@@ -82,10 +115,55 @@ void Simulation::initialise() {
     rebuild_awake();
 }
 
+void Simulation::allocate_work_arrays() {
+    const std::size_t n = g_.size();
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_}) v->assign(n, 0.0);
+    contacts_.assign(n, 0);
+    flags_.assign(n, 0);
+    wake_mask_.assign(n, 0);
+    neighbours_.assign(n * list_capacity, -1);
+    list_count_.assign(n, 0);
+    lists_stale_ = true;
+}
+
 void Simulation::rebuild_awake() {
     awake_.clear();
     for (std::size_t i = 0; i < g_.size(); ++i)
         if (g_.motion[i] == Motion::awake) awake_.push_back(static_cast<int>(i));
+    lists_stale_ = true;
+}
+
+void Simulation::wake(int j) {
+    const auto sj = static_cast<std::size_t>(j);
+    g_.motion[sj] = Motion::awake;
+    g_.calm_time[sj] = 0;
+    build_list(j);  // its cell is current: it has not moved since it fell asleep
+    woken_.push_back(j);
+}
+
+void Simulation::fall_asleep(int i) {
+    const auto si = static_cast<std::size_t>(i);
+    if (config_.wind) deposit(fluid_force_, g_.z[si], g_.radius[si], drag_sum_[si], wind_.dz());
+    drag_sum_[si] = 0;
+    budget_.slept += g_.mass[si] * g_.vx[si];
+    g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
+    g_.motion[si] = Motion::asleep;
+    const int c = cells_.cell_of(g_.x[si], g_.z[si]);
+    if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
+    slept_any_ = true;
+}
+
+// The awake list after wake()/fall_asleep(): sorted by id, so loops run in a fixed order.
+void Simulation::merge_awake() {
+    if (slept_any_) std::erase_if(awake_, [this](int i) { return g_.motion[static_cast<std::size_t>(i)] != Motion::awake; });
+    if (!woken_.empty()) {
+        std::sort(woken_.begin(), woken_.end());
+        const auto mid = static_cast<std::ptrdiff_t>(awake_.size());
+        awake_.insert(awake_.end(), woken_.begin(), woken_.end());
+        std::inplace_merge(awake_.begin(), awake_.begin() + mid, awake_.end());
+        woken_.clear();
+    }
+    slept_any_ = false;
 }
 
 void Simulation::wake_all() {
@@ -96,10 +174,11 @@ void Simulation::wake_all() {
 }
 
 void Simulation::start_wind() {
-    wind_.set_clear_fluid_profile(surface_.mean());
+    wind_.set_clear_fluid_profile(surface_.mean(), config_.wind_start);
     budget_ = MomentumBudget{};
     budget_.grains0 = grain_momentum();
     fluid_change_ = 0;
+    for (auto* v : {&drag_sum_, &fixed_sum_, &resting_sum_}) std::fill(v->begin(), v->end(), 0.0);
     std::fill(fluid_force_.begin(), fluid_force_.end(), 0.0);
     fluid_samples_ = 0;
 }
@@ -129,7 +208,10 @@ void Simulation::begin_transport() {
     }
     max_overlap_ = 0;
     if (config_.wind) start_wind();
-    else budget_ = MomentumBudget{grain_momentum()};
+    else {
+        budget_ = MomentumBudget{grain_momentum()};
+        for (auto* v : {&drag_sum_, &fixed_sum_, &resting_sum_}) std::fill(v->begin(), v->end(), 0.0);
+    }
 }
 
 void Simulation::step() {
@@ -143,63 +225,33 @@ void Simulation::step() {
 }
 
 void Simulation::bookkeeping() {
-    const double dt = dt_, h = config_.crossing_height, mean = surface_.mean(), dz = wind_.dz();
-    const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
-    const std::size_t n_cells = wind_.cells();
-    bool changed = false;
+    const double h = config_.crossing_height, mean = surface_.mean();
     for (const int ii : awake_) {
         const auto i = static_cast<std::size_t>(ii);
-        const int c = cells_.cell_of(g_.x[i], g_.z[i]);
-        if (c != cells_.cell(ii)) cells_.move(ii, cells_.cell(ii), c);
-        if (config_.wind) {
-            // The drag fed back to the fluid, spread over the cells the grain occupies.
-            const double zc = g_.z[i], r = g_.radius[i], vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-            const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
-            const auto k1 = std::min(n_cells - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));
-            if (k0 >= n_cells) fluid_force_[n_cells - 1] += drag_x_[i];
-            else
-                for (std::size_t k = k0; k <= k1; ++k)
-                    fluid_force_[k] += drag_x_[i] * sphere_slice_volume(zc, r, k * dz, (k + 1) * dz) / vol;
+        const std::uint8_t f = flags_[i];
+        if (f & 1) {  // crossings of the plane h above the local surface, from the grain's motion only
+            const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = g_.z[i] > surface_.at(g_.x[i]) + h;
+            if (above_before != above_now)
+                crossings_.push_back({static_cast<std::uint32_t>(ii), time_ + dt_, g_.x[i], g_.z[i], g_.vx[i], g_.vz[i], above_now ? 1 : -1});
         }
-        budget_.fixed -= fixed_x_[i] * dt;
-        budget_.resting -= resting_x_[i] * dt;
-        // Crossings of the plane h above the local surface, from the grain's motion only.
-        const double z_lo = std::min(old_z_[i], g_.z[i]), z_hi = std::max(old_z_[i], g_.z[i]);
-        const bool near_plane = z_hi > surface_.lowest() + h && z_lo < surface_.highest() + h;
-        const bool above_before = near_plane && old_z_[i] > surface_.at(old_x_[i]) + h;
-        const bool above_now = near_plane && g_.z[i] > surface_.at(g_.x[i]) + h;
-        if (above_before != above_now)
-            crossings_.push_back({static_cast<std::uint32_t>(ii), time_ + dt, g_.x[i], g_.z[i], g_.vx[i], g_.vz[i], above_now ? 1 : -1});
-        for (std::size_t p = 0; p < plane_momentum_.size(); ++p) {
-            const double zp = mean + config_.stress_planes[p];
-            if ((old_z_[i] > zp) != (g_.z[i] > zp)) plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
-        }
-        if (config_.sleep.enabled) {
-            const double s2 = g_.vx[i] * g_.vx[i] + g_.vz[i] * g_.vz[i] + std::pow(g_.radius[i] * g_.spin[i], 2);
-            if (contacts_[i] >= 1 && s2 < vs2) {
-                g_.calm_time[i] += static_cast<float>(dt);
-                if (g_.calm_time[i] >= config_.sleep.sleep_time) {
-                    budget_.slept += g_.mass[i] * g_.vx[i];
-                    g_.vx[i] = g_.vz[i] = g_.spin[i] = 0;
-                    g_.motion[i] = Motion::asleep;
-                    changed = true;
-                }
-            } else {
-                g_.calm_time[i] = 0;
+        if (f & 2) {
+            for (std::size_t p = 0; p < plane_momentum_.size(); ++p) {
+                const double zp = mean + config_.stress_planes[p];
+                if ((old_z_[i] > zp) != (g_.z[i] > zp)) plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
             }
         }
-    }
-    for (std::size_t j = 0; j < wake_.size(); ++j) {
-        if (!wake_[j]) continue;
-        wake_[j] = 0;
-        if (g_.motion[j] == Motion::asleep) {
-            g_.motion[j] = Motion::awake;
-            g_.calm_time[j] = 0;
-            changed = true;
+        if (wake_mask_[i]) {
+            const std::uint32_t mask = wake_mask_[i];
+            wake_mask_[i] = 0;
+            for (int n = 0; n < list_count_[i]; ++n) {
+                const int j = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
+                if ((mask >> n & 1u) && g_.motion[static_cast<std::size_t>(j)] == Motion::asleep) wake(j);
+            }
         }
+        if (f & 4) fall_asleep(ii);
     }
     if (config_.wind) ++fluid_samples_;
-    if (changed) rebuild_awake();
+    merge_awake();
 }
 
 void Simulation::update_wind() {
@@ -207,9 +259,13 @@ void Simulation::update_wind() {
     const double dz = wind_.dz(), L = config_.bed.length, area = L * 1.0;  // cross-wind width 1 d
     const double rho_f = config_.conditions.fluid_density(), nu = config_.conditions.viscosity();
     const double gr = config_.conditions.reduced_gravity();
+    for (const int i : awake_) {
+        const auto si = static_cast<std::size_t>(i);
+        deposit(fluid_force_, g_.z[si], g_.radius[si], drag_sum_[si], dz);
+        drag_sum_[si] = 0;
+    }
     std::fill(phi_.begin(), phi_.end(), 0.0);
     std::fill(resting_beta_.begin(), resting_beta_.end(), 0.0);
-    bool woke = false;
     for (std::size_t i = 0; i < g_.size(); ++i) {
         const double zc = g_.z[i], r = g_.radius[i];
         const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
@@ -220,11 +276,8 @@ void Simulation::update_wind() {
         if (resting) {
             const double u = wind_.at(zc);
             beta = drag_coefficient(rho_f, nu, 2.0 * r, std::abs(u));
-            if (g_.motion[i] == Motion::asleep && config_.sleep.enabled && beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr) {
-                g_.motion[i] = Motion::awake;
-                g_.calm_time[i] = 0;
-                woke = true;
-            }
+            if (g_.motion[i] == Motion::asleep && config_.sleep.enabled && beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)
+                wake(static_cast<int>(i));
         }
         const double vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
         for (std::size_t k = k0; k <= k1; ++k) {
@@ -243,7 +296,7 @@ void Simulation::update_wind() {
     budget_.drag_on_fluid += b.moving * area;
     std::fill(fluid_force_.begin(), fluid_force_.end(), 0.0);
     fluid_samples_ = 0;
-    if (woke) rebuild_awake();
+    merge_awake();
 }
 
 void Simulation::update_surface() {
@@ -258,11 +311,19 @@ double Simulation::grain_momentum() const {
     return p;
 }
 
+MomentumBudget Simulation::budget() const {
+    MomentumBudget b = budget_;
+    for (double f : fixed_sum_) b.fixed -= f;
+    for (double f : resting_sum_) b.resting -= f;
+    return b;
+}
+
 double Simulation::momentum_imbalance() const {
-    const MomentumBudget& b = budget_;
+    const MomentumBudget b = budget();
     // Drag already given to the grains but not yet taken from the fluid (the next wind update does).
     double pending = 0;
     for (double f : fluid_force_) pending += f * dt_;
+    for (double f : drag_sum_) pending += f * dt_;
     const double change = grain_momentum() - b.grains0 + fluid_change_ - pending;
     return change - (b.top - b.wall - b.fixed - b.resting - b.slept);
 }

@@ -66,7 +66,8 @@ struct SimulationAccess {
     io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
     io.array(s.wind_.velocity()); io.surface(s.surface_);
-    io.array(s.drag_x_); io.array(s.fluid_force_); io.array(s.plane_momentum_);
+    io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_);
+    io.array(s.neighbours_); io.array(s.list_count_); io.array(s.ref_x_); io.array(s.ref_z_); io.scalar(s.lists_stale_);
     io.scalar(s.time_); io.scalar(s.max_overlap_); io.scalar(s.steps_); io.scalar(s.fluid_samples_);
     io.scalar(s.packing_); io.scalar(s.fluid_change_); io.scalar(s.budget_);
 }
@@ -88,10 +89,14 @@ void Simulation::restore(const std::vector<char>& state) {
     SimulationAccess::visit(r, *this);
     const std::size_t n = g_.size();
     if (cells_.links().size() != n || g_.z.size() != n) throw InputError("dem checkpoint: inconsistent grain arrays");
-    for (auto* v : {&fx_, &fz_, &torque_, &fixed_x_, &resting_x_, &old_x_, &old_z_}) v->assign(n, 0.0);
+    if (neighbours_.size() != n * list_capacity || drag_sum_.size() != n) throw InputError("dem checkpoint: inconsistent work arrays");
+    for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
-    wake_.assign(n, 0);
+    flags_.assign(n, 0);
+    wake_mask_.assign(n, 0);
+    const bool stale = lists_stale_;
     rebuild_awake();
+    lists_stale_ = stale;
 }
 
 }  // namespace ripples::dem

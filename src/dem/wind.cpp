@@ -76,9 +76,9 @@ double WindColumn::wall_stress() const {
     return c_.fluid_density() * c_.viscosity() * u_[0] / (0.5 * dz_);
 }
 
-void WindColumn::set_clear_fluid_profile(double surface) {
+void WindColumn::set_clear_fluid_profile(double surface, double fraction) {
     // (nu + l^2 u') u' = u*^2  =>  u' = 2 u*^2 / (nu + sqrt(nu^2 + 4 l^2 u*^2)); RK4 in (u, s = sqrt l).
-    const double nu = c_.viscosity(), us2 = c_.shear_velocity() * c_.shear_velocity();
+    const double nu = c_.viscosity(), us2 = std::pow(fraction * c_.shear_velocity(), 2);
     auto rhs = [&](double u, double s, double& du, double& ds) {
         const double l = s * s;
         du = 2.0 * us2 / (nu + std::sqrt(nu * nu + 4.0 * l * l * us2));

@@ -41,7 +41,8 @@ struct SimulationConfig {
     double max_overlap = 0.03;     // target for the automatic stiffness, d
     double time_step = 0;          // sqrt(d/g); 0 = contact time / 20
     bool wind = true;
-    double wind_height = 0;        // d; 0 = automatic (300 d, 600 d above Ga < 5)
+    double wind_height = 0;        // d; 0 = automatic (100 d; 300 d if Ga < 5, Mars-like)
+    double wind_start = 0.7;       // the wind starts from the clear-fluid profile at this fraction of u*
     double wind_dz = 0.5;          // d
     double wind_interval = 0.02;   // sqrt(d/g) between wind updates
     double surface_bin = 10;       // coarse-graining of the surface Z(x), d
@@ -104,7 +105,7 @@ public:
     double packing() const { return packing_; }
     const std::vector<double>& phi() const { return phi_; }  // grain volume fraction per wind cell (last wind update)
     double settled_time(bool settled) const { return settled ? time_ : 0.0; }
-    const MomentumBudget& budget() const { return budget_; }
+    MomentumBudget budget() const;
     double grain_momentum() const;
     double fluid_momentum_change() const { return fluid_change_; }
     // Change of grain + fluid momentum minus the budget's sum: zero up to rounding.
@@ -126,6 +127,12 @@ private:
     void integrate();
     void bookkeeping();
     void rebuild_awake();
+    void allocate_work_arrays();
+    void build_list(int grain);
+    void rebuild_lists();
+    void wake(int grain);
+    void fall_asleep(int grain);
+    void merge_awake();
 
     SimulationConfig config_;
     Grains g_;
@@ -135,8 +142,14 @@ private:
     double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
     std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1;
     std::vector<int> awake_;
-    std::vector<double> fx_, fz_, torque_, drag_x_, fixed_x_, resting_x_, old_x_, old_z_;
-    std::vector<std::uint8_t> contacts_, wake_;
+    static constexpr int list_capacity = 24;
+    double skin_ = 0.3;  // Verlet skin, d
+    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
+    std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
+    std::vector<std::uint8_t> contacts_, flags_;
+    std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
+    std::vector<int> neighbours_, list_count_, woken_;
+    bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;
     double packing_ = 0.55, fluid_change_ = 0;

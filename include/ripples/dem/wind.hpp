@@ -43,7 +43,7 @@ public:
     std::vector<double> fluid_stress(double surface) const;         // tau at the faces
     // The steady clear-fluid profile over a surface at z_s (u = 0 below it): integrates
     // (nu + l^2 u') u' = u*^2 together with the mixing-length equation (law of the wall).
-    void set_clear_fluid_profile(double surface);
+    void set_clear_fluid_profile(double surface, double shear_velocity_fraction = 1.0);
 
     // One implicit step of length dt. phi: volume fraction per cell; force: mean drag on
     // moving grains per unit volume over the step (x); resting: per-cell coefficient beta
