@@ -27,6 +27,7 @@ add_library(ripples
   calibrate/fit.cpp
   calibrate/synthetic.cpp
   calibrate/writer.cpp
+  calibrate/lammps_dump.cpp
   dem/conditions.cpp
   dem/bed.cpp
   dem/cell_grid.cpp

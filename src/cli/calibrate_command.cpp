@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "ripples/calibrate/fit.hpp"
+#include "ripples/calibrate/lammps_dump.hpp"
 #include "ripples/calibrate/synthetic.hpp"
 #include "ripples/calibrate/writer.hpp"
 #include "ripples/error.hpp"
@@ -20,13 +21,14 @@ struct CalibrateArgs {
     std::uint64_t seed = 1;
     bool summary = false;
     std::string command;
+    calibrate::LammpsDumpOptions lammps;
 };
 
 void run(const CalibrateArgs& a) {
     if (a.events.empty() == a.synthetic.empty())
         throw InputError("--events", "give exactly one of --events FILE and --synthetic PARAMS");
-    if (a.format != "ripples")
-        throw InputError("--format", "--format " + a.format + ": only 'ripples' event logs are read in this version (LAMMPS dumps: not yet)");
+    if (a.format != "ripples" && a.format != "lammps")
+        throw InputError("--format", "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
     calibrate::EventLog log;
     std::string source;
     if (!a.synthetic.empty()) {
@@ -41,6 +43,13 @@ void run(const CalibrateArgs& a) {
             calibrate::write_event_log(a.events_out, log,
                                        io::Header("calibrate synthetic events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
                                            .add("params", a.synthetic).add("seed", std::to_string(a.seed)).render());
+    } else if (a.format == "lammps") {
+        log = calibrate::read_lammps_dump(a.events, a.lammps);
+        source = a.events + " (LAMMPS dump, " + std::to_string(log.crossings.size()) + " crossings found)";
+        if (!a.events_out.empty())
+            calibrate::write_event_log(a.events_out, log,
+                                       io::Header("calibrate lammps events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
+                                           .add("dump", a.events).render());
     } else {
         log = calibrate::read_event_log(a.events);
         source = a.events;
@@ -86,11 +95,15 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
         "in a params file (lengths in d, time in sqrt(d/g)). Hops give P0(l), cot theta(l); lift-offs linked to impacts "
         "within the window give n_up(l), eps(l).");
     c->add_option("--events", args->events, "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
-    c->add_option("--format", args->format, "event-log format")->capture_default_str();
+    c->add_option("--format", args->format, "ripples: event log (ripples dem); lammps: text dump 'id x y z vx vy vz [radius]', crossings interpolated between snapshots")->capture_default_str();
+    c->add_option("--lammps-dt", args->lammps.timestep, "lammps: LAMMPS time per timestep (LAMMPS time units)")->capture_default_str();
+    c->add_option("--lammps-time-unit", args->lammps.time_unit, "lammps: sqrt(d/g) in LAMMPS time units")->capture_default_str();
+    c->add_option("--diameter", args->lammps.diameter, "lammps: the grain diameter d in LAMMPS length units")->capture_default_str();
+    c->add_option("--vertical", args->lammps.vertical, "lammps: vertical axis y, z or auto (y when the box is thinner than d in z)")->capture_default_str();
     c->add_option("--synthetic", args->synthetic, "instead of --events: synthesise events from the laws of this params file");
     c->add_option("--impacts", args->impacts, "synthetic: number of impacts")->capture_default_str();
     c->add_option("--length", args->length, "synthetic: domain length (d)")->capture_default_str();
-    c->add_option("--events-out", args->events_out, "synthetic: also write the event log here");
+    c->add_option("--events-out", args->events_out, "synthetic or lammps: also write the event log here");
     c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();
     c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
     c->add_option("--attribution", args->attribution, "ejecta to the most-energetic (paper) or most-recent impactor")->capture_default_str();

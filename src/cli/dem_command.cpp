@@ -7,6 +7,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace ripples::cli {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 struct DemArgs {
     std::string params;
     dem::RunOptions run;
-    double shields = -1;
+    std::optional<double> shields;
     bool no_sleep = false, no_wind = false, summary = false;
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
@@ -23,7 +24,7 @@ void run(DemArgs& a) {
     const io::Params p = io::load_params(a.params);
     dem::RunOptions& o = a.run;
     o.config.conditions = dem::conditions_from_params(p);
-    if (a.shields >= 0) o.config.conditions.shields = a.shields;
+    if (a.shields) o.config.conditions.shields = *a.shields;
     o.config.sleep.enabled = !a.no_sleep;
     o.config.wind = !a.no_wind;
     o.config.stress_planes = a.planes;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -191,10 +192,10 @@ RunSummary run_dem(const RunOptions& o) {
     const auto started = clock::now();
     const std::uint64_t first = sim.steps();
     std::uint64_t done_here = 0;
-    bool stopped = false;
     while (sim.steps() < total) {
         const auto t0 = clock::now();
-        const std::uint64_t chunk = std::min<std::uint64_t>(sample_every - sim.steps() % sample_every, total - sim.steps());
+        const std::uint64_t chunk = std::min({sample_every - sim.steps() % sample_every, snapshot_every - sim.steps() % snapshot_every,
+                                              total - sim.steps()});
         for (std::uint64_t s = 0; s < chunk; ++s) {
             sim.step();
             rec.awake_sum += static_cast<double>(sim.awake());
@@ -249,13 +250,13 @@ RunSummary run_dem(const RunOptions& o) {
             save_checkpoint(checkpoint, print, rec, sim);
             last_checkpoint = now;
         }
-        if (o.stop_after_steps && step - first >= o.stop_after_steps) {
-            stopped = true;
-            break;
+        if (o.stop_after_steps && step - first >= o.stop_after_steps) {  // testing: as if killed right after a checkpoint
+            save_checkpoint(checkpoint, print, rec, sim);
+            std::_Exit(3);
         }
     }
     save_checkpoint(checkpoint, print, rec, sim);
-    summary.finished = !stopped;
+    summary.finished = true;
 
     const Grains& g = sim.grains();
     summary.grains = g.size();

@@ -56,3 +56,54 @@ TEST(Calibrate, EventLogsRoundTrip) {
     std::fclose(f);
     EXPECT_THROW(calibrate::read_event_log(path), InputError);
 }
+
+// A hand-made LAMMPS dump: a bed of 6 square-packed rows and one grain rising through the plane 0.7 d
+// above the surface between the first two snapshots, falling back between the last two.
+#include "ripples/calibrate/lammps_dump.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+TEST(CalibrateLammps, CrossingsInterpolatedBetweenSnapshots) {
+    const std::string path = ::testing::TempDir() + "ripples_dump.lammpstrj";
+    {
+        std::ofstream out(path);
+        const double heights[3] = {6.2, 9.2, 6.2};
+        const double vy[3] = {2.0, 0.0, -2.0};
+        for (int s = 0; s < 3; ++s) {
+            out << "ITEM: TIMESTEP\n" << s * 100 << "\nITEM: NUMBER OF ATOMS\n" << 241 << "\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 50\n-0.5 0.5\n"
+                << "ITEM: ATOMS id type x y z vx vy vz radius\n";
+            for (int i = 0; i < 240; ++i) out << i + 1 << " 1 " << i % 40 + 0.5 << " " << i / 40 + 0.5 << " 0 0 0 0 0.5\n";
+            out << "241 1 20.25 " << heights[s] << " 0 3 " << vy[s] << " 0 0.5\n";
+        }
+    }
+    ripples::calibrate::LammpsDumpOptions o;
+    o.timestep = 0.01;  // 100 steps = 1 sqrt(d/g)
+    const ripples::calibrate::EventLog log = ripples::calibrate::read_lammps_dump(path, o);
+    ASSERT_EQ(log.crossings.size(), 2u);
+    EXPECT_EQ(log.length, 40.0);
+    const auto& up = log.crossings[0];
+    const auto& down = log.crossings[1];
+    EXPECT_EQ(up.grain, 241u);
+    EXPECT_EQ(up.direction, 1);
+    EXPECT_EQ(down.direction, -1);
+    // The plane sits 0.7 d above the surface Z; the crossing time follows from linear interpolation.
+    const double plane = up.z;
+    EXPECT_NEAR(up.t, (plane - 6.2) / 3.0, 1e-9);
+    EXPECT_NEAR(down.t, 1.0 + (9.2 - plane) / 3.0, 1e-9);
+    EXPECT_NEAR(plane, 6.0 + 0.7, 0.3);  // 6 rows of packing pi/6 give Z = 6 d
+    EXPECT_NEAR(up.vx, 3.0, 1e-12);
+    std::remove(path.c_str());
+}
+
+TEST(CalibrateLammps, MalformedDumpNamesTheLine) {
+    const std::string path = ::testing::TempDir() + "ripples_bad.lammpstrj";
+    std::ofstream(path) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 50\n-0.5 0.5\nITEM: ATOMS id x y\n1 2 3\n";
+    try {
+        ripples::calibrate::read_lammps_dump(path, {});
+        FAIL() << "no error";
+    } catch (const ripples::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(":9: ITEM: ATOMS has no 'vx' column"), std::string::npos) << e.what();
+    }
+    std::remove(path.c_str());
+}

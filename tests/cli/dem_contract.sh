@@ -1,0 +1,39 @@
+# ripples dem: bad input exits 2 naming the key; outputs carry headers; --summary JSON; a run
+# killed after a checkpoint and rerun gives the same events and surface as an uninterrupted one.
+bin=$1; src=$2
+source "$src/tests/cli/lib.bash"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+p="$src/params/earth.toml"
+py=/usr/bin/python3
+printf '[transport]\nmu = 750\nalpha = 0\nl_min = 0.1\ngamma_n = 0.4\ngamma_eps = 0.25\neps_1d = 1\ngamma_theta = 0.24\ncot_theta_1d = 0.95\n' > "$tmp/noplanet.toml"
+
+expect_exit 0 'sqrt\(d/g\)' -- "$bin" dem --help
+expect_exit 2 'needs a \[planet\] table' -- "$bin" dem --params "$tmp/noplanet.toml" --out "$tmp/x"
+expect_exit 2 'length = 5: must be in \[20, 1e6\] d' -- "$bin" dem --params "$p" --out "$tmp/x" --length 5
+expect_exit 2 'restitution = 1.5: must be in \(0, 1\]' -- "$bin" dem --params "$p" --out "$tmp/x" --restitution 1.5
+expect_exit 2 'wavelength = 70: must be a divisor of the length' -- "$bin" dem --params "$p" --out "$tmp/x" --length 200 --wavelength 70 --amplitude 1
+expect_exit 2 'dt = 0.05: must be at most 1/8 of the contact time' -- "$bin" dem --params "$p" --out "$tmp/x" --dt 0.05
+expect_exit 2 'shields' -- "$bin" dem --params "$p" --out "$tmp/x" --shields -1
+
+args=(dem --params "$p" --length 40 --bed-depth 4 --time 3 --settle-time 2 --launch-spacing 10 --shields 0.03 --snapshot-interval 0.5)
+json=$("$bin" "${args[@]}" --out "$tmp/full" --summary 2>/dev/null)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys; j=json.loads(sys.argv[1])
+for k in ['grains','steps','particle_steps_per_second','max_overlap','moving_grains_per_area','mass_flux','momentum_imbalance']:
+    assert k in j and j[k] == j[k], k
+assert j['max_overlap'] < 0.05 and j['momentum_imbalance'] < 1e-9, j
+print('ok')" "$json"
+for f in events.csv wind.csv stress.csv; do
+  expect_exit 0 'units: lengths in d' -- head -4 "$tmp/full/$f"
+done
+expect_exit 0 'grain,t,x,z,vx,vz,direction' -- grep -m1 '^grain' "$tmp/full/events.csv"
+
+"$bin" "${args[@]}" --out "$tmp/cut" --stop-after 20000 >/dev/null 2>&1; rc=$?
+[[ $rc -eq 3 && -s $tmp/cut/checkpoint.bin ]] && echo "ok: stopped with a checkpoint" || { echo "FAIL: stop-after rc=$rc"; fails=$((fails+1)); }
+expect_exit 0 'resumed at t' -- "$bin" "${args[@]}" --out "$tmp/cut"
+expect_exit 0 '' -- cmp <(grep -v '^#' "$tmp/full/events.csv") <(grep -v '^#' "$tmp/cut/events.csv")
+expect_exit 0 'identical' -- "$py" -c "
+from netCDF4 import Dataset; import numpy as np, sys
+a, b = Dataset(sys.argv[1]), Dataset(sys.argv[2])
+assert np.array_equal(a['Z'][:], b['Z'][:]) and np.array_equal(a['time'][:], b['time'][:]); print('identical')" "$tmp/full/surface.nc" "$tmp/cut/surface.nc"
+finish
