@@ -1,5 +1,5 @@
 // DEM kernel throughput (issue 5, deliverable 6): particle-steps per second
-//   SettledBed/threads/sleep  the same settled ~11,000-grain bed that bench/compare_lammps.sh
+//   SettledBed/threads/sleep  the same settled 11,000-grain bed that bench/compare_lammps.sh
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
 //                             resting grains rest (the specialised path)
@@ -18,6 +18,8 @@ using namespace ripples::dem;
 
 namespace {
 
+constexpr double kBedLength = 1600;  // with 8 d of bed: about 11,000 grains
+
 SimulationConfig earth(double length) {
     SimulationConfig c;
     c.conditions = {2000, 10, 0.017};
@@ -30,7 +32,7 @@ SimulationConfig earth(double length) {
 // Settled with a soft spring (fast), then handed to the stiff Earth contact law.
 const Grains& settled_bed() {
     static const Grains bed = [] {
-        SimulationConfig soft = earth(1250);
+        SimulationConfig soft = earth(kBedLength);
         soft.wind = false;
         soft.contact.stiffness = 2e4;
         Simulation sim(soft);
@@ -38,10 +40,10 @@ const Grains& settled_bed() {
         Grains g = sim.grains();
         for (auto& m : g.motion)
             if (m == Motion::asleep) m = Motion::awake;
-        SimulationConfig stiff = earth(1250);
+        SimulationConfig stiff = earth(kBedLength);
         double top = 0;
         for (double z : g.z) top = std::max(top, z);
-        write_lammps_data("bench_dem_bed.data", g, 1250, top + 50);
+        write_lammps_data("bench_dem_bed.data", g, kBedLength, top + 50);
         std::ofstream("bench_dem_bed.params") << "kn " << stiff.stiffness() << "\ndt " << stiff.step_length() << "\nmu " << stiff.contact.friction
                                               << "\nzeta " << stiff.contact.damping_ratio() << "\ngrains " << g.size() << "\n";
         return g;
@@ -50,13 +52,15 @@ const Grains& settled_bed() {
 }
 
 void SettledBed(benchmark::State& state) {
-    SimulationConfig c = earth(1250);
+    SimulationConfig c = earth(kBedLength);
     c.wind = false;
     c.threads = static_cast<int>(state.range(0));
     c.sleep.enabled = state.range(1) != 0;
     Grains g = settled_bed();
     Simulation sim(c, g);
-    sim.run(2000);  // let the stiff contacts find their overlaps (and, with sleep, the grains rest)
+    sim.run(2000);  // let the stiff contacts find their overlaps
+    if (c.sleep.enabled)  // and let the grains come to rest
+        while (sim.time() < 5 && sim.awake() > g.size() / 100) sim.run(1000);
     const int steps = 200;
     for (auto _ : state) sim.run(steps);
     state.counters["particle_steps_per_second"] =

@@ -13,7 +13,9 @@ namespace ripples::dem {
 void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
     const double xi = g_.x[si], zi = g_.z[si], reach = g_.radius[si] + skin_, L = config_.bed.length, half = 0.5 * L;
+    const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
     int* out = &neighbours_[si * list_capacity];
+    double* out_gamma = &list_gamma_[si * list_capacity];
     int count = 0;
     CellGrid::Neighbour nb[9];
     const int nn = cells_.neighbours(cells_.cell_of(xi, zi), nb);
@@ -27,6 +29,9 @@ void Simulation::build_list(int i) {
             const double dz = zi - g_.z[sj], r = reach + g_.radius[sj];
             if (dx * dx + dz * dz >= r * r) continue;
             if (count == list_capacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
+            // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
+            const double meff = g_.motion[sj] == Motion::fixed ? mi : mi * g_.mass[sj] / (mi + g_.mass[sj]);
+            out_gamma[count] = two_zeta_sqrt_k * std::sqrt(meff);
             out[count++] = j;
         }
     }
@@ -48,7 +53,7 @@ void Simulation::rebuild_lists() {
 
 void Simulation::compute_forces() {
     if (lists_stale_) rebuild_lists();
-    const double k = stiffness_, two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_), mu = config_.contact.friction;
+    const double k = stiffness_, mu = config_.contact.friction;
     const double gr = config_.conditions.reduced_gravity(), rho_f = config_.conditions.fluid_density();
     const double nu = config_.conditions.viscosity(), dt = dt_, L = config_.bed.length, half = 0.5 * L;
     const bool wind = config_.wind;
@@ -56,13 +61,13 @@ void Simulation::compute_forces() {
     const auto n_awake = static_cast<long>(awake_.size());
     const double* X = g_.x.data(); const double* Z = g_.z.data();
     const double* VX = g_.vx.data(); const double* VZ = g_.vz.data(); const double* W = g_.spin.data();
-    const double* R = g_.radius.data(); const double* M = g_.mass.data(); const Motion* MO = g_.motion.data();
+    const double* R = g_.radius.data(); const Motion* MO = g_.motion.data();
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
         const auto si = static_cast<std::size_t>(i);
-        const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = M[i];
+        const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = g_.mass[si];
         double fx = 0, fz = -mi * gr, tq = 0, fixed_x = 0, resting_x = 0;
         {  // drag; without wind the fluid is at rest
             const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
@@ -75,6 +80,7 @@ void Simulation::compute_forces() {
         int contacts = 0;
         std::uint32_t wakes = 0;
         const int* list = &neighbours_[si * list_capacity];
+        const double* list_gamma = &list_gamma_[si * list_capacity];
         const int count = list_count_[si];
         for (int n = 0; n < count; ++n) {
             const int j = list[n];
@@ -86,8 +92,7 @@ void Simulation::compute_forces() {
             if (d2 >= rs * rs || d2 == 0.0) continue;
             const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
             const Motion mj = MO[j];
-            const double meff = mj == Motion::fixed ? mi : mi * M[j] / (mi + M[j]);
-            const double gamma = two_zeta_sqrt_k * std::sqrt(meff);
+            const double gamma = list_gamma[n];
             const double vrx = vxi - VX[j], vrz = vzi - VZ[j];
             const double fn = k * delta - gamma * (vrx * nx + vrz * nz);
             const double vt = -vrx * nz + vrz * nx - ri * wi - R[j] * W[j];  // tangent t = (-n_z, n_x)

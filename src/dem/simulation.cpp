@@ -122,6 +122,7 @@ void Simulation::allocate_work_arrays() {
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
     neighbours_.assign(n * list_capacity, -1);
+    list_gamma_.assign(n * list_capacity, 0.0);
     list_count_.assign(n, 0);
     lists_stale_ = true;
 }

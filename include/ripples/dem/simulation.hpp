@@ -149,6 +149,7 @@ private:
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
     std::vector<int> neighbours_, list_count_, woken_;
+    std::vector<double> list_gamma_;  // per list entry: the pair's dashpot
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;

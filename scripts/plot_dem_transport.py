@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Summarise DEM transport runs (validation/dem_transport): a CSV and text table of the steady
+state, the transport threshold from a linear fit of the mass flux against the Shields number,
+and figures: flux against Theta, wind profiles against the clear-fluid law of the wall."""
+import glob
+import json
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+here = sys.argv[1]
+rows = []
+for path in sorted(glob.glob(os.path.join(here, "*", "summary.json"))):
+    name = os.path.basename(os.path.dirname(path))
+    j = json.load(open(path))
+    rows.append((name, j))
+extra = os.path.join(here, "..", "dem_calibration", "earth", "summary.json")
+if os.path.exists(extra):
+    rows.append(("earth (calibration run)", json.load(open(extra))))
+
+cols = ["shields", "grains", "time", "moving_grains_per_area", "mass_flux", "impacts", "stress_balance_max_deviation",
+        "max_overlap", "mean_awake", "particle_steps_per_second", "loop_seconds"]
+with open(os.path.join(here, "transport.csv"), "w") as f:
+    f.write("# ripples DEM transport runs: one row per run (validation/dem_transport/run.sh)\n")
+    f.write("# units: moving grains per d^2 of bed (width 1 d), mass flux in rho_p d sqrt(g d), time in sqrt(d/g), overlap in d\n")
+    f.write("run," + ",".join(cols) + "\n")
+    for name, j in rows:
+        f.write(name + "," + ",".join(str(j.get(c, "")) for c in cols) + "\n")
+
+print(f"{'run':28s} {'Theta':>6s} {'moving/d^2':>11s} {'flux':>9s} {'impacts':>8s} {'|stress-1|':>10s} {'overlap':>8s} {'awake':>6s} {'Mp-steps/s':>10s}")
+for name, j in rows:
+    print(f"{name:28s} {j['shields']:6.3f} {j['moving_grains_per_area']:11.4f} {j['mass_flux']:9.4f} {j['impacts']:8.0f} "
+          f"{j['stress_balance_max_deviation']:10.3f} {j['max_overlap']:8.4f} {j['mean_awake']:6.0f} {j['particle_steps_per_second'] / 1e6:10.1f}")
+
+sweep = sorted((j["shields"], j["mass_flux"], j["moving_grains_per_area"]) for n, j in rows if n.startswith("earth-shields-"))
+if len(sweep) >= 3:
+    th = np.array([s[0] for s in sweep])
+    q = np.array([s[1] for s in sweep])
+    above = q > 0.05 * q.max()
+    if above.sum() >= 2:
+        a, b = np.polyfit(th[above], q[above], 1)
+        threshold = -b / a
+        print(f"\nEarth density ratio: flux ~ {a:.3g} (Theta - {threshold:.4f}) over Theta >= {th[above].min():.3f}; "
+              f"threshold Theta_t = {threshold:.4f}")
+        below = th[~above]
+        if below.size:
+            print(f"below threshold (Theta = {', '.join(f'{t:.3f}' for t in below)}): flux {', '.join(f'{x:.2g}' for x in q[~above])}")
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    ax[0].plot(th, q, "o", color="tab:blue")
+    if above.sum() >= 2:
+        t = np.linspace(threshold, th.max(), 10)
+        ax[0].plot(t, a * (t - threshold), "k--", lw=1, label=f"fit, $\\Theta_t$ = {threshold:.4f}")
+        ax[0].legend(frameon=False)
+    ax[0].set_xlabel("Shields number $\\Theta$")
+    ax[0].set_ylabel("mass flux $Q$ ($\\rho_p d \\sqrt{gd}$)")
+    ax[1].plot(th, [s[2] for s in sweep], "s", color="tab:orange")
+    ax[1].axhline(1 / 50, color="grey", lw=0.8, ls=":")
+    ax[1].text(th.min(), 1 / 50, " 1/50 d$^2$ (paper)", va="bottom", color="grey")
+    ax[1].set_xlabel("Shields number $\\Theta$")
+    ax[1].set_ylabel("moving grains per $d^2$")
+    fig.suptitle("ripples dem: steady transport at $\\rho_p/\\rho_f$ = 2000, Ga = 10")
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "flux_vs_shields.png"), dpi=120)
+
+fig, ax = plt.subplots(figsize=(5, 4))
+for name, j in rows:
+    w = os.path.join(here, name, "wind.csv") if not name.startswith("earth (") else os.path.join(here, "..", "dem_calibration", "earth", "wind.csv")
+    if not os.path.exists(w):
+        continue
+    d = np.genfromtxt(w, delimiter=",", comments="#", names=True)
+    if d.size == 0:
+        continue
+    ax.semilogy(d["u"], d["z"], label=name)
+ax.set_xlabel("u ($\\sqrt{gd}$)")
+ax.set_ylabel("z (d)")
+ax.legend(fontsize=7, frameon=False)
+ax.set_title("time-averaged wind profiles")
+fig.tight_layout()
+fig.savefig(os.path.join(here, "wind_profiles.png"), dpi=120)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Issue 5, item 3: steady transport in the DEM. Venus and Titan conditions (Table M1) and a
+# short Shields-number sweep at Earth's density ratio: moving grains per d^2 of bed, mass flux,
+# the threshold from a linear fit of the flux above it, the stress balance tau_f + tau_g =
+# rho_f u*^2 in the steady state, the largest overlap. Earth at Table M1 conditions is the
+# long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
+# Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png,
+# */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
+# Rerun: bash validation/dem_transport/run.sh        (about 40 min on one core)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+py=${RIPPLES_PYTHON:-/usr/bin/python3}
+run() {  # name params length time [extra...]
+  local name=$1 params=$2 length=$3 time=$4; shift 4
+  mkdir -p "$here/$name"
+  "$bin" dem --params "$root/params/$params.toml" --length "$length" --time "$time" --seed 1 --out "$here/$name" "$@" \
+    --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
+  mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
+}
+run venus venus 300 1500
+run titan titan 300 1000
+for theta in 0.006 0.009 0.012 0.017 0.025; do
+  run "earth-shields-$theta" earth 200 400 --shields "$theta"
+done
+"$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
