@@ -13,6 +13,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+
+def read_csv(path):
+    """A ripples CSV: '#' header lines, then a row of column names."""
+    import io
+    lines = [line for line in open(path) if not line.startswith("#")]
+    return np.genfromtxt(io.StringIO("".join(lines)), delimiter=",", names=True)
+
 here, calibrated = sys.argv[1], sys.argv[2]
 cal = json.load(open(os.path.join(here, "earth", "calibration.json")))
 run = json.load(open(os.path.join(here, "earth", "summary.json")))
@@ -36,7 +43,7 @@ print(f"\n{'dispersion from':28s} {'lambda_max (d)':>15s} {'sigma_max (phi0/d)':
 for name, label in [("table", "calibrated tables"), ("power-law", "calibrated power-law fits"), ("table-m1", "Table M1 power laws")]:
     s = json.load(open(os.path.join(here, f"dispersion_{name}.json")))
     print(f"{label:28s} {s['lambda_max']:15.0f} {s['sigma_max']:19.3g} {s['c_at_lambda_max']:+21.4f}")
-    curves[label] = np.genfromtxt(os.path.join(here, f"dispersion_{name}.csv"), delimiter=",", comments="#", names=True)
+    curves[label] = read_csv(os.path.join(here, f"dispersion_{name}.csv"))
 
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
 for (label, d), style in zip(curves.items(), ["o", "-", "--"]):

@@ -12,15 +12,32 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+
+def read_csv(path):
+    """A ripples CSV: '#' header lines, then a row of column names."""
+    import io
+    lines = [line for line in open(path) if not line.startswith("#")]
+    return np.genfromtxt(io.StringIO("".join(lines)), delimiter=",", names=True)
+
 here = sys.argv[1]
+def stress_deviation(folder):
+    """max |tau_f + tau_g - rho u*^2| / rho u*^2 over the planes >= 2 d above the surface (below,
+    contact stresses, not in the kinetic tau_g, carry part of the load)."""
+    d = read_csv(os.path.join(folder, "stress.csv"))
+    keep = d["height"] >= 2
+    return float(np.max(np.abs(d["sum_over_top"][keep] - 1))) if keep.any() else float("nan")
+
+
 rows = []
-for path in sorted(glob.glob(os.path.join(here, "*", "summary.json"))):
-    name = os.path.basename(os.path.dirname(path))
-    j = json.load(open(path))
+folders = [(os.path.basename(os.path.dirname(p)), os.path.dirname(p)) for p in sorted(glob.glob(os.path.join(here, "*", "summary.json")))]
+extra = os.path.join(here, "..", "dem_calibration", "earth")
+if os.path.exists(os.path.join(extra, "summary.json")):
+    folders.append(("earth (calibration run)", extra))
+for name, folder in folders:
+    j = json.load(open(os.path.join(folder, "summary.json")))
+    j["stress_balance_max_deviation"] = stress_deviation(folder)
+    j["folder"] = folder
     rows.append((name, j))
-extra = os.path.join(here, "..", "dem_calibration", "earth", "summary.json")
-if os.path.exists(extra):
-    rows.append(("earth (calibration run)", json.load(open(extra))))
 
 cols = ["shields", "grains", "time", "moving_grains_per_area", "mass_flux", "impacts", "stress_balance_max_deviation",
         "max_overlap", "mean_awake", "particle_steps_per_second", "loop_seconds"]
@@ -31,6 +48,7 @@ with open(os.path.join(here, "transport.csv"), "w") as f:
     for name, j in rows:
         f.write(name + "," + ",".join(str(j.get(c, "")) for c in cols) + "\n")
 
+print("|stress-1|: max over the planes 2, 5, 10, 20, 50 d above the surface of |tau_f + tau_g - rho_f u*^2| / rho_f u*^2")
 print(f"{'run':28s} {'Theta':>6s} {'moving/d^2':>11s} {'flux':>9s} {'impacts':>8s} {'|stress-1|':>10s} {'overlap':>8s} {'awake':>6s} {'Mp-steps/s':>10s}")
 for name, j in rows:
     print(f"{name:28s} {j['shields']:6.3f} {j['moving_grains_per_area']:11.4f} {j['mass_flux']:9.4f} {j['impacts']:8.0f} "
@@ -68,10 +86,10 @@ if len(sweep) >= 3:
 
 fig, ax = plt.subplots(figsize=(5, 4))
 for name, j in rows:
-    w = os.path.join(here, name, "wind.csv") if not name.startswith("earth (") else os.path.join(here, "..", "dem_calibration", "earth", "wind.csv")
+    w = os.path.join(j["folder"], "wind.csv")
     if not os.path.exists(w):
         continue
-    d = np.genfromtxt(w, delimiter=",", comments="#", names=True)
+    d = read_csv(w)
     if d.size == 0:
         continue
     ax.semilogy(d["u"], d["z"], label=name)

@@ -321,7 +321,9 @@ RunSummary run_dem(const RunOptions& o) {
         const double tf = rec.tau[face] / samples;
         const double tg = (sim.plane_momentum()[p] - rec.plane_start[p]) / (L * window);
         const double ratio = (tf + tg) / rho_us2;
-        summary.stress_balance_max_deviation = std::max(summary.stress_balance_max_deviation, std::abs(ratio - 1.0));
+        // tau_grains is the kinetic (m vx) flux only: within ~1 d of the surface contact stresses carry part of it.
+        if (o.config.stress_planes[p] >= 2.0)
+            summary.stress_balance_max_deviation = std::max(summary.stress_balance_max_deviation, std::abs(ratio - 1.0));
         scsv << io::format_number(o.config.stress_planes[p]) << ',' << io::format_number(tf) << ',' << io::format_number(tg) << ','
              << io::format_number(ratio) << '\n';
     }

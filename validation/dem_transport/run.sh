@@ -12,16 +12,20 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
-run() {  # name params length time [extra...]
+run() {  # name params length time [extra...]; a run with a summary is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
+  [[ -s $here/$name/summary.json ]] && return 0
   mkdir -p "$here/$name"
   "$bin" dem --params "$root/params/$params.toml" --length "$length" --time "$time" --seed 1 --out "$here/$name" "$@" \
     --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
   mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
 }
+# Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
+# profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
+# grains of Titan and of the weaker Earth winds stop before the wind has built up).
 run venus venus 300 1500
-run titan titan 300 1000
+run titan titan 300 1000 --wind-start 1
 for theta in 0.006 0.009 0.012 0.017 0.025; do
-  run "earth-shields-$theta" earth 200 400 --shields "$theta"
+  run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
