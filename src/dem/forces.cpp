@@ -3,6 +3,7 @@
 // rebuilt when some awake grain has moved more than skin/2 since its list was made.
 // Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
 // loops run in parallel without races and the sums' order does not depend on the threads.
+#include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
 #include <cmath>
@@ -93,12 +94,8 @@ void Simulation::compute_forces() {
             const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
             const Motion mj = MO[j];
             const double gamma = list_gamma[n];
-            const double vrx = vxi - VX[j], vrz = vzi - VZ[j];
-            const double fn = k * delta - gamma * (vrx * nx + vrz * nz);
-            const double vt = -vrx * nz + vrz * nx - ri * wi - R[j] * W[j];  // tangent t = (-n_z, n_x)
-            const double viscous = gamma * std::fabs(vt), coulomb = mu * std::fabs(fn);
-            const double ft = -std::copysign(viscous < coulomb ? viscous : coulomb, vt);
-            const double Fx = fn * nx - ft * nz, Fz = fn * nz + ft * nx;
+            const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], ri * wi, R[j] * W[j], k, gamma, mu);
+            const double Fx = f.fx, Fz = f.fz, fn = f.normal, ft = f.torque_arm_force;
             fx += Fx;
             fz += Fz;
             tq -= ri * ft;

@@ -235,3 +235,26 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
     EXPECT_EQ(one.grains().vz, resumed.grains().vz);
     EXPECT_EQ(one.wind().velocity(), resumed.wind().velocity());
 }
+
+// LAMMPS-style regression: the contact law against a reference file computed independently.
+#include <fstream>
+#include <sstream>
+
+TEST(DemContact, ForceLawMatchesReferenceFile) {
+    std::ifstream in(std::string(RIPPLES_SOURCE_DIR) + "/tests/reference/dem_contact_force.csv");
+    ASSERT_TRUE(in) << "missing tests/reference/dem_contact_force.csv";
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'n') continue;
+        std::vector<double> v;
+        std::stringstream s(line);
+        for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
+        ASSERT_EQ(v.size(), 12u) << line;
+        const PairForce f = contact_force(v[0], v[1], v[2], v[3], v[4], v[5], v[6], 7.1e5, v[7], 0.5);
+        for (auto [got, want] : {std::pair{f.fx, v[8]}, {f.fz, v[9]}, {f.torque_arm_force, v[10]}, {f.normal, v[11]}})
+            EXPECT_NEAR(got, want, 1e-12 * (1 + std::abs(want))) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 6);
+}

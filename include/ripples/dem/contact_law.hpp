@@ -6,6 +6,8 @@
 
 #include "ripples/dem/conditions.hpp"
 
+#include <cmath>
+
 namespace ripples::dem {
 
 struct ContactLaw {
@@ -23,6 +25,23 @@ struct ContactLaw {
 // impact_speed below max_overlap: delta_max = v sqrt(m/k) for an undamped spring (m: grain
 // of diameter d hitting a fixed grain), so k = m v^2 / delta^2.
 double stiffness_for_overlap(double impact_speed, double max_overlap);
+
+// The force on grain i from a contact with j (the kernel's inner step, also checked against
+// tests/reference/dem_contact_force.csv). n = (x_i - x_j)/|x_i - x_j|, t = (-n_z, n_x);
+// delta > 0 the overlap, (vrx, vrz) = v_i - v_j, spin_i = r_i w_i, spin_j = r_j w_j, gamma
+// the pair's dashpot. Normal: k delta - gamma v_n; tangential: -sign(v_t) min(gamma |v_t|, mu |F_n|).
+struct PairForce {
+    double fx, fz, torque_arm_force;  // torque on i = -r_i * torque_arm_force
+    double normal;                    // F_n, for the wake rule
+};
+inline PairForce contact_force(double nx, double nz, double delta, double vrx, double vrz, double spin_i, double spin_j, double k,
+                               double gamma, double mu) {
+    const double fn = k * delta - gamma * (vrx * nx + vrz * nz);
+    const double vt = -vrx * nz + vrz * nx - spin_i - spin_j;
+    const double viscous = gamma * std::fabs(vt), coulomb = mu * std::fabs(fn);
+    const double ft = -std::copysign(viscous < coulomb ? viscous : coulomb, vt);
+    return {fn * nx - ft * nz, fn * nz + ft * nx, ft, fn};
+}
 
 // Default reference impact speed for that choice: 6 u* (the fastest impacts of rarefied
 // saltation near threshold; the run reports the largest overlap actually reached).
