@@ -30,3 +30,7 @@ add_executable(ripples_physics_tests physics/test_splash_physics.cpp)
 target_link_libraries(ripples_physics_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
 target_compile_definitions(ripples_physics_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ripples_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics)
+
+add_executable(ripples_dem_physics_tests physics/test_dem_physics.cpp)
+target_link_libraries(ripples_dem_physics_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
+gtest_discover_tests(ripples_dem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics TIMEOUT 600)

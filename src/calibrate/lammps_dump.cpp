@@ -17,7 +17,8 @@ namespace {
 struct Snapshot {
     double t = 0;
     std::vector<std::uint64_t> id;
-    dem::Grains g;  // x, z (vertical), vx, vz, radius in d and sqrt(g d), bottom at 0
+    dem::Grains g;  // x in [0, length), z (vertical), vx, vz, radius in d and sqrt(g d), bottom at 0
+    std::vector<double> unwrapped;  // x as dumped (xu if present), made continuous between snapshots
     double length = 0, bottom = 0, z_extent = 0;
 };
 
@@ -50,9 +51,10 @@ public:
         for (int c = 0; cols >> name; ++c) at[name] = c;
         const bool z_vertical = o_.vertical == "z" || (o_.vertical == "auto" && hi[2] - lo[2] > o_.diameter);
         const std::string vz = z_vertical ? "vz" : "vy", zc = z_vertical ? "z" : "y";
+        if (!at.count("x") && at.count("xu")) at["x"] = at["xu"];
         for (const std::string& need : {std::string("id"), std::string("x"), zc, std::string("vx"), vz})
             if (!at.count(need)) fail("ITEM: ATOMS has no '" + need + "' column (need id x " + zc + " vx " + vz + ")");
-        const int c_id = at["id"], c_x = at["x"], c_z = at[zc], c_vx = at["vx"], c_vz = at[vz];
+        const int c_id = at["id"], c_x = at.count("xu") ? at["xu"] : at["x"], c_z = at[zc], c_vx = at["vx"], c_vz = at[vz];
         const int c_r = at.count("radius") ? at["radius"] : -1, c_d = at.count("diameter") ? at["diameter"] : -1;
         const double L = o_.diameter, T = o_.time_unit;
         s = Snapshot{};
@@ -79,7 +81,9 @@ public:
         std::sort(order.begin(), order.end());
         for (const auto& [id, i] : order) {
             s.id.push_back(id);
-            s.g.add(std::fmod(rows[i][0] + s.length, s.length), rows[i][1], rows[i][4], dem::Motion::awake);
+            const double wrapped = rows[i][0] - s.length * std::floor(rows[i][0] / s.length);
+            s.g.add(wrapped, rows[i][1], rows[i][4], dem::Motion::awake);
+            s.unwrapped.push_back(rows[i][0]);
             s.g.vx.back() = rows[i][2];
             s.g.vz.back() = rows[i][3];
         }
@@ -152,14 +156,15 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
             if (cur.id[b] < prev.id[a]) { ++b; continue; }
             const double x0 = prev.g.x[a], z0 = prev.g.z[a];
             double dx = cur.g.x[b] - x0;
-            dx -= L * std::round(dx / L);
+            dx -= L * std::round(dx / L);  // snapshots closer than L/2 of travel
+            cur.unwrapped[b] = prev.unwrapped[a] + dx;
             const double s0 = z0 - (s_prev.at(x0) + h), s1 = cur.g.z[b] - (s_cur.at(cur.g.x[b]) + h);
             if ((s0 > 0) != (s1 > 0)) {
                 const double f = s0 / (s0 - s1);
                 Crossing c;
                 c.grain = prev.id[a];
                 c.t = prev.t + f * (cur.t - prev.t);
-                c.x = std::fmod(x0 + f * dx + L, L);
+                c.x = prev.unwrapped[a] + f * dx;
                 c.z = z0 + f * (cur.g.z[b] - z0);
                 c.vx = prev.g.vx[a] + f * (cur.g.vx[b] - prev.g.vx[a]);
                 c.vz = prev.g.vz[a] + f * (cur.g.vz[b] - prev.g.vz[a]);

@@ -12,6 +12,7 @@ namespace ripples::dem {
 void Grains::resize(std::size_t n) {
     for (auto* v : {&x, &z, &vx, &vz, &spin, &radius, &mass, &inertia}) v->resize(n, 0.0);
     motion.resize(n, Motion::awake);
+    image.resize(n, 0);
     calm_time.resize(n, 0.0f);
 }
 

@@ -140,8 +140,14 @@ void Simulation::integrate() {
         g_.vz[i] = vz;
         g_.spin[i] = w;
         double x = x0 + vx * dt;
-        if (x >= L) x -= L;
-        if (x < 0) x += L;
+        if (x >= L) {
+            x -= L;
+            ++g_.image[i];
+        }
+        if (x < 0) {
+            x += L;
+            --g_.image[i];
+        }
         const double z = z0 + vz * dt;
         g_.x[i] = x;
         g_.z[i] = z;

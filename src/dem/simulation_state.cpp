@@ -63,7 +63,7 @@ private:
 struct SimulationAccess {
     template <class IO, class S> static void visit(IO& io, S& s) {
     io.array(s.g_.x); io.array(s.g_.z); io.array(s.g_.vx); io.array(s.g_.vz); io.array(s.g_.spin);
-    io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.calm_time);
+    io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
     io.array(s.wind_.velocity()); io.surface(s.surface_);
     io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_);

@@ -258,3 +258,18 @@ TEST(DemContact, ForceLawMatchesReferenceFile) {
     }
     EXPECT_EQ(rows, 6);
 }
+
+TEST(DemBed, PeriodicImagesKeepPathsContinuous) {
+    SimulationConfig c = quiet_config(50);
+    Grains g;
+    g.add(49.0, 30.0, 0.5, Motion::awake);
+    g.vx[0] = 20.0;
+    Simulation sim(c, g);
+    const auto steps = static_cast<std::uint64_t>(2.0 / sim.dt());  // 40 d of travel from x = 49: one wrap
+    sim.run(steps);
+    const Grains& a = sim.grains();
+    EXPECT_EQ(a.image[0], 1);
+    EXPECT_GE(a.x[0], 0.0);
+    EXPECT_LT(a.x[0], 50.0);
+    EXPECT_NEAR(a.x[0] + 50.0 * a.image[0], 49.0 + 20.0 * sim.dt() * static_cast<double>(steps), 1e-6);
+}

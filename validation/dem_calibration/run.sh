@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Issue 6, item 6 (and issue 5's Earth transport run): an Earth-condition flat-bed DEM run
-# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017), calibrated into params/earth-dem.toml; the
-# figure like Fig. 3 / Fig. 1e; the fits against Table M1; the dispersion relation from the
-# calibrated tables (tabulated path) and from the fits, side by side with Table M1's.
-# Outputs (committed): params/earth-dem.toml, earth/{summary,calibration}.json, earth/stress.csv,
-# earth/wind.csv, fig3_earth.png, dispersion.png, dispersion_*.csv, comparison.txt
-# (events.csv, surface.nc, checkpoint.bin are left out of git; the command remakes them).
+# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017), calibrated into params/earth-dem.toml; Venus and
+# Titan calibrated from the transport runs of validation/dem_transport (run that first). For
+# each: the figure like Fig. 3 / Fig. 1e, the fits against Table M1, the dispersion relation from
+# the calibrated tables (tabulated path) and from the fits, side by side with Table M1's.
+# Outputs (committed): params/{earth,venus,titan}-dem.toml, earth/{summary,calibration}.json,
+# earth/stress.csv, earth/wind.csv, <planet>_calibration.json, fig3_<planet>.png,
+# dispersion_<planet>.png, dispersion_<planet>_*.csv, comparison.txt
+# (events.csv, surface.nc, checkpoint.bin are left out of git; the commands remake them).
 # Rerun: bash validation/dem_calibration/run.sh      (about 50 min on one core; resumable)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,14 +20,17 @@ if [[ ! -s $here/earth/summary.json ]]; then
     > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
   mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
 fi
-( cd "$root" && "$bin" calibrate --events validation/dem_calibration/earth/events.csv --out params/earth-dem.toml --seed 1 --summary ) \
-  > "$here/earth/calibration.json"
-"$py" "$root/scripts/plot_calibration.py" "$root/params/earth-dem.toml" "$here/fig3_earth.png" --reference "$root/params/earth.toml" \
-  --label "DEM, Earth"
-for laws in table power-law; do
-  "$bin" dispersion --params "$root/params/earth-dem.toml" --laws "$laws" --lambda-min 30 --lambda-max 5000 --points 120 \
-    --out "$here/dispersion_$laws.csv" --summary > "$here/dispersion_$laws.json"
+cd "$root"
+for planet in earth venus titan; do
+  if [[ $planet == earth ]]; then run=validation/dem_calibration/earth; else run=validation/dem_transport/$planet; fi
+  [[ -s $run/events.csv ]] || { echo "dem_calibration: $run/events.csv missing (run validation/dem_transport/run.sh)" >&2; continue; }
+  "$bin" calibrate --events "$run/events.csv" --out "params/$planet-dem.toml" --seed 1 --summary > "$here/${planet}_calibration.json"
+  "$py" scripts/plot_calibration.py "params/$planet-dem.toml" "$here/fig3_$planet.png" --reference "params/$planet.toml" --label "DEM, $planet"
+  for laws in table power-law; do
+    "$bin" dispersion --params "params/$planet-dem.toml" --laws "$laws" --lambda-min 30 --lambda-max 5000 --points 120 \
+      --out "$here/dispersion_${planet}_$laws.csv" --summary > "$here/dispersion_${planet}_$laws.json"
+  done
+  "$bin" dispersion --params "params/$planet.toml" --lambda-min 30 --lambda-max 5000 --points 120 \
+    --out "$here/dispersion_${planet}_table-m1.csv" --summary > "$here/dispersion_${planet}_table-m1.json"
 done
-"$bin" dispersion --params "$root/params/earth.toml" --lambda-min 30 --lambda-max 5000 --points 120 \
-  --out "$here/dispersion_table-m1.csv" --summary > "$here/dispersion_table-m1.json"
-"$py" "$root/scripts/compare_calibration.py" "$here" "$root/params/earth-dem.toml" | tee "$here/comparison.txt"
+"$py" scripts/compare_calibration.py "$here" | tee "$here/comparison.txt"

@@ -4,8 +4,9 @@
 //
 // File format (CSV, '#' comment lines first, stating units and provenance):
 //   grain,t,x,z,vx,vz,direction
-// grain: integer id; t in sqrt(d/g); x, z in d (x unwrapped or within [0, L)); vx, vz in
-// sqrt(g d); direction: +1 upward (lift-off), -1 downward (impact).
+// grain: integer id; t in sqrt(d/g); x, z in d, x unwrapped (continuous along each grain's
+// path, so that hops longer than the periodic length L come out right; lags are taken modulo
+// L); vx, vz in sqrt(g d); direction: +1 upward (lift-off), -1 downward (impact).
 #pragma once
 
 #include <cstdint>

@@ -14,6 +14,7 @@ enum class Motion : std::uint8_t { asleep = 0, awake = 1, fixed = 2 };
 struct Grains {
     std::vector<double> x, z, vx, vz, spin;  // spin: angular velocity about y (1/sqrt(d/g))
     std::vector<double> radius, mass, inertia;
+    std::vector<std::int32_t> image;  // periodic images crossed: x + image * length is continuous along the path
     std::vector<Motion> motion;
     std::vector<float> calm_time;  // how long the grain has been slow and supported
 

@@ -59,7 +59,7 @@ struct SimulationConfig {
 
 struct Crossing {
     std::uint32_t grain;
-    double t, x, z, vx, vz;
+    double t, x, z, vx, vz;  // x unwrapped: continuous along the grain's path (hops longer than L)
     int direction;  // +1 up (lift-off), -1 down (impact)
 };
 

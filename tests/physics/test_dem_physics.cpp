@@ -1,0 +1,45 @@
+// DEM in steady transport (issue 5, items 2-3): the stress balance and the threshold.
+// Tens of seconds in Release; kept out of the sanitizer pass (label "physics").
+#include "ripples/dem/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace ripples::dem;
+
+namespace {
+RunOptions options(const Conditions& c, double length, double time, const std::string& name) {
+    RunOptions o;
+    o.config.conditions = c;
+    o.config.bed.length = length;
+    o.config.stress_planes = {2, 5, 10, 20};
+    o.time = time;
+    o.progress = false;
+    o.out = ::testing::TempDir() + "ripples_dem_" + name;
+    std::filesystem::remove_all(o.out);
+    return o;
+}
+}  // namespace
+
+// Venus conditions (Table M1): after the wind has adjusted, tau_fluid + tau_grains = rho_f u*^2
+// within 2 % at every plane 2-20 d above the surface; transport is sustained.
+TEST(DemSteadyTransport, StressBalanceVenus) {
+    RunOptions o = options({50, 40, 0.036}, 200, 900, "venus");
+    o.average_after = 450;
+    const RunSummary s = run_dem(o);
+    EXPECT_GT(s.moving_grains_per_area, 0.005);
+    EXPECT_LT(s.stress_balance_max_deviation, 0.02);
+    EXPECT_LT(s.max_overlap, 0.05);
+    EXPECT_LT(s.momentum_imbalance, 1e-9);
+}
+
+// Far below threshold (Theta = 0.006 at Earth's density ratio) the launched grains stop and
+// transport dies: nothing above the crossing plane in the second half of the run.
+TEST(DemSteadyTransport, TransportDiesBelowThreshold) {
+    RunOptions o = options({2000, 10, 0.006}, 100, 150, "below");
+    o.config.wind_start = 1.0;
+    const RunSummary s = run_dem(o);
+    EXPECT_EQ(s.moving_grains_per_area, 0.0);
+    EXPECT_LT(s.mass_flux, 1e-6);
+}
