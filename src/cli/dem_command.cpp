@@ -64,7 +64,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 100 d (300 d if Ga < 5); grains above see u(top)")->capture_default_str();
     cmd->add_option("--wind-start", c.wind_start, "initial wind: clear-fluid profile at this fraction of u*")->capture_default_str();
     cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
-    cmd->add_option("--wind-interval", c.wind_interval, "time between wind updates (sqrt(d/g))")->capture_default_str();
+    cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();
     cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");
     cmd->add_flag("--no-sleep", a->no_sleep, "integrate every grain every step (no resting grains)");
     cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ripples::dem {
 
@@ -128,10 +129,12 @@ void Simulation::integrate() {
     const double plane_hi = surface_.mean() + (planes ? config_.stress_planes.back() : 0.0);
     const auto n_awake = static_cast<long>(awake_.size());
     double moved = 0;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved) if (n_awake > 512)
+    long bad = -1;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const auto i = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);
         const double x0 = g_.x[i], z0 = g_.z[i];
+        if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
         old_x_[i] = x0;
         old_z_[i] = z0;
         const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
@@ -140,6 +143,7 @@ void Simulation::integrate() {
         g_.vz[i] = vz;
         g_.spin[i] = w;
         double x = x0 + vx * dt;
+        if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
         if (x >= L) {
             x -= L;
             ++g_.image[i];
@@ -173,6 +177,12 @@ void Simulation::integrate() {
         flags_[i] = f;
     }
     if (moved > limit) lists_stale_ = true;
+    if (bad >= 0) {
+        const auto i = static_cast<std::size_t>(bad);
+        throw std::runtime_error("dem: non-finite force on grain " + std::to_string(bad) + " at t = " + std::to_string(time_) +
+                                 " (x = " + std::to_string(g_.x[i]) + ", z = " + std::to_string(g_.z[i]) + ", v = " + std::to_string(g_.vx[i]) +
+                                 ", " + std::to_string(g_.vz[i]) + ", f = " + std::to_string(fx_[i]) + ", " + std::to_string(fz_[i]) + ")");
+    }
 }
 
 }  // namespace ripples::dem

@@ -110,6 +110,7 @@ void Simulation::initialise() {
     surface_.set_flat(top);  // first pass counts every grain as resting
     surface_.update(g_, packing_);
     wind_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.wind_interval / dt_)));
+    next_wind_ = wind_every_;
     surface_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.surface_interval / dt_)));
     plane_momentum_.assign(config_.stress_planes.size(), 0.0);
     rebuild_awake();
@@ -162,6 +163,8 @@ void Simulation::merge_awake() {
         const auto mid = static_cast<std::ptrdiff_t>(awake_.size());
         awake_.insert(awake_.end(), woken_.begin(), woken_.end());
         std::inplace_merge(awake_.begin(), awake_.begin() + mid, awake_.end());
+        // A grain can fall asleep and be woken again in the same pass: it is in both lists.
+        awake_.erase(std::unique(awake_.begin(), awake_.end()), awake_.end());
         woken_.clear();
     }
     slept_any_ = false;
@@ -221,7 +224,7 @@ void Simulation::step() {
     bookkeeping();
     ++steps_;
     time_ += dt_;
-    if (config_.wind && steps_ % wind_every_ == 0) update_wind();
+    if (config_.wind && steps_ >= next_wind_) update_wind();
     if (steps_ % surface_every_ == 0) update_surface();
 }
 
@@ -268,6 +271,7 @@ void Simulation::update_wind() {
     }
     std::fill(phi_.begin(), phi_.end(), 0.0);
     std::fill(resting_beta_.begin(), resting_beta_.end(), 0.0);
+    std::vector<double> awake_beta(n, 0.0);  // d(drag on the fluid)/du of the awake grains, per volume
     for (std::size_t i = 0; i < g_.size(); ++i) {
         const double zc = g_.z[i], r = g_.radius[i];
         const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
@@ -275,8 +279,10 @@ void Simulation::update_wind() {
         const auto k1 = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));
         const bool resting = g_.motion[i] != Motion::awake;
         double beta = 0;
-        if (resting) {
-            const double u = wind_.at(zc);
+        const double u = wind_.at(zc);
+        if (!resting) {
+            beta = drag_coefficient(rho_f, nu, 2.0 * r, std::hypot(u - g_.vx[i], g_.vz[i]));
+        } else {
             beta = drag_coefficient(rho_f, nu, 2.0 * r, std::abs(u));
             if (g_.motion[i] == Motion::asleep && config_.sleep.enabled && beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)
                 wake(static_cast<int>(i));
@@ -285,12 +291,20 @@ void Simulation::update_wind() {
         for (std::size_t k = k0; k <= k1; ++k) {
             const double v = sphere_slice_volume(zc, r, k * dz, (k + 1) * dz);
             phi_[k] += v / (area * dz);
-            if (resting) resting_beta_[k] += beta * v / vol / (area * dz);
+            (resting ? resting_beta_ : awake_beta)[k] += beta * v / vol / (area * dz);
         }
     }
     const double samples = static_cast<double>(std::max<std::uint64_t>(1, fluid_samples_));
     for (auto& f : fluid_force_) f /= samples * area * dz;
-    const WindStepBudget b = wind_.step(dt_ * static_cast<double>(wind_every_), surface_.mean(), phi_, fluid_force_, resting_beta_);
+    const WindStepBudget b = wind_.step(dt_ * samples, surface_.mean(), phi_, fluid_force_, resting_beta_);
+    // The awake grains' drag enters explicitly (the fluid gets exactly what the grains got), which
+    // is stable only while rate * interval < 2 with rate = beta_awake / (rho_f (1 - phi)): many
+    // awake grains in the bed shorten the next interval (to rate * interval <= 0.5).
+    double rate = 0;
+    for (std::size_t k = 0; k < n; ++k) rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
+    std::uint64_t interval = wind_every_;
+    if (rate > 0) interval = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
+    next_wind_ = steps_ + interval;
     fluid_change_ += b.change * area;
     budget_.top += b.top * area;
     budget_.wall += b.wall * area;

@@ -8,7 +8,7 @@
 # earth/stress.csv, earth/wind.csv, <planet>_calibration.json, fig3_<planet>.png,
 # dispersion_<planet>.png, dispersion_<planet>_*.csv, comparison.txt
 # (events.csv, surface.nc, checkpoint.bin are left out of git; the commands remake them).
-# Rerun: bash validation/dem_calibration/run.sh      (about 50 min on one core; resumable)
+# Rerun: bash validation/dem_calibration/run.sh      (about 40 min on one core; resumable)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -16,7 +16,7 @@ bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 mkdir -p "$here/earth"
 if [[ ! -s $here/earth/summary.json ]]; then
-  "$bin" dem --params "$root/params/earth.toml" --length 500 --time 3000 --seed 1 --out "$here/earth" --summary \
+  "$bin" dem --params "$root/params/earth.toml" --length 500 --time 2000 --seed 1 --out "$here/earth" --summary \
     > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
   mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
 fi

@@ -44,7 +44,7 @@ struct SimulationConfig {
     double wind_height = 0;        // d; 0 = automatic (100 d; 300 d if Ga < 5, Mars-like)
     double wind_start = 0.7;       // the wind starts from the clear-fluid profile at this fraction of u*
     double wind_dz = 0.5;          // d
-    double wind_interval = 0.02;   // sqrt(d/g) between wind updates
+    double wind_interval = 0.02;   // longest time between wind updates, sqrt(d/g) (shortened for stability, see update_wind)
     double surface_bin = 10;       // coarse-graining of the surface Z(x), d
     double surface_interval = 0.1; // sqrt(d/g)
     double crossing_height = 0.7;  // crossing plane above the local surface, d
@@ -140,7 +140,7 @@ private:
     WindColumn wind_;
     Surface surface_;
     double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
-    std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1;
+    std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1, next_wind_ = 1;  // wind_every_: the longest wind interval
     std::vector<int> awake_;
     static constexpr int list_capacity = 24;
     double skin_ = 0.3;  // Verlet skin, d
