@@ -59,17 +59,22 @@ if len(sweep) >= 3:
     th = np.array([s[0] for s in sweep])
     q = np.array([s[1] for s in sweep])
     above = q > 0.05 * q.max()
-    if above.sum() >= 2:
+    sustained = [t for t, qq in zip(th, q) if qq > 0.05 * q.max()]
+    died = [t for t, qq in zip(th, q) if qq <= 0.05 * q.max()]
+    if sustained and died:
+        print(f"\ntransport sustained at Theta >= {min(sustained):.3f}, dies (or nearly) at Theta <= {max(died):.3f}: "
+              f"threshold bracket [{max(died):.3f}, {min(sustained):.3f}]")
+    if above.sum() >= 3:
         a, b = np.polyfit(th[above], q[above], 1)
         threshold = -b / a
-        print(f"\nEarth density ratio: flux ~ {a:.3g} (Theta - {threshold:.4f}) over Theta >= {th[above].min():.3f}; "
+        print(f"Earth density ratio: flux ~ {a:.3g} (Theta - {threshold:.4f}) over Theta >= {th[above].min():.3f}; "
               f"threshold Theta_t = {threshold:.4f}")
         below = th[~above]
         if below.size:
             print(f"below threshold (Theta = {', '.join(f'{t:.3f}' for t in below)}): flux {', '.join(f'{x:.2g}' for x in q[~above])}")
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     ax[0].plot(th, q, "o", color="tab:blue")
-    if above.sum() >= 2:
+    if above.sum() >= 3:
         t = np.linspace(threshold, th.max(), 10)
         ax[0].plot(t, a * (t - threshold), "k--", lw=1, label=f"fit, $\\Theta_t$ = {threshold:.4f}")
         ax[0].legend(frameon=False)
@@ -84,18 +89,25 @@ if len(sweep) >= 3:
     fig.tight_layout()
     fig.savefig(os.path.join(here, "flux_vs_shields.png"), dpi=120)
 
-fig, ax = plt.subplots(figsize=(5, 4))
+fig, ax = plt.subplots(figsize=(5.5, 4.2))
+ratios = {"earth": 2000, "venus": 50, "titan": 200}
 for name, j in rows:
     w = os.path.join(j["folder"], "wind.csv")
     if not os.path.exists(w):
         continue
     d = read_csv(w)
-    if d.size == 0:
+    if d.size == 0 or j["shields"] <= 0:
         continue
-    ax.semilogy(d["u"], d["z"], label=name)
-ax.set_xlabel("u ($\\sqrt{gd}$)")
-ax.set_ylabel("z (d)")
+    r = ratios[name.split("-")[0].split(" ")[0]]
+    us = np.sqrt(j["shields"] * (r - 1))
+    z0 = d["z"][np.argmax(d["u"] > 0.01 * d["u"].max())]  # where the wind starts above the bed
+    keep = d["z"] > z0
+    ax.semilogy(d["u"][keep] / us, d["z"][keep] - z0 + 0.25, label=name, lw=1)
+zz = np.geomspace(20, 90, 10)
+ax.semilogy(np.log(zz / 20) / 0.4 + 8, zz, "k:", lw=1.5, label="slope 1/$\\kappa$ (log layer)")
+ax.set_xlabel("$u/u_*$")
+ax.set_ylabel("height above the bed (d)")
 ax.legend(fontsize=7, frameon=False)
-ax.set_title("time-averaged wind profiles")
+ax.set_title("time-averaged wind profiles (ripples dem)")
 fig.tight_layout()
 fig.savefig(os.path.join(here, "wind_profiles.png"), dpi=120)

@@ -22,11 +22,13 @@ RunOptions options(const Conditions& c, double length, double time, const std::s
 }
 }  // namespace
 
-// Venus conditions (Table M1): after the wind has adjusted, tau_fluid + tau_grains = rho_f u*^2
-// within 2 % at every plane 2-20 d above the surface; transport is sustained.
+// Venus conditions (Table M1), the run of validation/dem_transport: after the wind has adjusted
+// (~200 sqrt(d/g)), tau_fluid + tau_grains = rho_f u*^2 within 2 % at every plane 2-20 d above
+// the surface, averaged over 750 sqrt(d/g) (shorter windows: 5 % at 500; on a 200 d bed
+// transport can die out by chance); transport is sustained.
 TEST(DemSteadyTransport, StressBalanceVenus) {
-    RunOptions o = options({50, 40, 0.036}, 200, 900, "venus");
-    o.average_after = 450;
+    RunOptions o = options({50, 40, 0.036}, 300, 1500, "venus");
+    o.average_after = 750;
     const RunSummary s = run_dem(o);
     EXPECT_GT(s.moving_grains_per_area, 0.005);
     EXPECT_LT(s.stress_balance_max_deviation, 0.02);

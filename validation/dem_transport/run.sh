@@ -25,7 +25,7 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).
 run venus venus 300 1500
 run titan titan 300 1000 --wind-start 1
-for theta in 0.006 0.009 0.012 0.017 0.025; do
+for theta in 0.006 0.009 0.012 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
