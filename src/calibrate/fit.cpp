@@ -119,13 +119,14 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
 Calibration calibrate(const Measurement& m, const FitOptions& o) {
     if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
     if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
+    if (!(o.min_hop >= 0 && o.min_hop < 1e4)) throw InputError("--min-hop", "--min-hop must lie in [0, 1e4) d");
     Calibration c;
     c.impacts = m.impacts.size();
     c.phi0 = m.phi0;
     std::vector<const Impact*> all;
     double l_min = 1e300;
     for (const Impact& i : m.impacts)
-        if (i.l > 0) {
+        if (i.l > 0 && i.l >= o.min_hop) {
             all.push_back(&i);
             l_min = std::min(l_min, i.l);
         }
@@ -141,6 +142,11 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     const auto& hop = bins.hops;
     for (int b = 0; b < B; ++b) {
         if (bins.n_cnt[b] < 1 || bins.c_cnt[b] < 1 || bins.e_cnt[b] < 1) continue;
+        if (!(bins.c_sum[b] > 0)) {
+            ++c.omitted_bins;
+            c.omitted_hops += static_cast<std::size_t>(hop[b]);
+            continue;
+        }
         const double a = l_min * std::pow(hi / l_min, double(b) / B), z = l_min * std::pow(hi / l_min, double(b + 1) / B);
         c.table.l.push_back(std::sqrt(a * z));
         c.table.P0.push_back(hop[b] / (all.size() * (z - a)));

@@ -36,7 +36,11 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
     const PowerLawTransport& e = c.stderr_;
     std::ostringstream t;
     t << "# Transport laws calibrated by `ripples calibrate` from " << source << "\n"
-      << "# Lengths in d; [table] holds the measured functions (count = hops per bin).\n\n"
+      << "# Lengths in d; [table] holds the measured functions (count = hops per bin).\n"
+      << (c.omitted_bins ? "# " + std::to_string(c.omitted_bins) + " bin(s) with mean cot theta <= 0 (" + std::to_string(c.omitted_hops) +
+                               " hops) are left out of [table]; the fits use every hop.\n"
+                         : std::string())
+      << "\n"
       << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha) << "\nl_min = " << number(f.l_min)
       << "\ngamma_n = " << number(f.gamma_n) << "\ngamma_eps = " << number(f.gamma_eps) << "\neps_1d = " << number(f.eps_1d)
       << "\ngamma_theta = " << number(f.gamma_theta) << "\ncot_theta_1d = " << number(f.cot_theta_1d) << "\n\n"

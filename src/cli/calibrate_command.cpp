@@ -16,7 +16,7 @@ namespace {
 
 struct CalibrateArgs {
     std::string events, format = "ripples", out, synthetic, events_out, attribution = "most-energetic";
-    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000;
+    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000, min_hop = 0;
     int bins = 40, bootstrap = 100;
     std::uint64_t seed = 1;
     bool summary = false;
@@ -63,6 +63,7 @@ void run(const CalibrateArgs& a) {
     calibrate::FitOptions fo;
     fo.bins = a.bins;
     fo.bootstrap = a.bootstrap;
+    fo.min_hop = a.min_hop;
     fo.seed = a.seed;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const std::string toml = calibrate::params_toml(c, source, a.command);
@@ -108,6 +109,7 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
     c->add_option("--attribution", args->attribution, "ejecta to the most-energetic (paper) or most-recent impactor")->capture_default_str();
     c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
+    c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d), e.g. 0.1 for DEM runs (plane-crossing jitter)")->capture_default_str();
     c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
     c->add_option("--seed", args->seed, "seed (bootstrap, synthetic events)")->capture_default_str();
     c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");

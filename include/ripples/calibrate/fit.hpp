@@ -13,6 +13,9 @@ struct FitOptions {
     int bootstrap = 100;
     std::uint64_t seed = 1;
     int min_count = 20;  // bins with fewer events are left out of the n_up, eps, cot fits
+    // Hops shorter than this (d) are left out: in a DEM, grains rocking across the crossing
+    // plane make "hops" of 1e-5 d that are not transport (Table M1's l_min is 0.1 d).
+    double min_hop = 0;
 };
 
 struct Calibration {
@@ -23,6 +26,9 @@ struct Calibration {
     double mean_hop = 0, mean_lag = 0;
     double phi0 = 0;
     std::size_t impacts = 0;
+    // Bins left out of the table: mean cot theta <= 0 (the shortest hops of a bed-load regime can
+    // end moving upwind), which the laws cannot take; the power-law fits use those hops.
+    std::size_t omitted_bins = 0, omitted_hops = 0;
 };
 
 Calibration calibrate(const Measurement& m, const FitOptions& options);
