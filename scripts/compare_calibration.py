@@ -43,6 +43,10 @@ for planet, run_dir in runs.items():
     print(f"{'quantity':14s} {'DEM calibration':>20s} {'Table M1':>9s}")
     for k in keys:
         print(f"{k:14s} {cal[k]:10.3f} +- {cal[k + '_stderr']:6.3f} {m1[k]:9.3g}")
+    alt_path = os.path.join(here, f"{planet}_calibration_most_recent.json")
+    if os.path.exists(alt_path):
+        alt = json.load(open(alt_path))
+        print(f"{'  (most-recent rule, dx = 80 d: gamma_n = ' + format(alt['gamma_n'], '.3f') + ' +- ' + format(alt['gamma_n_stderr'], '.3f') + ', gamma_eps = ' + format(alt['gamma_eps'], '.3f') + ' +- ' + format(alt['gamma_eps_stderr'], '.3f') + ', <n_up> = ' + format(alt['mean_replacement'], '.3f') + ')'}")
     print(f"{'<l> (d)':14s} {cal['mean_hop']:20.1f} {'~100' if planet == 'earth' else '':>9s}")
     print(f"{'mean lag (d)':14s} {cal['mean_lag']:20.2f} {'~2':>9s}")
     print(f"{'<n_up>':14s} {cal['mean_replacement']:20.3f} {'1':>9s}   (deviation {cal['mean_replacement'] - 1:+.3f})")

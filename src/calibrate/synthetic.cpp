@@ -58,7 +58,7 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
             const splash::Block e = stream.block(draw++, 4);
             const double eps = laws.lag_shape() == LagShape::exponential ? -eps_mean * std::log(splash::to_unit(e[0])) : eps_mean;
             const bool rebound = j == 0 && splash::to_unit(e[1]) < o.rebound;
-            launch(rebound ? f.grain : next_id++, f.t_land + 0.5 * splash::to_unit(e[2]), x + eps);
+            launch(rebound ? f.grain : next_id++, f.t_land + o.ejection_delay * splash::to_unit(e[2]), x + eps);
         }
         if (flights.empty()) {
             const splash::Block r = stream.block(draw++, 5);

@@ -107,3 +107,35 @@ TEST(CalibrateLammps, MalformedDumpNamesTheLine) {
     }
     std::remove(path.c_str());
 }
+
+// Issue 6, item 4: with ejecta leaving right after their impact (within 0.01 sqrt(d/g), as in a
+// DEM), a linking window wide enough for the lag tail (dx = 80 d) and the most-recent rule, the
+// pipeline recovers every input exponent within 3 bootstrap standard errors.
+TEST(Calibrate, RecoversEveryExponentWithinBootstrapErrors) {
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    calibrate::SyntheticOptions so;
+    so.impacts = 100000;
+    so.length = 20000;
+    so.flight_density = 0.01;
+    so.ejection_delay = 0.01;
+    const calibrate::EventLog log = calibrate::synthesize(laws, so);
+    calibrate::LinkWindow w;
+    w.dx = 80;
+    w.attribution = calibrate::Attribution::most_recent;
+    calibrate::FitOptions fo;
+    fo.bootstrap = 30;
+    const calibrate::Calibration c = calibrate::calibrate(calibrate::measure(log, w), fo);
+    const PowerLawTransport& in = *laws.power_law_params();
+    EXPECT_NEAR(c.fit.mu, in.mu, 3 * c.stderr_.mu);
+    EXPECT_NEAR(c.fit.alpha, in.alpha, 3 * c.stderr_.alpha);
+    EXPECT_NEAR(c.fit.gamma_n, in.gamma_n, 3 * c.stderr_.gamma_n);
+    EXPECT_NEAR(c.fit.gamma_eps, in.gamma_eps, 3 * c.stderr_.gamma_eps);
+    EXPECT_NEAR(c.fit.eps_1d, in.eps_1d, 3 * c.stderr_.eps_1d);
+    EXPECT_NEAR(c.mean_replacement, 1.0, 0.01);
+
+    // The paper's rule (most energetic impactor in the window) hands the ejecta of short hops
+    // landing inside a long hop's window to the long hop: gamma_n comes out steeper (0.50 here).
+    w.attribution = calibrate::Attribution::most_energetic;
+    const calibrate::Calibration paper = calibrate::calibrate(calibrate::measure(log, w), fo);
+    EXPECT_GT(paper.fit.gamma_n, in.gamma_n + 10 * paper.stderr_.gamma_n);
+}

@@ -25,6 +25,9 @@ for planet in earth venus titan; do
   if [[ $planet == earth ]]; then run=validation/dem_calibration/earth; else run=validation/dem_transport/$planet; fi
   [[ -s $run/events.csv ]] || { echo "dem_calibration: $run/events.csv missing (run validation/dem_transport/run.sh)" >&2; continue; }
   "$bin" calibrate --events "$run/events.csv" --out "params/$planet-dem.toml" --min-hop 0.1 --seed 1 --summary > "$here/${planet}_calibration.json"
+  # The same events linked by the most-recent rule with a wider window (unbiased on synthetic events).
+  "$bin" calibrate --events "$run/events.csv" --min-hop 0.1 --seed 1 --attribution most-recent --window-dx 80 --summary \
+    > "$here/${planet}_calibration_most_recent.json"
   "$py" scripts/plot_calibration.py "params/$planet-dem.toml" "$here/fig3_$planet.png" --reference "params/$planet.toml" --label "DEM, $planet"
   for laws in table power-law; do
     "$bin" dispersion --params "params/$planet-dem.toml" --laws "$laws" --lambda-min 30 --lambda-max 5000 --points 120 \

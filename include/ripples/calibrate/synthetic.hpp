@@ -2,7 +2,7 @@
 // bed in continuous time with ballistic flights (launch angle = impact angle theta(l), so the
 // flight time is sqrt(2 l tan theta) in sqrt(d/g)); each impact sends N ~ Poisson(f n_up(l))
 // grains (the first a rebound of the impactor with probability `rebound`) up at eps ~
-// lag distribution, within half a time unit; f regulates the number in flight.
+// lag distribution, within `ejection_delay` of the impact; f regulates the number in flight.
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
@@ -15,6 +15,7 @@ struct SyntheticOptions {
     std::uint64_t impacts = 200000;
     double flight_density = 0.05;    // grains in flight per d
     double rebound = 0.6;            // probability that the first of the N is the impactor itself
+    double ejection_delay = 0.5;     // ejecta leave uniformly within this time after the impact, sqrt(d/g)
     std::uint64_t seed = 1;
 };
 
