@@ -12,6 +12,7 @@ add_library(ripples
   io/params.cpp
   io/output.cpp
   io/journal.cpp
+  io/binary.cpp
   sweep/grid.cpp
   sweep/runner.cpp
   sweep/critical_hop.cpp

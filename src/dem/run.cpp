@@ -2,6 +2,7 @@
 
 #include "ripples/calibrate/events.hpp"
 #include "ripples/error.hpp"
+#include "ripples/io/binary.hpp"
 #include "ripples/io/netcdf.hpp"
 
 #include <algorithm>
@@ -9,10 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace ripples::dem {
@@ -53,68 +51,32 @@ struct Record {
     double average_start = -1;
 };
 
-template <class T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
-template <class T> void put_array(std::string& out, const std::vector<T>& v) {
-    put<std::uint64_t>(out, v.size());
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+template <class IO, class R> void record_fields(IO& io, R& r) {
+    io.scalar(r.settled);
+    io.array(r.events);
+    io.array(r.snapshot_t);
+    io.array(r.snapshot_z);
+    io.scalar(r.samples); io.scalar(r.in_flight); io.scalar(r.flux); io.scalar(r.awake_sum);
+    io.scalar(r.steps_counted); io.scalar(r.loop_seconds); io.scalar(r.average_start);
+    io.array(r.u); io.array(r.tau); io.array(r.phi); io.array(r.plane_start);
 }
 
-struct Cursor {
-    const std::string& in;
-    std::size_t pos;
-    const std::string& path;
-    template <class T> void get(T& v) {
-        if (pos + sizeof v > in.size()) throw InputError(path + ": truncated checkpoint; delete it to start afresh");
-        std::memcpy(&v, in.data() + pos, sizeof v);
-        pos += sizeof v;
-    }
-    template <class T> void get_array(std::vector<T>& v) {
-        std::uint64_t n = 0;
-        get(n);
-        if (n > (in.size() - pos) / sizeof(T)) throw InputError(path + ": corrupt checkpoint; delete it to start afresh");
-        v.resize(n);
-        std::memcpy(v.data(), in.data() + pos, n * sizeof(T));
-        pos += n * sizeof(T);
-    }
-};
-
 void save_checkpoint(const std::string& path, const std::string& print, const Record& r, const Simulation& sim) {
-    std::string out = "RIPPLES-DEM " + print + "\n";
-    put(out, r.settled);
-    put_array(out, r.events);
-    put_array(out, r.snapshot_t);
-    put_array(out, r.snapshot_z);
-    for (double v : {r.samples, r.in_flight, r.flux, r.awake_sum, r.steps_counted, r.loop_seconds, r.average_start}) put(out, v);
-    put_array(out, r.u);
-    put_array(out, r.tau);
-    put_array(out, r.phi);
-    put_array(out, r.plane_start);
-    const std::vector<char> state = sim.save();
-    put_array(out, state);
-    io::write_atomically(path, out);
+    io::BinaryWriter w;
+    record_fields(w, r);
+    w.array(sim.save());
+    io::write_checkpoint(path, "RIPPLES-DEM", print, w.bytes());
 }
 
 bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string head = "RIPPLES-DEM " + print + "\n";
-    if (all.compare(0, head.size(), head) != 0) {
-        std::fprintf(stderr, "dem: %s belongs to another command; starting afresh\n", path.c_str());
-        return false;
-    }
-    Cursor c{all, head.size(), path};
-    c.get(r.settled);
-    c.get_array(r.events);
-    c.get_array(r.snapshot_t);
-    c.get_array(r.snapshot_z);
-    for (double* v : {&r.samples, &r.in_flight, &r.flux, &r.awake_sum, &r.steps_counted, &r.loop_seconds, &r.average_start}) c.get(*v);
-    c.get_array(r.u);
-    c.get_array(r.tau);
-    c.get_array(r.phi);
-    c.get_array(r.plane_start);
+    bool foreign = false;
+    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM", print, &foreign);
+    if (foreign) std::fprintf(stderr, "dem: %s belongs to another command; starting afresh\n", path.c_str());
+    if (!payload) return false;
+    io::BinaryReader in(*payload, path);
+    record_fields(in, r);
     std::vector<char> state;
-    c.get_array(state);
+    in.array(state);
     sim.restore(state);
     return true;
 }

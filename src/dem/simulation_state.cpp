@@ -4,59 +4,20 @@
 #include "ripples/dem/simulation.hpp"
 
 #include "ripples/error.hpp"
-
-#include <cstring>
+#include "ripples/io/binary.hpp"
 
 namespace ripples::dem {
 namespace {
 
 constexpr std::uint64_t state_magic = 0x52495050444D3031ull;  // "RIPPDM01"
 
-class Writer {
-public:
-    explicit Writer(std::vector<char>& out) : out_(out) {}
-    template <class T> void scalar(const T& v) { raw(&v, sizeof v); }
-    template <class T> void array(const std::vector<T>& v) {
-        scalar<std::uint64_t>(v.size());
-        raw(v.data(), v.size() * sizeof(T));
-    }
-    void surface(const Surface& s) { array(s.heights()); }
-
-private:
-    void raw(const void* p, std::size_t n) {
-        const std::size_t at = out_.size();
-        out_.resize(at + n);
-        if (n) std::memcpy(out_.data() + at, p, n);
-    }
-    std::vector<char>& out_;
-};
-
-class Reader {
-public:
-    explicit Reader(const std::vector<char>& in) : in_(in) {}
-    template <class T> void scalar(T& v) { raw(&v, sizeof v); }
-    template <class T> void array(std::vector<T>& v) {
-        std::uint64_t n = 0;
-        scalar(n);
-        if (n > (in_.size() - pos_) / sizeof(T)) throw InputError("dem checkpoint: truncated or corrupt (array length)");
-        v.resize(n);
-        raw(v.data(), n * sizeof(T));
-    }
-    void surface(Surface& s) {
-        std::vector<double> z;
-        array(z);
-        s.set_heights(z);
-    }
-
-private:
-    void raw(void* p, std::size_t n) {
-        if (pos_ + n > in_.size()) throw InputError("dem checkpoint: truncated");
-        if (n) std::memcpy(p, in_.data() + pos_, n);
-        pos_ += n;
-    }
-    const std::vector<char>& in_;
-    std::size_t pos_ = 0;
-};
+// The surface is stored as its bin heights.
+void surface(io::BinaryWriter& w, const Surface& s) { w.array(s.heights()); }
+void surface(io::BinaryReader& r, Surface& s) {
+    std::vector<double> z;
+    r.array(z);
+    s.set_heights(z);
+}
 
 }  // namespace
 
@@ -65,7 +26,7 @@ struct SimulationAccess {
     io.array(s.g_.x); io.array(s.g_.z); io.array(s.g_.vx); io.array(s.g_.vz); io.array(s.g_.spin);
     io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
-    io.array(s.wind_.velocity()); io.surface(s.surface_);
+    io.array(s.wind_.velocity()); surface(io, s.surface_);
     io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_);
     io.array(s.neighbours_); io.array(s.list_gamma_); io.array(s.list_count_); io.array(s.ref_x_); io.array(s.ref_z_); io.scalar(s.lists_stale_);
     io.scalar(s.time_); io.scalar(s.max_overlap_); io.scalar(s.steps_); io.scalar(s.fluid_samples_); io.scalar(s.next_wind_);
@@ -74,15 +35,14 @@ struct SimulationAccess {
 };
 
 std::vector<char> Simulation::save() const {
-    std::vector<char> out;
-    Writer w(out);
+    io::BinaryWriter w;
     w.scalar(state_magic);
     SimulationAccess::visit(w, *this);
-    return out;
+    return w.bytes();
 }
 
 void Simulation::restore(const std::vector<char>& state) {
-    Reader r(state);
+    io::BinaryReader r(state, "dem checkpoint");
     std::uint64_t magic = 0;
     r.scalar(magic);
     if (magic != state_magic) throw InputError("dem checkpoint: not a ripples DEM state (or another version)");

@@ -2,6 +2,7 @@
 
 #include "ripples/splash/theory.hpp"
 #include "ripples/error.hpp"
+#include "ripples/io/binary.hpp"
 #include "ripples/io/output.hpp"
 
 #include <fftw3.h>
@@ -19,40 +20,24 @@
 namespace ripples::splash {
 namespace {
 
-// Checkpoint: fingerprint, snapshots taken, their times and rows, then the automaton state.
+// Checkpoint: fingerprint, snapshots taken (their times and rows), then the automaton state.
 void save_checkpoint(const std::string& path, const std::string& fingerprint, const EmergenceResult& r, const Automaton& a) {
-    std::string out = "RIPPLES-EMERGENCE " + fingerprint + "\n";
-    const std::uint64_t nt = r.spacetime.t.size(), nz = r.spacetime.z.size();
-    auto raw = [&out](const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); };
-    raw(&nt, sizeof nt);
-    raw(r.spacetime.t.data(), nt * sizeof(double));
-    raw(&nz, sizeof nz);
-    raw(r.spacetime.z.data(), nz * sizeof(float));
+    io::BinaryWriter w;
+    w.array(r.spacetime.t);
+    w.array(r.spacetime.z);
+    std::vector<char> payload = w.bytes();
     const std::vector<char> state = a.save();
-    raw(state.data(), state.size());
-    io::write_atomically(path, out);
+    payload.insert(payload.end(), state.begin(), state.end());
+    io::write_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint, payload);
 }
 
 bool load_checkpoint(const std::string& path, const std::string& fingerprint, EmergenceResult& r, Automaton& a) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string head = "RIPPLES-EMERGENCE " + fingerprint + "\n";
-    if (all.compare(0, head.size(), head) != 0) return false;
-    std::size_t pos = head.size();
-    auto take = [&](void* p, std::size_t n) {
-        if (pos + n > all.size()) throw InputError(path + ": truncated checkpoint; delete it to start afresh");
-        std::memcpy(p, all.data() + pos, n);
-        pos += n;
-    };
-    std::uint64_t nt, nz;
-    take(&nt, sizeof nt);
-    r.spacetime.t.resize(nt);
-    take(r.spacetime.t.data(), nt * sizeof(double));
-    take(&nz, sizeof nz);
-    r.spacetime.z.resize(nz);
-    take(r.spacetime.z.data(), nz * sizeof(float));
-    a.restore(std::vector<char>(all.begin() + pos, all.end()));
+    const auto payload = io::read_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint);
+    if (!payload) return false;
+    io::BinaryReader in(*payload, path);
+    in.array(r.spacetime.t);
+    in.array(r.spacetime.z);
+    a.restore(in.rest());
     return true;
 }
 
