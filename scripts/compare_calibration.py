@@ -65,6 +65,8 @@ for planet, run_dir in runs.items():
     for a in ax:
         a.axhline(0, color="grey", lw=0.6)
         a.set_xlabel("$\\lambda$ (d)")
+    top = max(float(np.nanmax(d["sigma"])) for d in curves.values())
+    ax[0].set_ylim(-3 * top, 1.5 * top)  # the unstable band, not the strongly damped short waves
     ax[0].set_ylabel("$\\sigma$ ($\\varphi_0/d$)")
     ax[1].set_ylabel("$c$ ($\\varphi_0$)")
     ax[0].legend(fontsize=8, frameon=False)
