@@ -19,7 +19,7 @@ struct Snapshot {
     std::vector<std::uint64_t> id;
     dem::Grains g;  // x in [0, length), z (vertical), vx, vz, radius in d and sqrt(g d), bottom at 0
     std::vector<double> unwrapped;  // x as dumped (xu if present), made continuous between snapshots
-    double length = 0, bottom = 0, z_extent = 0;
+    double length = 0, bottom = 0;
 };
 
 class DumpReader {

@@ -123,7 +123,7 @@ RunSummary run_dem(const RunOptions& o) {
     Record rec;
     RunSummary summary;
     summary.resumed = load_checkpoint(checkpoint, print, rec, sim);
-    if (summary.resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.settled_time(rec.settled));
+    if (summary.resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.time());
     if (!rec.settled) {
         sim.set_wind(false);
         // Settle until at most 1 % of the grains are awake (or settle_time has passed).
@@ -164,7 +164,7 @@ RunSummary run_dem(const RunOptions& o) {
         }
         rec.steps_counted += static_cast<double>(chunk);
         rec.loop_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-        for (const Crossing& c : sim.crossings()) rec.events.push_back({c.grain, c.t, c.x, c.z, c.vx, c.vz, c.direction});
+        rec.events.insert(rec.events.end(), sim.crossings().begin(), sim.crossings().end());
         sim.crossings().clear();
         const std::uint64_t step = sim.steps();
         if (step % snapshot_every == 0) {
@@ -236,7 +236,6 @@ RunSummary run_dem(const RunOptions& o) {
     summary.moving_grains_per_area = rec.in_flight / samples / L;
     summary.mass_flux = rec.flux / samples;
     for (const auto& e : rec.events) (e.direction > 0 ? summary.lift_offs : summary.impacts) += 1;
-    summary.crossings = static_cast<double>(rec.events.size());
     const MomentumBudget& b = sim.budget();
     summary.momentum_imbalance = b.top > 0 ? std::abs(sim.momentum_imbalance()) / b.top : 0.0;
 

@@ -170,13 +170,6 @@ void Simulation::merge_awake() {
     slept_any_ = false;
 }
 
-void Simulation::wake_all() {
-    for (auto& m : g_.motion)
-        if (m == Motion::asleep) m = Motion::awake;
-    for (auto& c : g_.calm_time) c = 0;
-    rebuild_awake();
-}
-
 void Simulation::start_wind() {
     wind_.set_clear_fluid_profile(surface_.mean(), config_.wind_start);
     budget_ = MomentumBudget{};
@@ -236,7 +229,7 @@ void Simulation::bookkeeping() {
         if (f & 1) {  // crossings of the plane h above the local surface, from the grain's motion only
             const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = g_.z[i] > surface_.at(g_.x[i]) + h;
             if (above_before != above_now)
-                crossings_.push_back({static_cast<std::uint32_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
+                crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
                                       g_.vx[i], g_.vz[i], above_now ? 1 : -1});
         }
         if (f & 2) {

@@ -11,6 +11,7 @@
 // neighbour list in a fixed order, so results do not depend on the number of threads.
 #pragma once
 
+#include "ripples/calibrate/events.hpp"
 #include "ripples/dem/bed.hpp"
 #include "ripples/dem/cell_grid.hpp"
 #include "ripples/dem/conditions.hpp"
@@ -57,11 +58,6 @@ struct SimulationConfig {
     void validate() const;
 };
 
-struct Crossing {
-    std::uint32_t grain;
-    double t, x, z, vx, vz;  // x unwrapped: continuous along the grain's path (hops longer than L)
-    int direction;  // +1 up (lift-off), -1 down (impact)
-};
 
 // x-momentum (per unit cross-wind width 1 d) put in and taken out since t = 0, so that
 // (grains + fluid momentum now) - (when the wind started) = top - wall - fixed - resting - slept.
@@ -104,16 +100,14 @@ public:
     void reset_max_overlap() { max_overlap_ = 0; }
     double packing() const { return packing_; }
     const std::vector<double>& phi() const { return phi_; }  // grain volume fraction per wind cell (last wind update)
-    double settled_time(bool settled) const { return settled ? time_ : 0.0; }
     MomentumBudget budget() const;
     double grain_momentum() const;
     double fluid_momentum_change() const { return fluid_change_; }
     // Change of grain + fluid momentum minus the budget's sum: zero up to rounding.
     double momentum_imbalance() const;
-    void wake_all();
 
-    // Crossings since the last drain (the caller logs them).
-    std::vector<Crossing>& crossings() { return crossings_; }
+    // Crossings since the last drain (the caller logs them), x unwrapped along each grain's path.
+    std::vector<calibrate::Crossing>& crossings() { return crossings_; }
     // Grain-borne shear stress through each stress plane: accumulated m vx (down minus up).
     const std::vector<double>& plane_momentum() const { return plane_momentum_; }
 
@@ -155,7 +149,7 @@ private:
     std::uint64_t fluid_samples_ = 0;
     double packing_ = 0.55, fluid_change_ = 0;
     MomentumBudget budget_;
-    std::vector<Crossing> crossings_;
+    std::vector<calibrate::Crossing> crossings_;
     std::vector<double> plane_momentum_;
 };
 
