@@ -15,10 +15,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
-def read_csv(path):
-    """A ripples CSV: '#' header lines, then a row of column names."""
-    lines = [line for line in open(path) if not line.startswith("#")]
-    return np.genfromtxt(io.StringIO("".join(lines)), delimiter=",", names=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ripples_csv import read_csv  # noqa: E402
 
 
 here = sys.argv[1]
