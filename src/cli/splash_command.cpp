@@ -28,11 +28,12 @@ namespace {
 struct SplashArgs {
     std::string params, laws = "power-law", out, checkpoint, surface = "linear";
     double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 1.0;
-    int members = 16, window = 1, snapshots = 200, stop_after = 0;
+    int members = 8, max_members = 64, window = 1, snapshots = 200, stop_after = 0;
+    double target_error = 0.05;
     double events = 4e7;
     std::uint64_t seed = 1;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    bool flat = false, frozen = false, summary = false, plot = true;
+    bool flat = false, frozen = false, summary = false, plot = true, antithetic = true;
 };
 
 std::string describe(const SplashArgs& a, const splash::Settings& s) {
@@ -66,7 +67,8 @@ void run(const SplashArgs& a) {
     config << read_text_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat
            << "|frozen=" << a.frozen << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length
            << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
-           << "|density=" << a.flight_density << "|members=" << a.members << "|snapshots=" << a.snapshots
+           << "|density=" << a.flight_density << "|members=" << a.members << "|target=" << a.target_error << "|max_members=" << a.max_members
+           << "|antithetic=" << a.antithetic << "|snapshots=" << a.snapshots
            << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope;
     const std::string fingerprint = io::fnv1a_hex(config.str());
     if (!a.out.empty()) std::filesystem::create_directories(a.out);
@@ -91,7 +93,10 @@ void run(const SplashArgs& a) {
         splash::GrowthOptions o;
         o.lambda = a.lambda;
         o.members = a.members;
+        o.target_error = a.target_error;
+        o.max_members = a.max_members;
         o.slope = a.slope;
+        o.antithetic = a.antithetic;
         o.duration = a.duration;
         if (a.length > 0) o.min_length = a.length;
         o.settings = s;
@@ -103,15 +108,16 @@ void run(const SplashArgs& a) {
         const auto m = rel.at_wavelength(a.lambda);
         j.add("lambda", a.lambda).add("sigma", r.sigma).add("sigma_err", r.sigma_err).add("c", r.c).add("c_err", r.c_err)
             .add("sigma_theory", m.sigma).add("c_theory", m.c)
-            .add("members", static_cast<long long>(a.members)).add("length", r.length).add("duration", r.duration)
-            .add("amplitude", r.amplitude).add("events", static_cast<long long>(r.events));
+            .add("members", static_cast<long long>(r.members.size())).add("sigma_err_target", r.target)
+            .add("target_reached", r.target_reached).add("antithetic", a.antithetic).add("length", r.length).add("duration", r.duration)
+            .add("amplitude", r.amplitude).add("slope", r.amplitude * 2 * M_PI / a.lambda).add("events", static_cast<long long>(r.events));
         if (!a.out.empty()) {
             io::Header h("splash growth");
             h.add("units", "sigma in phi0/d; c in phi0; time in d/phi0; lengths in d")
                 .add("params", a.params)
                 .add("lambda", io::format_number(a.lambda))
                 .add("resolution", describe(a, s))
-                .add("slope", io::format_number(a.slope))
+                .add("slope", io::format_number(r.amplitude * 2 * M_PI / a.lambda))
                 .add("duration", io::format_number(r.duration))
                 .add("seed", std::to_string(a.seed));
             std::ostringstream csv;
@@ -170,8 +176,15 @@ void add_splash_command(CLI::App& app) {
     c->add_option("--lambda", args->lambda, "wavelength of the mode to grow (d)");
     c->add_flag("--flat", args->flat, "start from a flat bed and let ripples emerge");
     c->add_flag("--frozen", args->frozen, "with --lambda: measure F_down, F_up on a frozen bed");
-    c->add_option("--members", args->members, "ensemble members for --lambda")->capture_default_str();
+    c->add_option("--members", args->members, "ensemble members per round for --lambda (each a +-A pair)")
+        ->capture_default_str();
+    c->add_option("--target-error", args->target_error,
+                  "add rounds of --members until sigma_err <= this fraction of the analytic sigma_max (0 = one round)")
+        ->capture_default_str();
+    c->add_option("--max-members", args->max_members, "cap on members for --target-error")->capture_default_str();
     c->add_option("--slope", args->slope, "initial slope k A of the mode")->capture_default_str();
+    c->add_flag("!--no-antithetic", args->antithetic,
+                "with --lambda: one run per member instead of a pair from +-A cos(kx) on one random stream");
     c->add_option("--duration", args->duration, "run time (d/phi0); 0: 1/sigma_max (--lambda) or 5/sigma_max (--flat)")
         ->capture_default_str();
     c->add_option("--length", args->length,

@@ -312,8 +312,8 @@ io::JsonObject RunSummary::json(const RunOptions& o) const {
         .add("lift_offs", lift_offs)
         .add("stress_balance_max_deviation", stress_balance_max_deviation)
         .add("momentum_imbalance", momentum_imbalance)
-        .add("resumed", resumed ? "true" : "false")
-        .add("finished", finished ? "true" : "false")
+        .add("resumed", resumed)
+        .add("finished", finished)
         .add("shields", o.config.conditions.shields)
         .add("out", o.out);
     return j;

@@ -6,6 +6,7 @@
 
 #include <gsl/gsl_fit.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace ripples::splash {
@@ -23,6 +25,10 @@ double domain_length(const GrowthOptions& o) { return o.lambda * std::max(1.0, s
 void check(const GrowthOptions& o) {
     if (!(o.lambda > 0) || !std::isfinite(o.lambda)) throw InputError("--lambda", "--lambda must be a finite wavelength > 0 (d)");
     if (o.members < 2 || o.members > 100000) throw InputError("--members", "--members must lie in [2, 100000] (standard errors need two)");
+    if (!(o.target_error >= 0) || !std::isfinite(o.target_error))
+        throw InputError("--target-error", "--target-error must be >= 0 (fraction of sigma_max; 0 = one round of --members)");
+    if (o.max_members < o.members || o.max_members > 100000)
+        throw InputError("--max-members", "--max-members must lie in [--members, 100000]");
     if (!(o.slope > 0 && o.slope < 0.5)) throw InputError("--slope", "--slope (initial k A) must lie in (0, 0.5)");
     if (!(o.duration >= 0) || !std::isfinite(o.duration)) throw InputError("--duration", "--duration must be >= 0 (d/phi0; 0 = automatic)");
     if (o.samples < 8) throw InputError("--samples", "--samples must be >= 8");
@@ -43,7 +49,13 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     Settings s = o.settings;
     s.length = domain_length(o);
     s.member = member;
+    // Antithetic pair (o.antithetic): a second automaton on the same random stream starts from
+    // -A cos(kx). The shot noise of the two beds is largely common, the mode's response has
+    // opposite sign, so the half difference keeps the linear response and cancels most of the
+    // noise and every even-order (nonlinear) term.
     Automaton a(laws, s);
+    std::optional<Automaton> b;
+    if (o.antithetic) b.emplace(laws, s);
     const double k = 2 * M_PI / o.lambda;
     const double amplitude = o.slope / k;
     const double cot_n = laws.moments().mean_cot_theta_n;
@@ -51,22 +63,31 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     for (int i = 0; i < a.cells(); ++i) bed[i] = amplitude * std::cos(k * (i + 0.5) * a.dx());
     a.set_bed(bed);
     a.track_mode(k);
+    if (b) {
+        for (double& z : bed) z = -z;
+        b->set_bed(bed);
+        b->track_mode(k);
+    }
 
     // Events per sample: time advances q dx / L per landing.
     const double per_event = s.resolution.quantum * a.dx() / a.length();
     const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(duration / o.samples / per_event)));
     std::vector<double> t, log_amp, phase;
     double last = std::arg(a.mode());
+    const double start = std::abs(b ? 0.5 * (a.mode() - b->mode()) : a.mode());
     MemberGrowth out;
     for (int j = 0; j <= o.samples; ++j) {
-        if (j > 0) a.run(chunk);
-        const std::complex<double> z = a.mode();
+        if (j > 0) {
+            a.run(chunk);
+            if (b) b->run(chunk);
+        }
+        const std::complex<double> z = b ? 0.5 * (a.mode() - b->mode()) : a.mode();
         double ph = std::arg(z);
         while (ph - last > M_PI) { ph -= 2 * M_PI; }
         while (ph - last < -M_PI) { ph += 2 * M_PI; }
         last = ph;
         if (series) series->emplace_back(a.time(), z);
-        out.final_slope = k * std::abs(z);
+        out.final_slope = k * std::max(std::abs(a.mode()), b ? std::abs(b->mode()) : 0.0);
         // Skip the first 5 % (the flux modulation settling into its modulated equilibrium).
         if (j >= o.samples / 20) {
             t.push_back(a.time());
@@ -74,8 +95,9 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
             phase.push_back(ph);
         }
         if (out.final_slope * cot_n > o.max_nonlinearity) break;  // leaving the linear regime
+        if (std::abs(z) < o.min_decay * start && t.size() >= 8) break;  // decayed into the noise
     }
-    out.events = a.events();
+    out.events = a.events() + (b ? b->events() : 0);
     if (t.size() < 4) throw InputError("--slope", "the mode left the linear regime before 4 samples; lower --slope or --duration");
     double c0, c1, cov00, cov01, cov11, sumsq;
     gsl_fit_linear(t.data(), 1, log_amp.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
@@ -89,10 +111,19 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
     check(o);
     GrowthResult r;
     r.length = domain_length(o);
-    r.duration = o.duration > 0 ? o.duration : 1.0 / fastest_growth_rate(laws);
+    double sigma_max = 0;
+    if (o.duration == 0 || o.target_error > 0) {
+        try {
+            sigma_max = fastest_growth_rate(laws);
+        } catch (const InputError&) {
+            if (o.duration == 0) throw;
+        }
+    }
+    r.duration = o.duration > 0 ? o.duration : 1.0 / sigma_max;
     r.amplitude = o.slope * o.lambda / (2 * M_PI);
-    r.members.resize(o.members);
-    std::vector<char> done(o.members, 0);
+    r.target = o.target_error * sigma_max;
+    r.members.resize(o.max_members);
+    std::vector<char> done(o.max_members, 0);
 
     io::Journal journal(o.checkpoint, o.fingerprint);
     for (const auto& [i, text] : journal.completed())
@@ -105,56 +136,79 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
             }
         }
 
-    std::atomic<int> next{0};
     std::mutex lock;
     int finished = 0;
     for (char d : done) finished += d;
     const auto t0 = std::chrono::steady_clock::now();
-    std::exception_ptr failure;
-    auto worker = [&] {
-        for (int i; (i = next.fetch_add(1)) < o.members;) {
-            if (done[i]) continue;
-            try {
-                const MemberGrowth m = grow_member(laws, o, static_cast<std::uint32_t>(i), r.duration);
-                char text[160];
-                std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope,
-                              static_cast<unsigned long long>(m.events));
-                std::lock_guard<std::mutex> g(lock);
-                r.members[i] = m;
-                journal.append(i, text);
-                ++finished;
-                if (o.progress) {
-                    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                    std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished, o.members,
-                                 m.events * 1e-6 * finished / std::max(secs, 1e-9),
-                                 secs / std::max(1, finished) * (o.members - finished));
+    std::uint64_t events_run = 0;
+    // Members [begin, end) on o.threads threads; each result lands in its own slot.
+    auto run_members = [&](int begin, int end) {
+        std::atomic<int> next{begin};
+        std::exception_ptr failure;
+        auto worker = [&] {
+            for (int i; (i = next.fetch_add(1)) < end;) {
+                if (done[i]) continue;
+                try {
+                    const MemberGrowth m = grow_member(laws, o, static_cast<std::uint32_t>(i), r.duration);
+                    char text[160];
+                    std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope,
+                                  static_cast<unsigned long long>(m.events));
+                    std::lock_guard<std::mutex> g(lock);
+                    r.members[i] = m;
+                    done[i] = 1;
+                    journal.append(i, text);
+                    ++finished;
+                    events_run += m.events;
+                    if (o.progress) {
+                        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                        std::fprintf(stderr, "splash: %d/%d members (this round), %.2f Mevents/s, ETA %.0f s\n", finished,
+                                     end, events_run * 1e-6 / std::max(secs, 1e-9),
+                                     secs / std::max(1, finished) * (end - finished));
+                    }
+                } catch (...) {
+                    std::lock_guard<std::mutex> g(lock);
+                    if (!failure) failure = std::current_exception();
+                    next = end;
                 }
-            } catch (...) {
-                std::lock_guard<std::mutex> g(lock);
-                if (!failure) failure = std::current_exception();
-                next = o.members;
             }
-        }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
+        worker();
+        for (auto& t : pool) t.join();
+        if (failure) std::rethrow_exception(failure);
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
 
     // Mean and standard error over members, in member order (thread-count independent).
-    double ss = 0, sc = 0;
-    for (const auto& m : r.members) {
-        r.sigma += m.sigma / o.members;
-        r.c += m.c / o.members;
-        r.events += m.events;
+    auto summarize = [&](int n) {
+        double ss = 0, sc = 0;
+        r.sigma = r.c = 0;
+        r.events = 0;
+        for (int i = 0; i < n; ++i) {
+            r.sigma += r.members[i].sigma / n;
+            r.c += r.members[i].c / n;
+            r.events += r.members[i].events;
+        }
+        for (int i = 0; i < n; ++i) {
+            ss += (r.members[i].sigma - r.sigma) * (r.members[i].sigma - r.sigma);
+            sc += (r.members[i].c - r.c) * (r.members[i].c - r.c);
+        }
+        r.sigma_err = std::sqrt(ss / (n - 1) / n);
+        r.c_err = std::sqrt(sc / (n - 1) / n);
+    };
+    int n = 0;
+    for (;;) {
+        const int end = std::min(o.max_members, n + o.members);
+        run_members(n, end);
+        n = end;
+        summarize(n);
+        r.target_reached = r.target > 0 && r.sigma_err <= r.target;
+        if (r.target == 0 || r.target_reached || n >= o.max_members) break;
+        if (o.progress)
+            std::fprintf(stderr, "splash: sigma_err %.2g > target %.2g after %d members: another round\n", r.sigma_err,
+                         r.target, n);
     }
-    for (const auto& m : r.members) {
-        ss += (m.sigma - r.sigma) * (m.sigma - r.sigma);
-        sc += (m.c - r.c) * (m.c - r.c);
-    }
-    r.sigma_err = std::sqrt(ss / (o.members - 1) / o.members);
-    r.c_err = std::sqrt(sc / (o.members - 1) / o.members);
+    r.members.resize(n);
     journal.remove();
     return r;
 }

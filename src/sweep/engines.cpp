@@ -61,6 +61,8 @@ EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
             splash::GrowthOptions g;
             g.lambda = *guide.lambda_max * factors[j];
             g.members = o.members;
+            g.max_members = o.members;
+            g.target_error = 0;  // a fixed ensemble per point: sweep costs stay predictable
             g.slope = o.slope;
             g.settings = o.settings;
             g.settings.seed = o.settings.seed ^ (0x9E3779B97F4A7C15ull * (index + 1)) ^ (std::uint64_t(j) << 56);

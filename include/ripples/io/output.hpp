@@ -34,6 +34,7 @@ public:
     JsonObject& add(const std::string& key, const std::string& value);
     JsonObject& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
     JsonObject& add(const std::string& key, long long value);
+    JsonObject& add(const std::string& key, bool value) { return add_raw(key, value ? "true" : "false"); }
     JsonObject& add(const std::string& key, const JsonObject& value);
     JsonObject& add_raw(const std::string& key, const std::string& json);
     std::string str() const;
