@@ -19,7 +19,6 @@ add_library(ripples
   sweep/engines.cpp
   splash/law_tables.cpp
   splash/automaton.cpp
-  splash/event_draws.cpp
   splash/growth.cpp
   splash/fluxes.cpp
   splash/emergence.cpp
@@ -74,6 +73,3 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(ripples_mpi PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
   set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
-
-# SIMD clones of the automaton's batch draws must round alike (see splash/event_draws.cpp).
-set_source_files_properties(splash/event_draws.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -9,7 +9,6 @@ add_executable(ripples_unit_tests
   unit/test_dispersion.cpp
   unit/test_reference.cpp
   unit/test_splash.cpp
-  unit/test_splash_fast_math.cpp
   unit/test_calibrate.cpp
   unit/test_dem.cpp
 )

@@ -150,9 +150,7 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
     if (h0 < 0) {  // above the bed at the flat-bed landing point: the hop lengthens
         double t1 = (1.0 - f) * dx_;
         for (int step = 1; step <= 4096; ++step, t1 += dx_) {
-            int j = i + step;
-            while (j > cells_) j -= cells_;
-            const double h1 = t1 - cot * (z_up - node_height(j));
+            const double h1 = t1 - cot * (z_up - node_height(i + step > cells_ ? (i + step) % cells_ : i + step));
             if (h1 >= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
             t0 = t1;
             ha = h1;
@@ -163,9 +161,8 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
             // the node lies behind the take-off point: the root is between s = 0, where
             // h = -l0 exactly (Z(x_up + 0) = Z(x_up)), and s = l0 + t0
             if (l0 + t1 <= 0) return (l0 + t0) * l0 / (ha + l0);
-            int j = i - step;
-            while (j < -1) j += cells_;
-            const double h1 = t1 - cot * (z_up - node_height(j));
+            int j = (i - step) % cells_;
+            const double h1 = t1 - cot * (z_up - node_height(j < -cells_ ? j + cells_ : j));
             if (h1 <= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
             t0 = t1;
             ha = h1;
@@ -210,15 +207,13 @@ void Automaton::relax(int cell) {
     }
 }
 
-void Automaton::grow_queue() {
-    std::vector<double> bigger(queue_.size() * 2);
-    for (std::size_t i = 0; i < queue_size_; ++i) bigger[i] = queue_[(head_ + i) & (queue_.size() - 1)];
-    queue_.swap(bigger);
-    head_ = 0;
-}
-
 void Automaton::push(double x) {
-    if (queue_size_ == queue_.size()) grow_queue();
+    if (queue_size_ == queue_.size()) {  // grow the ring, keeping order
+        std::vector<double> bigger(queue_.size() * 2);
+        for (std::size_t i = 0; i < queue_size_; ++i) bigger[i] = queue_[(head_ + i) & (queue_.size() - 1)];
+        queue_.swap(bigger);
+        head_ = 0;
+    }
     queue_[(head_ + queue_size_) & (queue_.size() - 1)] = x;
     ++queue_size_;
 }

@@ -68,6 +68,7 @@ TEST(SplashPhysics, GrowthRateAndSpeedMatchTheory) {
     splash::GrowthOptions o;
     o.lambda = 400;
     o.members = 6;
+    o.target_error = 0;  // one round: a fixed cost
     o.threads = 2;
     o.duration = 250;
     const auto r = splash::measure_growth(laws, o);

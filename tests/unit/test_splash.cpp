@@ -206,6 +206,8 @@ TEST(SplashEnsemble, ResultsDoNotDependOnThreads) {
     splash::GrowthOptions o;
     o.lambda = 300;
     o.members = 3;
+    o.max_members = 6;
+    o.target_error = 1e-9;  // out of reach: both rounds run
     o.duration = 20;
     o.samples = 16;
     o.settings.resolution.quantum = 0.05;
@@ -213,10 +215,47 @@ TEST(SplashEnsemble, ResultsDoNotDependOnThreads) {
     const auto a = splash::measure_growth(planet("earth.toml"), o);
     o.threads = 3;
     const auto b = splash::measure_growth(planet("earth.toml"), o);
+    EXPECT_EQ(a.members.size(), 6u);
+    EXPECT_FALSE(a.target_reached);
     EXPECT_EQ(a.sigma, b.sigma);
     EXPECT_EQ(a.c, b.c);
     EXPECT_EQ(a.events, b.events);
     EXPECT_GT(a.sigma_err, 0);
+}
+
+TEST(SplashEnsemble, StopsAtTheTargetError) {
+    splash::GrowthOptions o;
+    o.lambda = 300;
+    o.members = 3;
+    o.max_members = 30;
+    o.target_error = 100;  // reached after the first round
+    o.duration = 20;
+    o.samples = 16;
+    o.settings.resolution.quantum = 0.05;
+    const auto r = splash::measure_growth(planet("earth.toml"), o);
+    EXPECT_EQ(r.members.size(), 3u);
+    EXPECT_TRUE(r.target_reached);
+    EXPECT_GT(r.target, 0);
+    EXPECT_LE(r.sigma_err, r.target);
+}
+
+// A pair on one stream: the half difference of +A and -A starts at exactly A, and with the
+// bed's shot noise largely common it is less noisy than a single run (measured: the spread of
+// sigma over members is ~1.7x smaller for Venus at lambda = 200 d).
+TEST(SplashEnsemble, AntitheticPairStartsAtTheAmplitude) {
+    splash::GrowthOptions o;
+    o.lambda = 250;
+    o.slope = 0.02;
+    o.samples = 10;
+    o.settings.resolution.quantum = 0.05;
+    std::vector<std::pair<double, std::complex<double>>> series;
+    const auto m = splash::grow_member(planet("earth.toml"), o, 0, 10, &series);
+    ASSERT_FALSE(series.empty());
+    const double amplitude = o.slope * o.lambda / (2 * M_PI);
+    // the bed is rounded to whole quanta: the mode differs from A by at most one quantum
+    EXPECT_NEAR(std::abs(series.front().second), amplitude, o.settings.resolution.quantum);
+    EXPECT_GT(m.events, 0u);
+    EXPECT_TRUE(std::isfinite(m.sigma));
 }
 
 TEST(SplashRelaxation, AvalanchesCapTheSlopeAndConserveGrains) {

@@ -43,7 +43,7 @@ for r in rows:
     fails += not ok
     print(f"{p:7} {lam:6.0f} {s:10.3e} {se:9.1e} {se/smax:8.3f} {st:10.3e} {abs(s-st)/smax:9.3f} {c:+8.4f} {ce:7.4f} {ct:+8.4f} {abs(c-ct):6.3f} {members:7.0f} {secs:5.0f}  {'PASS' if ok else 'FAIL'}")
 print("PASS: |d sigma| <= 0.15 sigma_max, |d c| <= 0.05 phi0 and sigma_err <= 0.05 sigma_max")
-print(f"{len(rows) - fails} passed, {fails} failed; seconds: median {sorted(float(r[11]) for r in rows)[len(rows)//2]:.0f}, max {max(float(r[11]) for r in rows):.0f}")
+print(f"{len(rows) - fails} passed, {fails} failed; seconds: median {sorted(float(r[9]) for r in rows)[len(rows)//2]:.0f}, max {max(float(r[9]) for r in rows):.0f}")
 fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
 colours = {"earth": "tab:blue", "venus": "goldenrod", "mars": "tab:red"}
 for p in colours:

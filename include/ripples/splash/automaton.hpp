@@ -19,12 +19,10 @@
 // d/phi0 (surface-model time).
 #pragma once
 
-#include "ripples/splash/event_draws.hpp"
 #include "ripples/splash/law_tables.hpp"
 #include "ripples/splash/rng.hpp"
 #include "ripples/transport_laws.hpp"
 
-#include <algorithm>
 #include <complex>
 #include <cstdint>
 #include <string>
@@ -84,7 +82,7 @@ public:
     // Actual hop of a grain leaving x_up with flat-bed hop l0 and impact angle cot: the fast
     // path used in run(), and the generic node walk it must agree with (for tests).
     double hop_on_bed(double x_up, double l0, double cot) const {
-        return surface_ == Surface::linear ? land_fast(x_up, l0, cot) : land(x_up, l0, cot);
+        return surface_ == Surface::linear ? land_linear(x_up, l0, cot) : land(x_up, l0, cot);
     }
     double hop_on_bed_reference(double x_up, double l0, double cot) const { return land(x_up, l0, cot); }
 
@@ -112,62 +110,29 @@ public:
 private:
     double land(double x_up, double l0, double cot) const;
     double land_linear(double x_up, double l0, double cot) const;
-    // land_linear's first step, inline: on a flat-ish bed the crossing almost always lies in the
-    // lattice interval of the flat-bed landing point, where Z is linear and the root exact. The
-    // direction (hop lengthens or shortens) is a coin flip, so it is selected, not branched on.
-    double land_fast(double x_up, double l0, double cot) const {
-        const double z_up = linear_height(x_up);
-        const double flat = wrap(x_up + l0);
-        const double y = flat * inv_dx_ - 0.5;
-        const int i = static_cast<int>(fast_floor(y));
-        const double f = y - i;
-        const double z_i = node_height(i), z_j = node_height(i + 1);
-        const double h0 = -cot * (z_up - ((1.0 - f) * z_i + f * z_j));
-        const bool longer = h0 < 0;
-        const double t1 = longer ? (1.0 - f) * dx_ : -f * dx_;
-        const double h1 = t1 - cot * (z_up - (longer ? z_j : z_i));
-        const bool inside = longer ? h1 >= 0 : h1 <= 0;
-        if (inside && l0 + t1 > 0) [[likely]]
-            return h0 == 0.0 ? l0 : l0 + t1 * h0 / (h0 - h1);
-        return land_linear(x_up, l0, cot);
-    }
-    double linear_height(double x) const {  // x in [0, L)
-        const double y = x * inv_dx_ - 0.5;
-        const int i = static_cast<int>(fast_floor(y));
-        const double f = y - i;
-        return (1.0 - f) * node_height(i) + f * node_height(i + 1);
-    }
     double surface(double x) const;
     double node_height(int i) const { return quantum_ * static_cast<double>(count_[i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)]); }
-    int draw_index();  // the current event's slot in draws_, refilled a batch at a time
+    const Block& random_block();  // word 0 of the current event, generated 16 events at a time
     void deposit(int cell) {
         if (frozen_) return;
         ++count_[cell];
         if (tracking_) mode_sum_ += phase_[cell];
-        if (repose_quanta_ && too_high(cell)) relax(cell);
+        if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
     }
     void erode(int cell) {
         if (frozen_) return;
         --count_[cell];
         if (tracking_) mode_sum_ -= phase_[cell];
-        if (repose_quanta_ && too_low(cell)) relax(cell);
+        if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
     }
-    // A deposit can only make its cell too high against a neighbour, an erosion only too low:
-    // one comparison each (relaxation keeps the repose limit everywhere else).
-    bool too_high(int c) const {
+    bool steeper_than_repose(int c) const {
+        const std::int64_t z = count_[c];
         const std::int64_t left = count_[c == 0 ? cells_ - 1 : c - 1], right = count_[c + 1 == cells_ ? 0 : c + 1];
-        return count_[c] - std::min(left, right) > repose_quanta_;
-    }
-    bool too_low(int c) const {
-        const std::int64_t left = count_[c == 0 ? cells_ - 1 : c - 1], right = count_[c + 1 == cells_ ? 0 : c + 1];
-        return std::max(left, right) - count_[c] > repose_quanta_;
+        return z - left > repose_quanta_ || left - z > repose_quanta_ || z - right > repose_quanta_ || right - z > repose_quanta_;
     }
     void relax(int cell);  // avalanches around a changed cell
     void move_grain(int from, int to);
     void push(double x);
-    void grow_queue();  // doubles the ring, keeping order
-    template <class Observer>
-    void eject(double x_down, double eps, double eps_mean, bool take, Observer& observer);
     double pop();
     // floor without a libm call (the portable x86-64 baseline has no roundsd)
     static std::int64_t fast_floor(double y) {
@@ -200,8 +165,10 @@ private:
     double time_ = 0;
     std::uint64_t events_ = 0;
     mutable std::uint64_t steep_ = 0;  // counted inside the const landing search
-    EventDraws draws_{};
-    std::uint64_t draws_base_ = ~std::uint64_t{0};
+    static constexpr int kBatch = 16;
+    std::uint32_t batch_[4][kBatch] = {};
+    std::uint64_t batch_base_ = ~std::uint64_t{0};
+    Block current_{};
     bool tracking_ = false;
     std::vector<std::complex<double>> phase_;  // e^{-ikx_i}
     std::complex<double> mode_sum_ = 0;

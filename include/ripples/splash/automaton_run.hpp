@@ -1,8 +1,6 @@
 // The event loop of the splash automaton (a template, so observers inline). Included by automaton.hpp.
 #pragma once
 
-#include "ripples/splash/fast_math.hpp"
-
 namespace ripples::splash {
 
 namespace detail {
@@ -14,35 +12,30 @@ struct Reciprocals {
     }
 };
 inline constexpr Reciprocals kReciprocal{};
+
+// Poisson(mean) by inversion from one uniform; ejecta counts are small (mean n_up <~ 20).
+inline int poisson(double u, double mean) {
+    double p = std::exp(-mean), cdf = p;
+    int n = 0;
+    while (u > cdf && n < 1023) {
+        ++n;
+        p *= mean * kReciprocal.value[n];
+        cdf += p;
+        if (p < 1e-300 && cdf < u) break;  // rounding guard at the far tail
+    }
+    return n;
+}
 }  // namespace detail
 
-inline int Automaton::draw_index() {
-    const std::uint64_t base = events_ & ~static_cast<std::uint64_t>(EventDraws::size - 1);
-    if (base != draws_base_) [[unlikely]] {
-        draw_events(stream_, tables_, base, draws_);
-        draws_base_ = base;
+inline const Block& Automaton::random_block() {
+    const std::uint64_t base = events_ & ~static_cast<std::uint64_t>(kBatch - 1);
+    if (base != batch_base_) {
+        stream_.blocks<kBatch>(base, 0, batch_);
+        batch_base_ = base;
     }
-    return static_cast<int>(events_ - base);
-}
-
-// One grain leaves the bed at x_down + eps if `take`; otherwise the same work is done with a zero
-// weight (no branch on take in the arithmetic, see run()).
-template <class Observer>
-inline void Automaton::eject(double x_down, double eps, double eps_mean, bool take, Observer& observer) {
-    const double x_new = wrap(x_down + eps);
-    const int c = cell_of(x_new);
-    if (!frozen_) {
-        count_[c] -= take;
-        if (tracking_) mode_sum_ -= phase_[c] * static_cast<double>(take);
-        // an unchanged cell (take = 0) satisfies the repose limit already
-        if (repose_quanta_ && too_low(c)) [[unlikely]]
-            relax(c);
-    }
-    if (queue_size_ + 1 >= queue_.size()) [[unlikely]]
-        grow_queue();
-    queue_[(head_ + queue_size_) & (queue_.size() - 1)] = x_new;
-    queue_size_ += take;
-    if (take) observer.ejected(x_down, eps, eps_mean);
+    const int i = static_cast<int>(events_ - base);
+    current_ = {batch_[0][i], batch_[1][i], batch_[2][i], batch_[3][i]};
+    return current_;
 }
 
 template <class Observer>
@@ -55,39 +48,31 @@ void Automaton::run(std::uint64_t count, Observer&& observer) {
         }
         const double f = static_cast<double>(target_) / static_cast<double>(queue_size_);
         const double x_up = pop();
-        const int slot = draw_index();
-        const double l0 = draws_.hop_length[slot], cot = draws_.cot_theta[slot];
-        const double l = surface_ == Surface::linear ? land_fast(x_up, l0, cot) : land(x_up, l0, cot);
+        const Block& r = random_block();
+        const Hop hop = tables_.sample_hop(to_unit(r[0]));
+        const double l = surface_ == Surface::linear ? land_linear(x_up, hop.length, hop.cot_theta)
+                                                     : land(x_up, hop.length, hop.cot_theta);
         const double x_down = wrap(x_up + l);
         deposit(cell_of(x_down));
         double n_up, eps_mean;
         tables_.ejection(l, n_up, eps_mean);
-        // N ~ Poisson(f n_up) by inversion from one uniform. Its outcome is known only at the end
-        // of the landing's dependency chain, so a branch on it would stall the pipeline at almost
-        // every landing: N <= 2 (~92 % for means near 1) is decided by comparisons and its two
-        // candidate ejecta are always computed and committed with a 0/1 weight; only N > 2 loops.
-        const double mean = f * n_up, u = draws_.poisson_u[slot];
-        const bool exponential = tables_.lag_shape() == LagShape::exponential;
-        const double p0 = fast::exp_neg(mean), p1 = p0 * mean, p2 = p1 * (mean * 0.5);
-        const double c0 = p0, c1 = c0 + p1, c2 = c1 + p2;
-        const int first = (u > c0) + (u > c1);
-        eject(x_down, exponential ? eps_mean * draws_.unit_lag[0][slot] : eps_mean, eps_mean, first > 0, observer);
-        eject(x_down, exponential ? eps_mean * draws_.unit_lag[1][slot] : eps_mean, eps_mean, first > 1, observer);
-        int ejecta = first;
-        if (u > c2) [[unlikely]] {
-            double p = p2, cdf = c2;
-            Block extra{};
-            while (u > cdf && ejecta < 1023) {
-                if ((ejecta - 2) % 4 == 0) extra = stream_.block(events_, 1 + (ejecta - 2) / 4);
-                const std::uint32_t bits = extra[(ejecta - 2) % 4];
-                ++ejecta;
-                p *= mean * detail::kReciprocal.value[ejecta];
-                cdf += p;
-                eject(x_down, exponential ? eps_mean * fast::neg_log(to_unit(bits)) : eps_mean, eps_mean, true, observer);
-                if (p < 1e-300 && cdf < u) break;  // rounding guard at the far tail
+        const int ejecta = detail::poisson(to_unit(r[1]), f * n_up);
+        Block extra{};
+        for (int j = 0; j < ejecta; ++j) {
+            std::uint32_t bits;
+            if (j < 2) {
+                bits = r[2 + j];
+            } else {
+                if ((j - 2) % 4 == 0) extra = stream_.block(events_, 1 + (j - 2) / 4);
+                bits = extra[(j - 2) % 4];
             }
+            const double eps = tables_.lag_shape() == LagShape::exponential ? -eps_mean * std::log(to_unit(bits)) : eps_mean;
+            const double x_new = wrap(x_down + eps);
+            erode(cell_of(x_new));
+            push(x_new);
+            observer.ejected(x_down, eps, eps_mean);
         }
-        observer.landed(x_up, l0, l, ejecta, mean);
+        observer.landed(x_up, hop.length, l, ejecta, f * n_up);
         time_ += dt_;
         ++events_;
     }

@@ -58,9 +58,6 @@ public:
         return std::ldexp(1.0 + (y - e), static_cast<int>(e));
     }
     LagShape lag_shape() const { return lag_; }
-    // The quantile table behind sample_hop, for batch sampling: quantiles() + 1 entries.
-    const Hop* quantile_table() const { return hops_.data(); }
-    int quantiles() const { return quantiles_; }
 
 private:
     int quantiles_, grid_;

@@ -30,9 +30,8 @@ constexpr double to_unit(std::uint32_t x) { return (static_cast<double>(x) + 0.5
 
 // Blocks for `lanes` consecutive events (same word) at once, in structure-of-arrays form so
 // that the compiler vectorises the 32x32->64-bit products across events.
-// Always inlined, so that a SIMD clone of the caller (splash/event_draws.cpp) vectorises it too.
 template <int lanes>
-[[gnu::always_inline]] inline void philox_lanes(std::uint64_t first_event, std::uint32_t word, std::uint32_t member,
+void philox_lanes(std::uint64_t first_event, std::uint32_t word, std::uint32_t member,
                   std::array<std::uint32_t, 2> key, std::uint32_t (&out)[4][lanes]) {
     constexpr std::uint32_t M0 = 0xD2511F53u, M1 = 0xCD9E8D57u, W0 = 0x9E3779B9u, W1 = 0xBB67AE85u;
     std::uint32_t c0[lanes], c1[lanes], c2[lanes], c3[lanes];
@@ -74,7 +73,7 @@ public:
     }
 
     template <int lanes>
-    [[gnu::always_inline]] void blocks(std::uint64_t first_event, std::uint32_t word, std::uint32_t (&out)[4][lanes]) const {
+    void blocks(std::uint64_t first_event, std::uint32_t word, std::uint32_t (&out)[4][lanes]) const {
         philox_lanes<lanes>(first_event, word, member_, key_, out);
     }
 
