@@ -36,6 +36,7 @@ void BM_Ensemble(benchmark::State& state) {
     splash::GrowthOptions o;
     o.lambda = 500;
     o.members = 4;
+    o.target_error = 0;  // one round: a fixed amount of work
     o.duration = 40;
     o.threads = static_cast<int>(state.range(0));
     std::uint64_t events = 0;

@@ -12,14 +12,24 @@ expect_exit 2 'lattice spacing must be > 0' -- "$bin" splash --params "$p" --lam
 expect_exit 2 'allowed are linear, cell, smoothed' -- "$bin" splash --params "$p" --lambda 200 --surface bumpy
 expect_exit 2 'members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 1
 expect_exit 2 'slope' -- "$bin" splash --params "$p" --lambda 200 --slope 2
+expect_exit 2 'target-error must be >= 0' -- "$bin" splash --params "$p" --lambda 200 --target-error -1
+expect_exit 2 'max-members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 16 --max-members 8
 expect_exit 2 'lambda must be a finite' -- "$bin" splash --params "$p" --lambda -200
 expect_exit 2 'needs --out' -- "$bin" splash --params "$p" --flat
 expect_exit 2 'repose' -- "$bin" splash --params "$p" --lambda 200 --repose-slope -1
 
-json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --summary 2>/dev/null)
+json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --target-error 0 --summary 2>/dev/null)
 expect_exit 0 'ok' -- "$py" -c "
 import json,sys; j=json.loads(sys.argv[1])
 for k in ['sigma','sigma_err','c','c_err','sigma_theory','c_theory']: assert k in j and j[k] == j[k], k
+assert j['members'] == 2 and j['antithetic'] is True and j['target_reached'] is False, j
+print('ok')" "$json"
+# rounds of 2 members until the (loose) target is met, never past --max-members
+json=$("$bin" splash --params "$p" --lambda 400 --members 2 --max-members 6 --duration 10 --quantum 0.05 --target-error 1 --summary 2>/dev/null)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys; j=json.loads(sys.argv[1])
+assert 2 <= j['members'] <= 6 and j['members'] % 2 == 0, j
+assert j['target_reached'] == (j['sigma_err'] <= j['sigma_err_target']), j
 print('ok')" "$json"
 
 # Kill a flat-bed run after 12 of 24 snapshots, rerun the same command: identical NetCDF data.
