@@ -161,7 +161,7 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
                     events_run += m.events;
                     if (o.progress) {
                         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                        std::fprintf(stderr, "splash: %d/%d members (this round), %.2f Mevents/s, ETA %.0f s\n", finished,
+                        std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished,
                                      end, events_run * 1e-6 / std::max(secs, 1e-9),
                                      secs / std::max(1, finished) * (end - finished));
                     }

@@ -6,7 +6,7 @@
 # long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
 # Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png,
 # */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
-# Rerun: bash validation/dem_transport/run.sh        (about 40 min on one core)
+# Rerun: bash validation/dem_transport/run.sh        (about 55 min; Titan alone 18 min on 2 threads)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -24,7 +24,7 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
 # profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).
 run venus venus 300 1500
-run titan titan 300 1000 --wind-start 1
+run titan titan 300 3000 --wind-start 1
 for theta in 0.006 0.009 0.012 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
