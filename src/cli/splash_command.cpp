@@ -110,14 +110,14 @@ void run(const SplashArgs& a) {
             .add("sigma_theory", m.sigma).add("c_theory", m.c)
             .add("members", static_cast<long long>(r.members.size())).add("sigma_err_target", r.target)
             .add("target_reached", r.target_reached).add("antithetic", a.antithetic).add("length", r.length).add("duration", r.duration)
-            .add("amplitude", r.amplitude).add("slope", r.amplitude * 2 * M_PI / a.lambda).add("events", static_cast<long long>(r.events));
+            .add("amplitude", r.amplitude).add("slope", a.slope).add("events", static_cast<long long>(r.events));
         if (!a.out.empty()) {
             io::Header h("splash growth");
             h.add("units", "sigma in phi0/d; c in phi0; time in d/phi0; lengths in d")
                 .add("params", a.params)
                 .add("lambda", io::format_number(a.lambda))
                 .add("resolution", describe(a, s))
-                .add("slope", io::format_number(r.amplitude * 2 * M_PI / a.lambda))
+                .add("slope", io::format_number(a.slope))
                 .add("duration", io::format_number(r.duration))
                 .add("seed", std::to_string(a.seed));
             std::ostringstream csv;

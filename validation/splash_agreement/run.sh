@@ -2,7 +2,7 @@
 # Issue 3, item 4: sigma and c from the automaton (default effort: antithetic pairs in rounds of 8 until
 # sigma_err <= 5 % of the analytic sigma_max, at most 64) against
 # `ripples dispersion --lag exponential`, Earth, Venus and Mars, 150 <= lambda <= 1000 d.
-# PASS: |d sigma| <= 0.15 sigma_max and |d c| <= 0.05 phi0.
+# PASS: |d sigma| <= 0.15 sigma_max, |d c| <= 0.05 phi0 and sigma_err <= 0.05 sigma_max.
 # Outputs (committed): agreement.csv, agreement.txt, agreement.png.  Rerun: bash validation/splash_agreement/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

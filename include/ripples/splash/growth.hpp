@@ -28,7 +28,7 @@ struct GrowthOptions {
     double max_nonlinearity = 0.1;
     // A member also stops once |Z^| has decayed below this fraction of its start: the rest of a
     // damped mode is noise.
-    double min_decay = 0.36787944117144233;
+    double min_decay = 0.36787944117144233;  // 1/e
     int samples = 120;          // points of Z^(t) per member
     bool antithetic = true;     // each member a pair started from +-A cos(kx) on one stream (growth.cpp)
     Settings settings;          // resolution, regulation, seed (member is set per member)
