@@ -3,8 +3,9 @@
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
 //                             resting grains rest (the specialised path)
-//   Transport/threads         Earth saltation on a 300 d bed after a 10 sqrt(d/g) spin-up: the
-//                             state the calibration runs spend their time in
+//   Transport/threads         Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
+//                             started at the full u*): the state the calibration runs spend
+//                             their time in
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -74,14 +75,16 @@ void Transport(benchmark::State& state) {
     static const std::vector<char> spun_up = [] {
         SimulationConfig c = earth(300);
         c.launch_spacing = 20;
+        c.wind_start = 1.0;
         Simulation sim(c);
         while (sim.time() < 30 && sim.awake() > sim.grains().size() / 100) sim.run(1000);
         sim.begin_transport();
-        sim.run(static_cast<std::uint64_t>(10.0 / sim.dt()));
+        sim.run(static_cast<std::uint64_t>(50.0 / sim.dt()));
         return sim.save();
     }();
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
+    c.wind_start = 1.0;
     c.threads = static_cast<int>(state.range(0));
     Simulation sim(c);
     sim.restore(spun_up);

@@ -67,6 +67,13 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();
     cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");
     cmd->add_flag("--no-sleep", a->no_sleep, "integrate every grain every step (no resting grains)");
+    cmd->add_option("--sleep-distance", c.sleep.sleep_distance, "a supported grain that stays within this distance (d) of one point ...")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) ...")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--sleep-speed", c.sleep.sleep_speed, "... falls asleep once slower than this (sqrt(g d))")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--wake-speed", c.sleep.wake_speed, "a resting grain wakes when touched faster than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--wake-force", c.sleep.wake_force, "... or pressed harder than this (weights of the pressing grain) ...")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--wake-drag", c.sleep.wake_drag, "... or when the wind's drag on it exceeds this (its weights)")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--wake-depth", c.sleep.wake_depth, "touches and pushes wake resting grains only this close below the coarse-grained surface (d)")->capture_default_str()->group("Resting grains");
     cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();
     cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")->capture_default_str();
     cmd->add_option("--average-after", o.average_after, "start of the time averages (sqrt(d/g); negative = time/2)")->capture_default_str();

@@ -1,8 +1,10 @@
 // The force kernel: gravity, drag and contacts on every awake grain (contact_law.hpp), over
 // Verlet neighbour lists (all grains within r_i + r_j + skin, resting and fixed ones too),
 // rebuilt when some awake grain has moved more than skin/2 since its list was made.
-// Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
-// loops run in parallel without races and the sums' order does not depend on the threads.
+// Each contact is evaluated once (Newton's third law): by its awake grain when the other is
+// resting or fixed, by the lower id when both are awake. The evaluations run in parallel and
+// leave the partner's share in the owner's scatter slots; a serial pass in the awake order
+// then adds those shares, so the sums' order does not depend on the number of threads.
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -12,9 +14,9 @@
 
 namespace ripples::dem {
 
-void Simulation::build_list(int i) {
+void Simulation::build_list(int i, double margin) {
     const auto si = static_cast<std::size_t>(i);
-    const double xi = g_.x[si], zi = g_.z[si], reach = g_.radius[si] + skin_, L = config_.bed.length, half = 0.5 * L;
+    const double xi = g_.x[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
     int* out = &neighbours_[si * list_capacity];
     double* out_gamma = &list_gamma_[si * list_capacity];
@@ -28,7 +30,8 @@ void Simulation::build_list(int i) {
             double dx = xi - g_.x[sj];
             if (dx > half) dx -= L;
             else if (dx < -half) dx += L;
-            const double dz = zi - g_.z[sj], r = reach + g_.radius[sj];
+            // (r_i + r_j) + margin: the same sum from either side, so two lists made at once are symmetric.
+            const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + margin;
             if (dx * dx + dz * dz >= r * r) continue;
             if (count == list_capacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
             // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
@@ -49,7 +52,7 @@ void Simulation::rebuild_lists() {
     }
     const auto n_awake = static_cast<long>(awake_.size());
 #pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)]);
+    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)], skin_);
     lists_stale_ = false;
 }
 
@@ -61,15 +64,14 @@ void Simulation::compute_forces() {
     const bool wind = config_.wind;
     const double wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed, wake_force = config_.sleep.wake_force * gr;
     const auto n_awake = static_cast<long>(awake_.size());
-    const double* X = g_.x.data(); const double* Z = g_.z.data();
-    const double* VX = g_.vx.data(); const double* VZ = g_.vz.data(); const double* W = g_.spin.data();
-    const double* R = g_.radius.data(); const Motion* MO = g_.motion.data();
+    const Kinematics* K = kin_.data();
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
         const auto si = static_cast<std::size_t>(i);
-        const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = g_.mass[si];
+        const Kinematics& ki = K[i];
+        const double xi = ki.x, zi = ki.z, vxi = ki.vx, vzi = ki.vz, rim_i = ki.rim_speed, ri = ki.radius, mi = g_.mass[si];
         double fx = 0, fz = -mi * gr, tq = 0, fixed_x = 0, resting_x = 0;
         {  // drag; without wind the fluid is at rest
             const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
@@ -79,31 +81,36 @@ void Simulation::compute_forces() {
             drag_sum_[si] += c * rx;
         }
         const bool fast = vxi * vxi + vzi * vzi > wake_speed2;
-        int contacts = 0;
+        int contacts = 0, shares = 0;
         std::uint32_t wakes = 0;
         const int* list = &neighbours_[si * list_capacity];
         const double* list_gamma = &list_gamma_[si * list_capacity];
+        Share* share = &shares_[si * list_capacity];
         const int count = list_count_[si];
         for (int n = 0; n < count; ++n) {
             const int j = list[n];
-            double dx = xi - X[j];
+            const Kinematics& kj = K[j];
+            const Motion mj = kj.motion;
+            if (mj == Motion::awake && j < i) continue;  // the lower id evaluates it
+            double dx = xi - kj.x;
             if (dx > half) dx -= L;
             else if (dx < -half) dx += L;
-            const double dz = zi - Z[j], rs = ri + R[j];
+            const double dz = zi - kj.z, rs = ri + kj.radius;
             const double d2 = dx * dx + dz * dz;
             if (d2 >= rs * rs || d2 == 0.0) continue;
             const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
-            const Motion mj = MO[j];
             const double gamma = list_gamma[n];
-            const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], ri * wi, R[j] * W[j], k, gamma, mu);
+            const PairForce f = contact_force(nx, nz, delta, vxi - kj.vx, vzi - kj.vz, rim_i, kj.rim_speed, k, gamma, mu);
             const double Fx = f.fx, Fz = f.fz, fn = f.normal, ft = f.torque_arm_force;
             fx += Fx;
             fz += Fz;
             tq -= ri * ft;
             ++contacts;
             if (delta > overlap) overlap = delta;
-            if (mj == Motion::fixed) fixed_x += Fx;
-            else if (mj == Motion::asleep) {
+            // The partner's share: -F, and the same tangential force (torque -r_j ft), see contact_law.hpp.
+            if (mj == Motion::awake) share[shares++] = {j, Fx, Fz, ft};
+            else if (mj == Motion::fixed) fixed_x += Fx;
+            else {
                 resting_x += Fx;
                 if (fast || fn > wake_force * mi) wakes |= 1u << n;
             }
@@ -114,15 +121,33 @@ void Simulation::compute_forces() {
         fixed_sum_[si] += fixed_x * dt;
         resting_sum_[si] += resting_x * dt;
         contacts_[si] = static_cast<std::uint8_t>(contacts > 255 ? 255 : contacts);
+        share_count_[si] = static_cast<std::uint8_t>(shares);
         wake_mask_[si] = wakes;
     }
     max_overlap_ = overlap;
+    double* FX = fx_.data();
+    double* FZ = fz_.data();
+    double* TQ = torque_.data();
+    std::uint8_t* CN = contacts_.data();
+    const Share* shares = shares_.data();
+    const std::uint8_t* share_count = share_count_.data();
+    for (const int i : awake_) {
+        const Share* share = shares + static_cast<std::size_t>(i) * list_capacity;
+        for (int s = 0, n = share_count[i]; s < n; ++s) {
+            const int j = share[s].grain;
+            FX[j] -= share[s].fx;
+            FZ[j] -= share[s].fz;
+            TQ[j] -= K[j].radius * share[s].ft;
+            if (CN[j] < 255) ++CN[j];
+        }
+    }
 }
 
 void Simulation::integrate() {
     const double dt = dt_, L = config_.bed.length, half = 0.5 * L, limit = 0.25 * skin_ * skin_;
     const double h = config_.crossing_height, lo = surface_.lowest() + h, hi = surface_.highest() + h;
     const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
+    const double sleep_d2 = config_.sleep.sleep_distance * config_.sleep.sleep_distance;
     const float sleep_time = static_cast<float>(config_.sleep.sleep_time);
     const bool sleep = config_.sleep.enabled, planes = !config_.stress_planes.empty();
     const double plane_lo = surface_.mean() + (planes ? config_.stress_planes.front() : 0.0);
@@ -155,6 +180,7 @@ void Simulation::integrate() {
         const double z = z0 + vz * dt;
         g_.x[i] = x;
         g_.z[i] = z;
+        kin_[i] = {x, z, vx, vz, g_.radius[i] * w, g_.radius[i], Motion::awake};
         double dx = x - ref_x_[i];
         if (dx > half) dx -= L;
         else if (dx < -half) dx += L;
@@ -166,10 +192,22 @@ void Simulation::integrate() {
         if (zh > lo && zl < hi) f |= 1;
         if (planes && zh > plane_lo && zl < plane_hi) f |= 2;
         if (sleep) {
-            const double rw = g_.radius[i] * w;
-            if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
+            // Calm: supported and within sleep_distance of where the calm spell began. A grain
+            // that only rings with the elastic waves of distant impacts (speeds of a few 0.01
+            // sqrt(g d), displacements of the order of the overlap) is calm; it falls asleep at
+            // the first moment it is also slow.
+            if (g_.calm_time[i] == 0.0f) {
+                anchor_x_[i] = x;
+                anchor_z_[i] = z;
+            }
+            double ax = x - anchor_x_[i];
+            if (ax > half) ax -= L;
+            else if (ax < -half) ax += L;
+            const double az = z - anchor_z_[i];
+            if (contacts_[i] >= 1 && ax * ax + az * az < sleep_d2) {
                 g_.calm_time[i] += static_cast<float>(dt);
-                if (g_.calm_time[i] >= sleep_time) f |= 4;
+                const double rw = g_.radius[i] * w;
+                if (g_.calm_time[i] >= sleep_time && vx * vx + vz * vz + rw * rw < vs2) f |= 4;
             } else {
                 g_.calm_time[i] = 0;
             }

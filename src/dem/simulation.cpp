@@ -68,6 +68,14 @@ void SimulationConfig::validate() const {
     if (!(surface_bin >= 2 && surface_bin <= bed.length)) fail("surface-bin", surface_bin, "in [2 d, length]");
     if (!(launch_spacing >= 0)) fail("launch-spacing", launch_spacing, ">= 0 d");
     if (!(threads >= 1 && threads <= 256)) fail("threads", threads, "in [1, 256]");
+    if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10)) fail("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
+    if (!(sleep.sleep_distance > 0 && sleep.sleep_distance <= 0.5)) fail("sleep-distance", sleep.sleep_distance, "in (0, 0.5] d");
+    if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100)) fail("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
+    if (!(sleep.wake_speed >= sleep.sleep_speed && sleep.wake_speed < 10))
+        fail("wake-speed", sleep.wake_speed, "in [sleep-speed, 10) sqrt(g d)");
+    if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6)) fail("wake-force", sleep.wake_force, "in (0, 1e6] weights");
+    if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) fail("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
+    if (!(sleep.wake_depth > 0 && sleep.wake_depth <= 1e3)) fail("wake-depth", sleep.wake_depth, "in (0, 1e3] d");
     if (time_step > 0) {
         ContactLaw law = contact;
         law.stiffness = stiffness();
@@ -98,9 +106,9 @@ void Simulation::initialise() {
         top = std::max(top, g_.z[i]);
         r_max = std::max(r_max, g_.radius[i]);
     }
-    // Cells wide enough for every pair within the skin, even from an awake grain's cell entry
-    // that is up to skin/2 out of date.
-    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
+    // Cells wide enough for every pair within a woken grain's reach (1.5 skin, see wake()), even
+    // from an awake grain's cell entry that is up to skin/2 out of date.
+    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 2.0 * skin_, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
     const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
     wind_ = WindColumn(config_.conditions, height, config_.wind_dz);
@@ -118,17 +126,26 @@ void Simulation::initialise() {
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_}) v->assign(n, 0.0);
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &anchor_x_, &anchor_z_})
+        v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
     neighbours_.assign(n * list_capacity, -1);
     list_gamma_.assign(n * list_capacity, 0.0);
+    shares_.assign(n * list_capacity, Share{});
+    share_count_.assign(n, 0);
     list_count_.assign(n, 0);
     lists_stale_ = true;
 }
 
+void Simulation::sync_kinematics(std::size_t i) {
+    kin_[i] = {g_.x[i], g_.z[i], g_.vx[i], g_.vz[i], g_.radius[i] * g_.spin[i], g_.radius[i], g_.motion[i]};
+}
+
 void Simulation::rebuild_awake() {
+    kin_.resize(g_.size());
+    for (std::size_t i = 0; i < g_.size(); ++i) sync_kinematics(i);
     awake_.clear();
     for (std::size_t i = 0; i < g_.size(); ++i)
         if (g_.motion[i] == Motion::awake) awake_.push_back(static_cast<int>(i));
@@ -139,7 +156,11 @@ void Simulation::wake(int j) {
     const auto sj = static_cast<std::size_t>(j);
     g_.motion[sj] = Motion::awake;
     g_.calm_time[sj] = 0;
-    build_list(j);  // its cell is current: it has not moved since it fell asleep
+    sync_kinematics(sj);
+    // Its cell is current (it has not moved since it fell asleep). The wider reach keeps every
+    // contact in the list of its owner (forces.cpp) until the next rebuild: an awake partner may
+    // have moved skin/2 from its own list's reference already and move skin/2 back, this grain skin/2.
+    build_list(j, 1.5 * skin_);
     woken_.push_back(j);
 }
 
@@ -150,6 +171,7 @@ void Simulation::fall_asleep(int i) {
     budget_.slept += g_.mass[si] * g_.vx[si];
     g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
     g_.motion[si] = Motion::asleep;
+    sync_kinematics(si);
     const int c = cells_.cell_of(g_.x[si], g_.z[si]);
     if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
     slept_any_ = true;
@@ -243,7 +265,10 @@ void Simulation::bookkeeping() {
             wake_mask_[i] = 0;
             for (int n = 0; n < list_count_[i]; ++n) {
                 const int j = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
-                if ((mask >> n & 1u) && g_.motion[static_cast<std::size_t>(j)] == Motion::asleep) wake(j);
+                const auto sj = static_cast<std::size_t>(j);
+                // Deeper than wake_depth the bed is jammed: a touch or a push there is an elastic
+                // wave passing, not a rearrangement, and the grain stays at rest (see simulation.hpp).
+                if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && surface_.at(g_.x[sj]) - g_.z[sj] < config_.sleep.wake_depth) wake(j);
             }
         }
         if (f & 4) fall_asleep(ii);

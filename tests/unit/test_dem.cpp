@@ -273,3 +273,50 @@ TEST(DemBed, PeriodicImagesKeepPathsContinuous) {
     EXPECT_LT(a.x[0], 50.0);
     EXPECT_NEAR(a.x[0] + 50.0 * a.image[0], 49.0 + 20.0 * sim.dt() * static_cast<double>(steps), 1e-6);
 }
+
+// The resting rule (simulation.hpp): an impact on a bed at rest wakes grains near the surface,
+// never one deeper than wake_depth; with no depth limit its elastic wave wakes deep grains too.
+TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
+    auto deepest_woken = [](double wake_depth, int& woken) {
+        SimulationConfig c;
+        c.conditions = {2000, 10, 0.017};
+        c.bed.length = 40;
+        c.bed.depth = 8;
+        c.wind = false;
+        c.launch_spacing = 0;
+        c.contact.stiffness = 2e5;
+        c.sleep.wake_depth = wake_depth;
+        Simulation settle(c);
+        while (settle.time() < 30 && settle.awake() > 0) settle.run(500);
+        EXPECT_EQ(settle.awake(), 0u);
+        Grains g = settle.grains();
+        double top = 0;
+        for (double z : g.z) top = std::max(top, z);
+        g.add(20.0, top + 1.5, 0.5, Motion::awake);
+        g.vz.back() = -15.0;  // a saltation-speed impact, sqrt(g d)
+        g.vx.back() = 5.0;
+        Simulation sim(c, g);
+        const std::size_t impactor = g.size() - 1;
+        double deepest = -1e9;
+        woken = 0;
+        std::vector<bool> seen(g.size(), false);
+        for (int block = 0; block < 40; ++block) {  // 0.4 sqrt(d/g), shorter than sleep_time
+            sim.run(static_cast<std::uint64_t>(0.01 / sim.dt()) + 1);
+            const Grains& s = sim.grains();
+            for (std::size_t i = 0; i < impactor; ++i) {
+                if (s.motion[i] != Motion::awake || seen[i]) continue;
+                seen[i] = true;
+                ++woken;
+                deepest = std::max(deepest, settle.surface().at(g.x[i]) - g.z[i]);
+            }
+        }
+        return deepest;
+    };
+    int woken_limited = 0, woken_unlimited = 0;
+    const double limited = deepest_woken(3.0, woken_limited);
+    EXPECT_GT(woken_limited, 0);
+    EXPECT_LT(limited, 3.0);
+    const double unlimited = deepest_woken(1000.0, woken_unlimited);
+    EXPECT_GT(unlimited, 3.0) << "the wave of this impact should reach below 3 d when nothing stops it";
+    EXPECT_GT(woken_unlimited, woken_limited);
+}

@@ -3,12 +3,14 @@
 //   (cells, drag fed back to the wind, crossings, sleep/wake)
 // and, each on its own trigger, the wind update (wind.hpp) and the surface estimate.
 //
-// Grains resting deep in the bed are not integrated: an awake grain that has stayed slower
-// than sleep_speed while touching others for sleep_time falls asleep (velocity zeroed; it
+// Grains resting deep in the bed are not integrated: an awake grain that has stayed within
+// sleep_distance of one point while touching others for sleep_time, and is slower than
+// sleep_speed, falls asleep (velocity zeroed; it
 // still pushes on its neighbours as an immovable grain); it wakes when an awake neighbour
-// touches it faster than wake_speed or presses harder than wake_force weights, or when the
-// wind's drag on it exceeds wake_drag weights. Forces on a grain are summed over its own
-// neighbour list in a fixed order, so results do not depend on the number of threads.
+// touches it faster than wake_speed or presses harder than wake_force weights (only within
+// wake_depth of the surface: deeper, the jammed bed passes the impacts' elastic waves on
+// without rearranging), or when the wind's drag on it exceeds wake_drag weights. Each contact is evaluated once and the forces
+// are summed in a fixed order, so results do not depend on the number of threads (forces.cpp).
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
@@ -28,10 +30,12 @@ namespace ripples::dem {
 struct SleepRule {
     bool enabled = true;
     double sleep_speed = 0.05;  // sqrt(g d)
+    double sleep_distance = 0.02;  // d
     double sleep_time = 0.5;    // sqrt(d/g)
     double wake_speed = 0.2;    // sqrt(g d)
     double wake_force = 50;     // weights of the pressing grain
     double wake_drag = 0.25;    // weights of the grain
+    double wake_depth = 3;      // d below the coarse-grained surface Z(x): deeper grains are not woken by contacts
 };
 
 struct SimulationConfig {
@@ -91,7 +95,6 @@ public:
     double dt() const { return dt_; }
     const SimulationConfig& config() const { return config_; }
     const Grains& grains() const { return g_; }
-    Grains& grains() { return g_; }
     const WindColumn& wind() const { return wind_; }
     WindColumn& wind() { return wind_; }
     const Surface& surface() const { return surface_; }
@@ -122,7 +125,7 @@ private:
     void bookkeeping();
     void rebuild_awake();
     void allocate_work_arrays();
-    void build_list(int grain);
+    void build_list(int grain, double margin);  // partners within r_i + r_j + margin
     void rebuild_lists();
     void wake(int grain);
     void fall_asleep(int grain);
@@ -138,12 +141,20 @@ private:
     std::vector<int> awake_;
     static constexpr int list_capacity = 24;
     double skin_ = 0.3;  // Verlet skin, d
-    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
+    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_, anchor_x_, anchor_z_;  // anchor: where the calm spell began
     std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
     std::vector<int> neighbours_, list_count_, woken_;
     std::vector<double> list_gamma_;  // per list entry: the pair's dashpot
+    // What the contact loop reads of a partner, packed in one cache line (a copy of g_, kept
+    // current by integrate(), wake(), fall_asleep() and rebuild_awake()).
+    struct alignas(64) Kinematics { double x, z, vx, vz, rim_speed, radius; Motion motion; };  // rim_speed: r w
+    std::vector<Kinematics> kin_;
+    void sync_kinematics(std::size_t grain);
+    struct Share { int grain; double fx, fz, ft; };  // a contact's force on its awake partner: -(fx, fz), tangential ft
+    std::vector<Share> shares_;          // per awake grain, list_capacity slots
+    std::vector<std::uint8_t> share_count_;
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;
