@@ -3,9 +3,9 @@
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
 //                             resting grains rest (the specialised path)
-//   Transport/threads         Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
-//                             started at the full u*): the state the calibration runs spend
-//                             their time in
+//   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
+//                             started at the full u*), every grain integrated (sleep = 0, the
+//                             default of `ripples dem`) or with the resting rule (sleep = 1)
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -27,6 +27,7 @@ SimulationConfig earth(double length) {
     c.bed.length = length;
     c.bed.depth = 8;
     c.launch_spacing = 0;
+    c.sleep.enabled = true;
     return c;
 }
 
@@ -72,22 +73,29 @@ void SettledBed(benchmark::State& state) {
 BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
 void Transport(benchmark::State& state) {
-    static const std::vector<char> spun_up = [] {
-        SimulationConfig c = earth(300);
-        c.launch_spacing = 20;
-        c.wind_start = 1.0;
-        Simulation sim(c);
-        while (sim.time() < 30 && sim.awake() > sim.grains().size() / 100) sim.run(1000);
-        sim.begin_transport();
-        sim.run(static_cast<std::uint64_t>(50.0 / sim.dt()));
-        return sim.save();
-    }();
+    const bool sleep = state.range(1) != 0;
+    static std::vector<char> spun_up[2];  // per resting rule: integrating every grain from a state with resting ones would freeze them
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
     c.wind_start = 1.0;
+    if (spun_up[sleep].empty()) {
+        Simulation sim(c);  // settles with the resting rule, then transport with or without it
+        while (sim.time() < 30 && sim.awake() > sim.grains().size() / 100) sim.run(1000);
+        Grains g = sim.grains();
+        if (!sleep)
+            for (auto& m : g.motion)
+                if (m == Motion::asleep) m = Motion::awake;
+        SimulationConfig t = c;
+        t.sleep.enabled = sleep;
+        Simulation run(t, g);
+        run.begin_transport();
+        run.run(static_cast<std::uint64_t>(50.0 / run.dt()));
+        spun_up[sleep] = run.save();
+    }
+    c.sleep.enabled = sleep;
     c.threads = static_cast<int>(state.range(0));
     Simulation sim(c);
-    sim.restore(spun_up);
+    sim.restore(spun_up[sleep]);
     const int steps = 2000;
     double awake = 0;
     for (auto _ : state) {
@@ -98,7 +106,7 @@ void Transport(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
-BENCHMARK(Transport)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 }  // namespace
 

@@ -16,7 +16,7 @@ struct DemArgs {
     std::string params;
     dem::RunOptions run;
     std::optional<double> shields;
-    bool no_sleep = false, no_wind = false, summary = false;
+    bool sleep = false, no_wind = false, summary = false;
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
 
@@ -25,7 +25,7 @@ void run(DemArgs& a) {
     dem::RunOptions& o = a.run;
     o.config.conditions = dem::conditions_from_params(p);
     if (a.shields) o.config.conditions.shields = *a.shields;
-    o.config.sleep.enabled = !a.no_sleep;
+    o.config.sleep.enabled = a.sleep;
     o.config.wind = !a.no_wind;
     o.config.stress_planes = a.planes;
     o.params_source = a.params;
@@ -66,14 +66,16 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
     cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();
     cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");
-    cmd->add_flag("--no-sleep", a->no_sleep, "integrate every grain every step (no resting grains)");
-    cmd->add_option("--sleep-distance", c.sleep.sleep_distance, "a supported grain that stays within this distance (d) of one point ...")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) ...")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--sleep-speed", c.sleep.sleep_speed, "... falls asleep once slower than this (sqrt(g d))")->capture_default_str()->group("Resting grains");
+    cmd->add_flag("--sleep,!--no-sleep", a->sleep,
+                  "let calm grains rest (not integrated until woken): several times faster, but Earth's mean hop comes out ~10 % "
+                  "longer than with every grain integrated (the default, --no-sleep); see validation/dem_resting")
+        ->capture_default_str();
+    cmd->add_option("--sleep-speed", c.sleep.sleep_speed, "a supported grain slower than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) falls asleep")->capture_default_str()->group("Resting grains");
     cmd->add_option("--wake-speed", c.sleep.wake_speed, "a resting grain wakes when touched faster than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
     cmd->add_option("--wake-force", c.sleep.wake_force, "... or pressed harder than this (weights of the pressing grain) ...")->capture_default_str()->group("Resting grains");
     cmd->add_option("--wake-drag", c.sleep.wake_drag, "... or when the wind's drag on it exceeds this (its weights)")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--wake-depth", c.sleep.wake_depth, "touches and pushes wake resting grains only this close below the coarse-grained surface (d)")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--wake-depth", c.sleep.wake_depth, "touches and pushes wake resting grains only this close below the coarse-grained surface (d; 0 = no limit). Faster, but biases the splash: see validation/dem_resting")->capture_default_str()->group("Resting grains");
     cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();
     cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")->capture_default_str();
     cmd->add_option("--average-after", o.average_after, "start of the time averages (sqrt(d/g); negative = time/2)")->capture_default_str();

@@ -147,7 +147,6 @@ void Simulation::integrate() {
     const double dt = dt_, L = config_.bed.length, half = 0.5 * L, limit = 0.25 * skin_ * skin_;
     const double h = config_.crossing_height, lo = surface_.lowest() + h, hi = surface_.highest() + h;
     const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
-    const double sleep_d2 = config_.sleep.sleep_distance * config_.sleep.sleep_distance;
     const float sleep_time = static_cast<float>(config_.sleep.sleep_time);
     const bool sleep = config_.sleep.enabled, planes = !config_.stress_planes.empty();
     const double plane_lo = surface_.mean() + (planes ? config_.stress_planes.front() : 0.0);
@@ -192,22 +191,10 @@ void Simulation::integrate() {
         if (zh > lo && zl < hi) f |= 1;
         if (planes && zh > plane_lo && zl < plane_hi) f |= 2;
         if (sleep) {
-            // Calm: supported and within sleep_distance of where the calm spell began. A grain
-            // that only rings with the elastic waves of distant impacts (speeds of a few 0.01
-            // sqrt(g d), displacements of the order of the overlap) is calm; it falls asleep at
-            // the first moment it is also slow.
-            if (g_.calm_time[i] == 0.0f) {
-                anchor_x_[i] = x;
-                anchor_z_[i] = z;
-            }
-            double ax = x - anchor_x_[i];
-            if (ax > half) ax -= L;
-            else if (ax < -half) ax += L;
-            const double az = z - anchor_z_[i];
-            if (contacts_[i] >= 1 && ax * ax + az * az < sleep_d2) {
+            const double rw = g_.radius[i] * w;
+            if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
                 g_.calm_time[i] += static_cast<float>(dt);
-                const double rw = g_.radius[i] * w;
-                if (g_.calm_time[i] >= sleep_time && vx * vx + vz * vz + rw * rw < vs2) f |= 4;
+                if (g_.calm_time[i] >= sleep_time) f |= 4;
             } else {
                 g_.calm_time[i] = 0;
             }

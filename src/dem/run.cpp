@@ -23,7 +23,7 @@ std::string describe(const RunOptions& o) {
     s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta " << c.conditions.shields << " L "
       << c.bed.length << " depth " << c.bed.depth << " poly " << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A "
       << c.bed.amplitude << " seed " << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
-      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " " << c.sleep.sleep_speed << " " << c.sleep.sleep_distance << " "
+      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " " << c.sleep.sleep_speed << " "
       << c.sleep.sleep_time << " " << c.sleep.wake_speed << " " << c.sleep.wake_force << " " << c.sleep.wake_drag << " " << c.sleep.wake_depth << " wind "
        << c.wind << " " << c.wind_height << " " << c.wind_start << " " << c.wind_dz << " " << c.wind_interval << " surface " << c.surface_bin << " "
       << c.surface_interval << " h " << c.crossing_height << " launch " << c.launch_spacing << " T " << o.time << " settle "

@@ -69,13 +69,12 @@ void SimulationConfig::validate() const {
     if (!(launch_spacing >= 0)) fail("launch-spacing", launch_spacing, ">= 0 d");
     if (!(threads >= 1 && threads <= 256)) fail("threads", threads, "in [1, 256]");
     if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10)) fail("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
-    if (!(sleep.sleep_distance > 0 && sleep.sleep_distance <= 0.5)) fail("sleep-distance", sleep.sleep_distance, "in (0, 0.5] d");
     if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100)) fail("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
     if (!(sleep.wake_speed >= sleep.sleep_speed && sleep.wake_speed < 10))
         fail("wake-speed", sleep.wake_speed, "in [sleep-speed, 10) sqrt(g d)");
     if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6)) fail("wake-force", sleep.wake_force, "in (0, 1e6] weights");
     if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) fail("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
-    if (!(sleep.wake_depth > 0 && sleep.wake_depth <= 1e3)) fail("wake-depth", sleep.wake_depth, "in (0, 1e3] d");
+    if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3)) fail("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
     if (time_step > 0) {
         ContactLaw law = contact;
         law.stiffness = stiffness();
@@ -126,8 +125,7 @@ void Simulation::initialise() {
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &anchor_x_, &anchor_z_})
-        v->assign(n, 0.0);
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
@@ -266,9 +264,8 @@ void Simulation::bookkeeping() {
             for (int n = 0; n < list_count_[i]; ++n) {
                 const int j = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
                 const auto sj = static_cast<std::size_t>(j);
-                // Deeper than wake_depth the bed is jammed: a touch or a push there is an elastic
-                // wave passing, not a rearrangement, and the grain stays at rest (see simulation.hpp).
-                if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && surface_.at(g_.x[sj]) - g_.z[sj] < config_.sleep.wake_depth) wake(j);
+                const double depth = config_.sleep.wake_depth;
+                if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && (depth == 0 || surface_.at(g_.x[sj]) - g_.z[sj] < depth)) wake(j);
             }
         }
         if (f & 4) fall_asleep(ii);

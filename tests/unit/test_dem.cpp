@@ -193,6 +193,7 @@ protected:
         c.bed.depth = 6;
         c.launch_spacing = 6;
         c.threads = threads;
+        c.sleep.enabled = true;  // the resting rule's bookkeeping and restore are part of what is checked
         c.stress_planes = {1, 5};
         return c;
     }
@@ -275,7 +276,8 @@ TEST(DemBed, PeriodicImagesKeepPathsContinuous) {
 }
 
 // The resting rule (simulation.hpp): an impact on a bed at rest wakes grains near the surface,
-// never one deeper than wake_depth; with no depth limit its elastic wave wakes deep grains too.
+// never one deeper than wake_depth when that is set; with no depth limit (the default) its
+// elastic wave wakes deep grains too.
 TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
     auto deepest_woken = [](double wake_depth, int& woken) {
         SimulationConfig c;
@@ -285,6 +287,7 @@ TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
         c.wind = false;
         c.launch_spacing = 0;
         c.contact.stiffness = 2e5;
+        c.sleep.enabled = true;
         c.sleep.wake_depth = wake_depth;
         Simulation settle(c);
         while (settle.time() < 30 && settle.awake() > 0) settle.run(500);
@@ -316,7 +319,7 @@ TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
     const double limited = deepest_woken(3.0, woken_limited);
     EXPECT_GT(woken_limited, 0);
     EXPECT_LT(limited, 3.0);
-    const double unlimited = deepest_woken(1000.0, woken_unlimited);
+    const double unlimited = deepest_woken(0.0, woken_unlimited);
     EXPECT_GT(unlimited, 3.0) << "the wave of this impact should reach below 3 d when nothing stops it";
     EXPECT_GT(woken_unlimited, woken_limited);
 }

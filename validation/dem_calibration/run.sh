@@ -14,9 +14,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
+# --sleep: these runs were made with the resting rule (the default until validation/dem_resting
+# showed that it lengthens Earth's mean hop by ~10 %); rerunning without it integrates every grain.
 mkdir -p "$here/earth"
 if [[ ! -s $here/earth/summary.json ]]; then
-  "$bin" dem --params "$root/params/earth.toml" --length 500 --time 2000 --seed 1 --out "$here/earth" --summary \
+  "$bin" dem --params "$root/params/earth.toml" --length 500 --time 2000 --seed 1 --sleep --out "$here/earth" --summary \
     > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
   mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
 fi

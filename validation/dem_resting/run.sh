@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# Issue 5, item 6: does letting grains rest bias the transport? Earth at Table M1 conditions
-# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017), L = 300 d, 400 sqrt(d/g) of transport, three bed
-# seeds, each run twice: every grain integrated every step (--no-sleep) and with the default
-# resting rule (simulation.hpp: calm grains fall asleep; touches wake them only within
-# --wake-depth of the surface). The wind starts at the full u* (as in dem_transport). Compared per seed and over the seeds: moving grains per d^2,
-# mass flux, impacts, and the splash statistics of `ripples calibrate` (<n_up>, mean hop, mean
-# lag, mean impact angle), plus the loop's particle-steps per second.
-# Outputs (committed): */summary.json, */calibration.json, comparison.csv, comparison.txt
-# (events.csv, surface.nc, checkpoint.bin are left out of git; the commands remake them).
-# Rerun: bash validation/dem_resting/run.sh        (about 40 min on one core; resumable;
-#        RIPPLES_JOBS=2 runs two at once, but then the speed figures are not one core's)
+# Issue 5, items 3 and 6: what does letting grains rest do to the transport and the splash? Earth
+# at Table M1 conditions (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017), L = 300 d, 400 sqrt(d/g) of
+# transport (wind started at the full u*, as in dem_transport), three bed seeds, each run three
+# ways: every grain integrated every step (the default, the reference), the resting rule (--sleep,
+# simulation.hpp), and the resting rule with --wake-depth 3 (contacts do not wake grains deeper
+# than 3 d: the fastest). Compared per seed and over the seeds: moving grains per d^2, mass
+# flux, impacts, the splash statistics of `ripples calibrate` (<n_up>, mean hop, mean lag, cot
+# theta at 1 d, gamma_n), the mean number of awake grains and the loop's particle-steps per second.
+# Outputs (committed): comparison.txt, comparison.csv, comparison.png, */summary.json,
+# */calibration.json, */stress.csv, */wind.csv, */progress.log (events.csv, surface.nc and
+# checkpoint.bin are left out of git; the commands remake them). The speeds in the committed
+# outputs are from RIPPLES_JOBS=2 (two runs sharing the machine's two cores).
+# Rerun: bash validation/dem_resting/run.sh        (about 75 min on one core; resumable;
+#        RIPPLES_JOBS=2 runs two at once: 45 min, but the speed figures are then not one core's)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -29,9 +32,10 @@ run() {  # name seed [extra...]; a run with a summary is not repeated
   mv "$out/calibration.json.tmp" "$out/calibration.json"
 }
 for seed in 1 2 3; do
-  run "integrated-$seed" "$seed" --no-sleep &
+  run "integrated-$seed" "$seed" &
   (( jobs > 1 )) || wait
-  run "resting-$seed" "$seed" &
+  run "resting-$seed" "$seed" --sleep &
   wait
+  run "wakedepth3-$seed" "$seed" --sleep --wake-depth 3
 done
 "$py" "$root/scripts/compare_resting.py" "$here" | tee "$here/comparison.txt"

@@ -16,10 +16,12 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
   local name=$1 params=$2 length=$3 time=$4; shift 4
   [[ -s $here/$name/summary.json ]] && return 0
   mkdir -p "$here/$name"
-  "$bin" dem --params "$root/params/$params.toml" --length "$length" --time "$time" --seed 1 --out "$here/$name" "$@" \
+  "$bin" dem --params "$root/params/$params.toml" --length "$length" --time "$time" --seed 1 --sleep --out "$here/$name" "$@" \
     --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
   mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
 }
+# --sleep: these runs were made with the resting rule (the default until validation/dem_resting
+# showed that it lengthens Earth's mean hop by ~10 %); rerunning without it integrates every grain.
 # Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
 # profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).

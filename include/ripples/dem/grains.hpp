@@ -16,7 +16,7 @@ struct Grains {
     std::vector<double> radius, mass, inertia;
     std::vector<std::int32_t> image;  // periodic images crossed: x + image * length is continuous along the path
     std::vector<Motion> motion;
-    std::vector<float> calm_time;  // how long the grain has been calm: supported and near one point (simulation.hpp)
+    std::vector<float> calm_time;  // how long the grain has been slow and supported
 
     std::size_t size() const { return x.size(); }
     void resize(std::size_t n);

@@ -3,13 +3,13 @@
 //   (cells, drag fed back to the wind, crossings, sleep/wake)
 // and, each on its own trigger, the wind update (wind.hpp) and the surface estimate.
 //
-// Grains resting deep in the bed are not integrated: an awake grain that has stayed within
-// sleep_distance of one point while touching others for sleep_time, and is slower than
-// sleep_speed, falls asleep (velocity zeroed; it
+// Grains resting deep in the bed are not integrated: an awake grain that has stayed slower
+// than sleep_speed while touching others for sleep_time falls asleep (velocity zeroed; it
 // still pushes on its neighbours as an immovable grain); it wakes when an awake neighbour
-// touches it faster than wake_speed or presses harder than wake_force weights (only within
-// wake_depth of the surface: deeper, the jammed bed passes the impacts' elastic waves on
-// without rearranging), or when the wind's drag on it exceeds wake_drag weights. Each contact is evaluated once and the forces
+// touches it faster than wake_speed or presses harder than wake_force weights (optionally only
+// within wake_depth of the surface), or when the wind's drag on it exceeds wake_drag weights.
+// The rule is an approximation: validation/dem_resting measures what it does to the splash
+// statistics against integrating every grain (SleepRule::enabled = false). Each contact is evaluated once and the forces
 // are summed in a fixed order, so results do not depend on the number of threads (forces.cpp).
 #pragma once
 
@@ -28,14 +28,17 @@
 namespace ripples::dem {
 
 struct SleepRule {
-    bool enabled = true;
+    // Off by default: resting grains lengthen the mean hop of Earth's saltation by ~10 %
+    // (validation/dem_resting); on, a run is several times faster.
+    bool enabled = false;
     double sleep_speed = 0.05;  // sqrt(g d)
-    double sleep_distance = 0.02;  // d
     double sleep_time = 0.5;    // sqrt(d/g)
     double wake_speed = 0.2;    // sqrt(g d)
     double wake_force = 50;     // weights of the pressing grain
     double wake_drag = 0.25;    // weights of the grain
-    double wake_depth = 3;      // d below the coarse-grained surface Z(x): deeper grains are not woken by contacts
+    // Deeper than this below the coarse-grained surface Z(x) (d) contacts do not wake resting
+    // grains; 0 = no limit. Faster, but the rigid deep bed biases the splash (validation/dem_resting).
+    double wake_depth = 0;
 };
 
 struct SimulationConfig {
@@ -141,7 +144,7 @@ private:
     std::vector<int> awake_;
     static constexpr int list_capacity = 24;
     double skin_ = 0.3;  // Verlet skin, d
-    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_, anchor_x_, anchor_z_;  // anchor: where the calm spell began
+    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
     std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
