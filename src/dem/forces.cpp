@@ -1,10 +1,10 @@
 // The force kernel: gravity, drag and contacts on every awake grain (contact_law.hpp), over
 // Verlet neighbour lists (all grains within r_i + r_j + skin, resting and fixed ones too),
 // rebuilt when some awake grain has moved more than skin/2 since its list was made.
-// Each contact is evaluated once (Newton's third law): by its awake grain when the other is
-// resting or fixed, by the lower id when both are awake. The evaluations run in parallel and
-// leave the partner's share in the owner's scatter slots; a serial pass in the awake order
-// then adds those shares, so the sums' order does not depend on the number of threads.
+// Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
+// loops run in parallel without races and the sums' order does not depend on the threads.
+// (Evaluating each contact once and scattering the partner's share in a fixed-order serial
+// pass was tried: +5 % on one core, but the pass cost the second thread most of its gain.)
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -81,17 +81,15 @@ void Simulation::compute_forces() {
             drag_sum_[si] += c * rx;
         }
         const bool fast = vxi * vxi + vzi * vzi > wake_speed2;
-        int contacts = 0, shares = 0;
+        int contacts = 0;
         std::uint32_t wakes = 0;
         const int* list = &neighbours_[si * list_capacity];
         const double* list_gamma = &list_gamma_[si * list_capacity];
-        Share* share = &shares_[si * list_capacity];
         const int count = list_count_[si];
         for (int n = 0; n < count; ++n) {
             const int j = list[n];
             const Kinematics& kj = K[j];
             const Motion mj = kj.motion;
-            if (mj == Motion::awake && j < i) continue;  // the lower id evaluates it
             double dx = xi - kj.x;
             if (dx > half) dx -= L;
             else if (dx < -half) dx += L;
@@ -107,10 +105,8 @@ void Simulation::compute_forces() {
             tq -= ri * ft;
             ++contacts;
             if (delta > overlap) overlap = delta;
-            // The partner's share: -F, and the same tangential force (torque -r_j ft), see contact_law.hpp.
-            if (mj == Motion::awake) share[shares++] = {j, Fx, Fz, ft};
-            else if (mj == Motion::fixed) fixed_x += Fx;
-            else {
+            if (mj == Motion::fixed) fixed_x += Fx;
+            else if (mj == Motion::asleep) {
                 resting_x += Fx;
                 if (fast || fn > wake_force * mi) wakes |= 1u << n;
             }
@@ -121,26 +117,9 @@ void Simulation::compute_forces() {
         fixed_sum_[si] += fixed_x * dt;
         resting_sum_[si] += resting_x * dt;
         contacts_[si] = static_cast<std::uint8_t>(contacts > 255 ? 255 : contacts);
-        share_count_[si] = static_cast<std::uint8_t>(shares);
         wake_mask_[si] = wakes;
     }
     max_overlap_ = overlap;
-    double* FX = fx_.data();
-    double* FZ = fz_.data();
-    double* TQ = torque_.data();
-    std::uint8_t* CN = contacts_.data();
-    const Share* shares = shares_.data();
-    const std::uint8_t* share_count = share_count_.data();
-    for (const int i : awake_) {
-        const Share* share = shares + static_cast<std::size_t>(i) * list_capacity;
-        for (int s = 0, n = share_count[i]; s < n; ++s) {
-            const int j = share[s].grain;
-            FX[j] -= share[s].fx;
-            FZ[j] -= share[s].fz;
-            TQ[j] -= K[j].radius * share[s].ft;
-            if (CN[j] < 255) ++CN[j];
-        }
-    }
 }
 
 void Simulation::integrate() {

@@ -105,9 +105,9 @@ void Simulation::initialise() {
         top = std::max(top, g_.z[i]);
         r_max = std::max(r_max, g_.radius[i]);
     }
-    // Cells wide enough for every pair within a woken grain's reach (1.5 skin, see wake()), even
-    // from an awake grain's cell entry that is up to skin/2 out of date.
-    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 2.0 * skin_, n);
+    // Cells wide enough for every pair within the skin, even from an awake grain's cell entry
+    // that is up to skin/2 out of date.
+    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
     const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
     wind_ = WindColumn(config_.conditions, height, config_.wind_dz);
@@ -131,8 +131,6 @@ void Simulation::allocate_work_arrays() {
     wake_mask_.assign(n, 0);
     neighbours_.assign(n * list_capacity, -1);
     list_gamma_.assign(n * list_capacity, 0.0);
-    shares_.assign(n * list_capacity, Share{});
-    share_count_.assign(n, 0);
     list_count_.assign(n, 0);
     lists_stale_ = true;
 }
@@ -155,10 +153,7 @@ void Simulation::wake(int j) {
     g_.motion[sj] = Motion::awake;
     g_.calm_time[sj] = 0;
     sync_kinematics(sj);
-    // Its cell is current (it has not moved since it fell asleep). The wider reach keeps every
-    // contact in the list of its owner (forces.cpp) until the next rebuild: an awake partner may
-    // have moved skin/2 from its own list's reference already and move skin/2 back, this grain skin/2.
-    build_list(j, 1.5 * skin_);
+    build_list(j, skin_);  // its cell is current: it has not moved since it fell asleep
     woken_.push_back(j);
 }
 

@@ -3,14 +3,15 @@
 //   (cells, drag fed back to the wind, crossings, sleep/wake)
 // and, each on its own trigger, the wind update (wind.hpp) and the surface estimate.
 //
-// Grains resting deep in the bed are not integrated: an awake grain that has stayed slower
+// With the resting rule (SleepRule::enabled, `--sleep`; off by default) grains resting in the
+// bed are not integrated: an awake grain that has stayed slower
 // than sleep_speed while touching others for sleep_time falls asleep (velocity zeroed; it
 // still pushes on its neighbours as an immovable grain); it wakes when an awake neighbour
 // touches it faster than wake_speed or presses harder than wake_force weights (optionally only
 // within wake_depth of the surface), or when the wind's drag on it exceeds wake_drag weights.
 // The rule is an approximation: validation/dem_resting measures what it does to the splash
-// statistics against integrating every grain (SleepRule::enabled = false). Each contact is evaluated once and the forces
-// are summed in a fixed order, so results do not depend on the number of threads (forces.cpp).
+// statistics against integrating every grain (SleepRule::enabled = false). Forces on a grain are
+// summed over its own neighbour list in a fixed order, so results do not depend on the threads.
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
@@ -155,9 +156,6 @@ private:
     struct alignas(64) Kinematics { double x, z, vx, vz, rim_speed, radius; Motion motion; };  // rim_speed: r w
     std::vector<Kinematics> kin_;
     void sync_kinematics(std::size_t grain);
-    struct Share { int grain; double fx, fz, ft; };  // a contact's force on its awake partner: -(fx, fz), tangential ft
-    std::vector<Share> shares_;          // per awake grain, list_capacity slots
-    std::vector<std::uint8_t> share_count_;
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;
