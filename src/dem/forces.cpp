@@ -4,7 +4,8 @@
 // Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
 // loops run in parallel without races and the sums' order does not depend on the threads.
 // (Evaluating each contact once and scattering the partner's share in a fixed-order serial
-// pass was tried: +5 % on one core, but the pass cost the second thread most of its gain.)
+// pass was tried: +5 % on one core, but the pass cost the second thread most of its gain;
+// packing a partner's x, z, v, r w, r in one cache line made no measurable difference.)
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -14,7 +15,7 @@
 
 namespace ripples::dem {
 
-void Simulation::build_list(int i, double margin) {
+void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
     const double xi = g_.x[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
@@ -30,8 +31,8 @@ void Simulation::build_list(int i, double margin) {
             double dx = xi - g_.x[sj];
             if (dx > half) dx -= L;
             else if (dx < -half) dx += L;
-            // (r_i + r_j) + margin: the same sum from either side, so two lists made at once are symmetric.
-            const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + margin;
+            // (r_i + r_j) + skin: the same sum from either side, so two lists made at once are symmetric.
+            const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + skin_;
             if (dx * dx + dz * dz >= r * r) continue;
             if (count == list_capacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
             // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
@@ -52,7 +53,7 @@ void Simulation::rebuild_lists() {
     }
     const auto n_awake = static_cast<long>(awake_.size());
 #pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)], skin_);
+    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)]);
     lists_stale_ = false;
 }
 
@@ -64,14 +65,15 @@ void Simulation::compute_forces() {
     const bool wind = config_.wind;
     const double wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed, wake_force = config_.sleep.wake_force * gr;
     const auto n_awake = static_cast<long>(awake_.size());
-    const Kinematics* K = kin_.data();
+    const double* X = g_.x.data(); const double* Z = g_.z.data();
+    const double* VX = g_.vx.data(); const double* VZ = g_.vz.data(); const double* W = g_.spin.data();
+    const double* R = g_.radius.data(); const Motion* MO = g_.motion.data();
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
         const auto si = static_cast<std::size_t>(i);
-        const Kinematics& ki = K[i];
-        const double xi = ki.x, zi = ki.z, vxi = ki.vx, vzi = ki.vz, rim_i = ki.rim_speed, ri = ki.radius, mi = g_.mass[si];
+        const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = g_.mass[si];
         double fx = 0, fz = -mi * gr, tq = 0, fixed_x = 0, resting_x = 0;
         {  // drag; without wind the fluid is at rest
             const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
@@ -88,17 +90,16 @@ void Simulation::compute_forces() {
         const int count = list_count_[si];
         for (int n = 0; n < count; ++n) {
             const int j = list[n];
-            const Kinematics& kj = K[j];
-            const Motion mj = kj.motion;
-            double dx = xi - kj.x;
+            double dx = xi - X[j];
             if (dx > half) dx -= L;
             else if (dx < -half) dx += L;
-            const double dz = zi - kj.z, rs = ri + kj.radius;
+            const double dz = zi - Z[j], rs = ri + R[j];
             const double d2 = dx * dx + dz * dz;
             if (d2 >= rs * rs || d2 == 0.0) continue;
             const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
+            const Motion mj = MO[j];
             const double gamma = list_gamma[n];
-            const PairForce f = contact_force(nx, nz, delta, vxi - kj.vx, vzi - kj.vz, rim_i, kj.rim_speed, k, gamma, mu);
+            const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], ri * wi, R[j] * W[j], k, gamma, mu);
             const double Fx = f.fx, Fz = f.fz, fn = f.normal, ft = f.torque_arm_force;
             fx += Fx;
             fz += Fz;
@@ -158,7 +159,6 @@ void Simulation::integrate() {
         const double z = z0 + vz * dt;
         g_.x[i] = x;
         g_.z[i] = z;
-        kin_[i] = {x, z, vx, vz, g_.radius[i] * w, g_.radius[i], Motion::awake};
         double dx = x - ref_x_[i];
         if (dx > half) dx -= L;
         else if (dx < -half) dx += L;

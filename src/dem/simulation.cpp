@@ -135,13 +135,7 @@ void Simulation::allocate_work_arrays() {
     lists_stale_ = true;
 }
 
-void Simulation::sync_kinematics(std::size_t i) {
-    kin_[i] = {g_.x[i], g_.z[i], g_.vx[i], g_.vz[i], g_.radius[i] * g_.spin[i], g_.radius[i], g_.motion[i]};
-}
-
 void Simulation::rebuild_awake() {
-    kin_.resize(g_.size());
-    for (std::size_t i = 0; i < g_.size(); ++i) sync_kinematics(i);
     awake_.clear();
     for (std::size_t i = 0; i < g_.size(); ++i)
         if (g_.motion[i] == Motion::awake) awake_.push_back(static_cast<int>(i));
@@ -152,8 +146,7 @@ void Simulation::wake(int j) {
     const auto sj = static_cast<std::size_t>(j);
     g_.motion[sj] = Motion::awake;
     g_.calm_time[sj] = 0;
-    sync_kinematics(sj);
-    build_list(j, skin_);  // its cell is current: it has not moved since it fell asleep
+    build_list(j);  // its cell is current: it has not moved since it fell asleep
     woken_.push_back(j);
 }
 
@@ -164,7 +157,6 @@ void Simulation::fall_asleep(int i) {
     budget_.slept += g_.mass[si] * g_.vx[si];
     g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
     g_.motion[si] = Motion::asleep;
-    sync_kinematics(si);
     const int c = cells_.cell_of(g_.x[si], g_.z[si]);
     if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
     slept_any_ = true;

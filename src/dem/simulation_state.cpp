@@ -9,7 +9,7 @@
 namespace ripples::dem {
 namespace {
 
-constexpr std::uint64_t state_magic = 0x52495050444D3032ull;  // "RIPPDM02"
+constexpr std::uint64_t state_magic = 0x52495050444D3031ull;  // "RIPPDM01"
 
 // The surface is stored as its bin heights.
 void surface(io::BinaryWriter& w, const Surface& s) { w.array(s.heights()); }

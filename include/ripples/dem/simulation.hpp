@@ -129,7 +129,7 @@ private:
     void bookkeeping();
     void rebuild_awake();
     void allocate_work_arrays();
-    void build_list(int grain, double margin);  // partners within r_i + r_j + margin
+    void build_list(int grain);
     void rebuild_lists();
     void wake(int grain);
     void fall_asleep(int grain);
@@ -151,11 +151,6 @@ private:
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
     std::vector<int> neighbours_, list_count_, woken_;
     std::vector<double> list_gamma_;  // per list entry: the pair's dashpot
-    // What the contact loop reads of a partner, packed in one cache line (a copy of g_, kept
-    // current by integrate(), wake(), fall_asleep() and rebuild_awake()).
-    struct alignas(64) Kinematics { double x, z, vx, vz, rim_speed, radius; Motion motion; };  // rim_speed: r w
-    std::vector<Kinematics> kin_;
-    void sync_kinematics(std::size_t grain);
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;
