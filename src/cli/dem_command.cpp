@@ -67,8 +67,8 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();
     cmd->add_flag("--no-wind", a->no_wind, "no wind (settling, collisions)");
     cmd->add_flag("--sleep,!--no-sleep", a->sleep,
-                  "let calm grains rest (not integrated until woken): several times faster, but Earth's mean hop comes out ~10 % "
-                  "longer than with every grain integrated (the default, --no-sleep); see validation/dem_resting")
+                  "let calm grains rest (not integrated until woken): about twice as fast, but Earth's short hops come out flatter "
+                  "(cot theta at 1 d -18 %, <n_up> -4 %) than with every grain integrated (the default, --no-sleep); see validation/dem_resting")
         ->capture_default_str();
     cmd->add_option("--sleep-speed", c.sleep.sleep_speed, "a supported grain slower than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
     cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) falls asleep")->capture_default_str()->group("Resting grains");

@@ -15,7 +15,7 @@ root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 # --sleep: these runs were made with the resting rule (the default until validation/dem_resting
-# showed that it lengthens Earth's mean hop by ~10 %); rerunning without it integrates every grain.
+# found Earth's short hops flatter with it: cot theta at 1 d -18 %); without it every grain is integrated.
 mkdir -p "$here/earth"
 if [[ ! -s $here/earth/summary.json ]]; then
   "$bin" dem --params "$root/params/earth.toml" --length 500 --time 2000 --seed 1 --sleep --out "$here/earth" --summary \

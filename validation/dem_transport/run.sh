@@ -21,7 +21,7 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
   mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
 }
 # --sleep: these runs were made with the resting rule (the default until validation/dem_resting
-# showed that it lengthens Earth's mean hop by ~10 %); rerunning without it integrates every grain.
+# found Earth's short hops flatter with it: cot theta at 1 d -18 %); without it every grain is integrated.
 # Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
 # profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).

@@ -29,8 +29,9 @@
 namespace ripples::dem {
 
 struct SleepRule {
-    // Off by default: resting grains lengthen the mean hop of Earth's saltation by ~10 %
-    // (validation/dem_resting); on, a run is several times faster.
+    // Off by default: with resting grains Earth's short hops come out flatter (cot theta at 1 d
+    // -18 %, <n_up> -4 %, 2-3 standard errors over three seeds; validation/dem_resting), so the
+    // rule is not shown to leave the splash unchanged; on, a run is about twice as fast.
     bool enabled = false;
     double sleep_speed = 0.05;  // sqrt(g d)
     double sleep_time = 0.5;    // sqrt(d/g)
