@@ -14,7 +14,7 @@ RunOptions options(const Conditions& c, double length, double time, const std::s
     o.config.conditions = c;
     o.config.bed.length = length;
     o.config.stress_planes = {2, 5, 10, 20};
-    o.config.sleep.enabled = true;  // the resting rule keeps these runs short; the balance holds either way
+    o.config.sleep.enabled = true;  // the resting rule (--sleep) keeps these runs short enough for CI
     o.time = time;
     o.progress = false;
     o.out = ::testing::TempDir() + "ripples_dem_" + name;
