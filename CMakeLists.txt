@@ -12,6 +12,9 @@ option(RIPPLES_WERROR "Treat warnings as errors" OFF)
 option(RIPPLES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIPPLES_BUILD_TESTS "Build the test suite" ON)
 option(RIPPLES_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Off by default: the committed validation outputs were made by the portable x86-64 build, and
+# -march=native changes rounding (FMA contraction), so chaotic DEM runs diverge from them.
+option(RIPPLES_NATIVE "Compile for this machine's CPU (-march=native; see bench/RESULTS.md)" OFF)
 
 find_package(GSL REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -23,6 +26,10 @@ if(RIPPLES_SANITIZE)
   target_compile_options(ripples_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
   target_link_options(ripples_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(RIPPLES_NATIVE)
+  target_compile_options(ripples_warnings INTERFACE -march=native)
 endif()
 
 configure_file(include/ripples/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ripples/version.hpp @ONLY)

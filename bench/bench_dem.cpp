@@ -2,7 +2,9 @@
 //   SettledBed/threads/sleep  the same settled 11,000-grain bed that bench/compare_lammps.sh
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
-//                             resting grains rest (the specialised path)
+//                             resting grains rest (the specialised path); columns = 1 keeps
+//                             make_bed's memory order (columns along x), 0 re-sorts the same
+//                             grains into rows (the order before columns: the baseline)
 //   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
 //                             started at the full u*), every grain integrated (sleep = 0, the
 //                             default of `ripples dem`) or with the resting rule (sleep = 1)
@@ -11,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -53,12 +56,31 @@ const Grains& settled_bed() {
     return bed;
 }
 
+// The same grains in row order (bottom to top, x within a row: make_bed's order before it sorted
+// them into columns), the baseline for the memory order.
+Grains in_rows(const Grains& g) {
+    std::vector<std::size_t> order(g.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const double ra = std::floor(g.z[a]), rb = std::floor(g.z[b]);
+        return ra != rb ? ra < rb : g.x[a] < g.x[b];
+    });
+    Grains out;
+    for (const std::size_t i : order) {
+        out.add(g.x[i], g.z[i], g.radius[i], g.motion[i]);
+        out.vx.back() = g.vx[i];
+        out.vz.back() = g.vz[i];
+        out.spin.back() = g.spin[i];
+    }
+    return out;
+}
+
 void SettledBed(benchmark::State& state) {
     SimulationConfig c = earth(kBedLength);
     c.wind = false;
     c.threads = static_cast<int>(state.range(0));
     c.sleep.enabled = state.range(1) != 0;
-    Grains g = settled_bed();
+    Grains g = state.range(2) == 0 ? in_rows(settled_bed()) : settled_bed();
     Simulation sim(c, g);
     sim.run(2000);  // let the stiff contacts find their overlaps
     if (c.sleep.enabled)  // and let the grains come to rest
@@ -70,7 +92,7 @@ void SettledBed(benchmark::State& state) {
     state.counters["grains"] = static_cast<double>(g.size());
     state.counters["awake"] = static_cast<double>(sim.awake());
 }
-BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1}, {1, 0}})->ArgNames({"threads", "sleep", "columns"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
 void Transport(benchmark::State& state) {
     const bool sleep = state.range(1) != 0;

@@ -18,8 +18,9 @@ from ripples_csv import read_csv  # noqa: E402
 
 here = sys.argv[1]
 def stress_deviation(folder):
-    """max |tau_f + tau_g - rho u*^2| / rho u*^2 over the planes >= 2 d above the surface (below,
-    contact stresses, not in the kinetic tau_g, carry part of the load)."""
+    """max |tau_f + tau_g - rho u*^2| / rho u*^2 over the planes >= 2 d above the surface (older
+    outputs have only the kinetic part of tau_g; within ~1 d of the surface contacts carry part of
+    the load, which stress.csv's tau_contact includes since 2026-12-12)."""
     d = read_csv(os.path.join(folder, "stress.csv"))
     keep = d["height"] >= 2
     return float(np.max(np.abs(d["sum_over_top"][keep] - 1))) if keep.any() else float("nan")

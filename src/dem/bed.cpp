@@ -4,7 +4,9 @@
 #include "ripples/io/output.hpp"
 #include "ripples/splash/rng.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 
 namespace ripples::dem {
@@ -76,7 +78,19 @@ Grains make_bed(const BedSpec& s) {
         }
         if (!any && zc > 1.0 + s.depth + s.amplitude) break;
     }
-    return g;
+    // Memory order: columns kBedColumn wide, bottom to top in each. A grain's neighbours then sit
+    // within a few dozen indices (the same or the next column) instead of a whole row apart,
+    // and the threads' index ranges are strips along x.
+    std::vector<std::size_t> order(g.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    auto column = [&](std::size_t i) { return static_cast<long>(std::floor(g.x[i] / kBedColumn)); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const long ca = column(a), cb = column(b);
+        return ca != cb ? ca < cb : g.z[a] < g.z[b];
+    });
+    Grains sorted;
+    for (const std::size_t i : order) sorted.add(g.x[i], g.z[i], g.radius[i], g.motion[i]);
+    return sorted;
 }
 
 }  // namespace ripples::dem

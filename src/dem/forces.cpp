@@ -68,6 +68,16 @@ void Simulation::compute_forces() {
     const double* X = g_.x.data(); const double* Z = g_.z.data();
     const double* VX = g_.vx.data(); const double* VZ = g_.vz.data(); const double* W = g_.spin.data();
     const double* R = g_.radius.data(); const Motion* MO = g_.motion.data();
+    // Stress planes (heights fixed for this step): a contact straddling one carries x-momentum down
+    // through it, F_x on the lower grain from the upper; counted by the lower grain when it is
+    // integrated, else by the upper one (under --sleep, contacts between two resting grains are
+    // not evaluated and carry nothing).
+    const std::size_t planes = config_.stress_planes.size();
+    double plane_z[kMaxStressPlanes];
+    for (std::size_t p = 0; p < planes; ++p) plane_z[p] = surface_.mean() + config_.stress_planes[p];
+    const double reach = 2.0 * max_radius_;
+    const double planes_lo = planes ? plane_z[0] - reach : 0.0, planes_hi = planes ? plane_z[planes - 1] + reach : 0.0;
+    double* PLANE_CONTACT = plane_contact_.data();
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
@@ -88,6 +98,9 @@ void Simulation::compute_forces() {
         const int* list = &neighbours_[si * list_capacity];
         const double* list_gamma = &list_gamma_[si * list_capacity];
         const int count = list_count_[si];
+        const bool near_planes = planes && zi > planes_lo && zi < planes_hi;
+        double carried[kMaxStressPlanes];
+        for (std::size_t p = 0; p < planes; ++p) carried[p] = 0.0;
         for (int n = 0; n < count; ++n) {
             const int j = list[n];
             double dx = xi - X[j];
@@ -111,7 +124,16 @@ void Simulation::compute_forces() {
                 resting_x += Fx;
                 if (fast || fn > wake_force * mi) wakes |= 1u << n;
             }
+            if (near_planes) {
+                const double zj = Z[j];
+                for (std::size_t p = 0; p < planes; ++p) {
+                    if (zi < plane_z[p] && zj >= plane_z[p]) carried[p] += Fx;  // i below: the force from above
+                    else if (zj < plane_z[p] && zi >= plane_z[p] && mj != Motion::awake) carried[p] -= Fx;
+                }
+            }
         }
+        if (near_planes)
+            for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += carried[p] * dt;
         fx_[si] = fx;
         fz_[si] = fz;
         torque_[si] = tq;

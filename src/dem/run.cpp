@@ -47,7 +47,7 @@ struct Record {
     std::vector<double> snapshot_t;
     std::vector<float> snapshot_z;
     double samples = 0, in_flight = 0, flux = 0, awake_sum = 0, steps_counted = 0, loop_seconds = 0;
-    std::vector<double> u, tau, phi, plane_start;
+    std::vector<double> u, tau, phi, plane_start, contact_start;  // *_start: plane momenta when averaging began
     double average_start = -1;
 };
 
@@ -58,19 +58,21 @@ template <class IO, class R> void record_fields(IO& io, R& r) {
     io.array(r.snapshot_z);
     io.scalar(r.samples); io.scalar(r.in_flight); io.scalar(r.flux); io.scalar(r.awake_sum);
     io.scalar(r.steps_counted); io.scalar(r.loop_seconds); io.scalar(r.average_start);
-    io.array(r.u); io.array(r.tau); io.array(r.phi); io.array(r.plane_start);
+    io.array(r.u); io.array(r.tau); io.array(r.phi); io.array(r.plane_start); io.array(r.contact_start);
 }
 
 void save_checkpoint(const std::string& path, const std::string& print, const Record& r, const Simulation& sim) {
     io::BinaryWriter w;
     record_fields(w, r);
     w.array(sim.save());
-    io::write_checkpoint(path, "RIPPLES-DEM", print, w.bytes());
+    io::write_checkpoint(path, "RIPPLES-DEM2", print, w.bytes());
 }
 
+// The tag names the layout (2: with the contact stress); a file of another layout or command is
+// not resumed but started afresh.
 bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim) {
     bool foreign = false;
-    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM", print, &foreign);
+    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM2", print, &foreign);
     if (foreign) std::fprintf(stderr, "dem: %s belongs to another command; starting afresh\n", path.c_str());
     if (!payload) return false;
     io::BinaryReader in(*payload, path);
@@ -142,6 +144,7 @@ RunSummary run_dem(const RunOptions& o) {
         sim.begin_transport();
         rec.settled = true;
         rec.plane_start.assign(o.config.stress_planes.size(), 0.0);
+        rec.contact_start.assign(o.config.stress_planes.size(), 0.0);
     }
     const double dt = sim.dt(), L = o.config.bed.length;
     const auto total = static_cast<std::uint64_t>(std::ceil(o.time / dt));
@@ -175,6 +178,7 @@ RunSummary run_dem(const RunOptions& o) {
             if (rec.average_start < 0) {
                 rec.average_start = sim.time();
                 rec.plane_start = sim.plane_momentum();
+                rec.contact_start = sim.plane_contact_momentum();
             }
             const Grains& g = sim.grains();
             double flying = 0, flux = 0;
@@ -273,20 +277,23 @@ RunSummary run_dem(const RunOptions& o) {
              << io::format_number(rec.tau[k] / samples) << ',' << io::format_number(rec.phi[k] / samples) << '\n';
     io::write_atomically(o.out + "/wind.csv", wcsv.str());
     io::Header sh = make_header(o, sim, "stress balance over the averaging window");
-    sh.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (m vx carried down minus up, per area and time), their sum / (rho_f u*^2)");
-    scsv << sh.render() << "height,tau_fluid,tau_grains,sum_over_top\n";
+    sh.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (x-momentum carried down per area and time: m vx of grains crossing, "
+                      "down minus up, plus x-forces of contacts straddling the plane), tau_contact (that contact part), "
+                      "(tau_fluid + tau_grains) / (rho_f u*^2)");
+    scsv << sh.render() << "height,tau_fluid,tau_grains,tau_contact,sum_over_top\n";
     const double window = sim.time() - rec.average_start;
     for (std::size_t p = 0; p < o.config.stress_planes.size() && rec.samples > 0 && window > 0; ++p) {
         const double zp = sim.surface().mean() + o.config.stress_planes[p];
         const auto face = std::min(rec.tau.size() - 1, static_cast<std::size_t>(std::llround(zp / wind.dz())));
         const double tf = rec.tau[face] / samples;
         const double tg = (sim.plane_momentum()[p] - rec.plane_start[p]) / (L * window);
+        const double tc = (sim.plane_contact_momentum()[p] - rec.contact_start[p]) / (L * window);
         const double ratio = (tf + tg) / rho_us2;
-        // tau_grains is the kinetic (m vx) flux only: within ~1 d of the surface contact stresses carry part of it.
-        if (o.config.stress_planes[p] >= 2.0)
-            summary.stress_balance_max_deviation = std::max(summary.stress_balance_max_deviation, std::abs(ratio - 1.0));
+        // Every plane counts: with the contacts' part in tau_grains the balance holds down to 1 d
+        // above the surface (validation/dem_stress; the kinetic part alone fell ~40 % short there).
+        summary.stress_balance_max_deviation = std::max(summary.stress_balance_max_deviation, std::abs(ratio - 1.0));
         scsv << io::format_number(o.config.stress_planes[p]) << ',' << io::format_number(tf) << ',' << io::format_number(tg) << ','
-             << io::format_number(ratio) << '\n';
+             << io::format_number(tc) << ',' << io::format_number(ratio) << '\n';
     }
     io::write_atomically(o.out + "/stress.csv", scsv.str());
     io::write_atomically(o.out + "/summary.json", summary.json(o).str() + "\n");

@@ -75,6 +75,11 @@ void SimulationConfig::validate() const {
     if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6)) fail("wake-force", sleep.wake_force, "in (0, 1e6] weights");
     if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) fail("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
     if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3)) fail("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
+    if (stress_planes.size() > kMaxStressPlanes) fail("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
+    for (std::size_t p = 0; p < stress_planes.size(); ++p) {
+        if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4)) fail("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
+        if (p > 0 && !(stress_planes[p] > stress_planes[p - 1])) fail("stress-planes", stress_planes[p], "increasing");
+    }
     if (time_step > 0) {
         ContactLaw law = contact;
         law.stiffness = stiffness();
@@ -107,6 +112,7 @@ void Simulation::initialise() {
     }
     // Cells wide enough for every pair within the skin, even from an awake grain's cell entry
     // that is up to skin/2 out of date.
+    max_radius_ = r_max;
     cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
     const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
@@ -132,6 +138,7 @@ void Simulation::allocate_work_arrays() {
     neighbours_.assign(n * list_capacity, -1);
     list_gamma_.assign(n * list_capacity, 0.0);
     list_count_.assign(n, 0);
+    plane_contact_.assign(n * config_.stress_planes.size(), 0.0);
     lists_stale_ = true;
 }
 
@@ -226,6 +233,20 @@ void Simulation::step() {
     time_ += dt_;
     if (config_.wind && steps_ >= next_wind_) update_wind();
     if (steps_ % surface_every_ == 0) update_surface();
+}
+
+std::vector<double> Simulation::plane_contact_momentum() const {
+    const std::size_t planes = plane_momentum_.size();
+    std::vector<double> total(planes, 0.0);
+    for (std::size_t i = 0; i < g_.size(); ++i)  // in grain order: the same sum for any thread count
+        for (std::size_t p = 0; p < planes; ++p) total[p] += plane_contact_[i * planes + p];
+    return total;
+}
+
+std::vector<double> Simulation::plane_momentum() const {
+    std::vector<double> total = plane_contact_momentum();
+    for (std::size_t p = 0; p < total.size(); ++p) total[p] += plane_momentum_[p];
+    return total;
 }
 
 void Simulation::bookkeeping() {

@@ -9,7 +9,7 @@
 namespace ripples::dem {
 namespace {
 
-constexpr std::uint64_t state_magic = 0x52495050444D3031ull;  // "RIPPDM01"
+constexpr std::uint64_t state_magic = 0x52495050444D3032ull;  // "RIPPDM02" (with the contact stress)
 
 // The surface is stored as its bin heights.
 void surface(io::BinaryWriter& w, const Surface& s) { w.array(s.heights()); }
@@ -27,7 +27,7 @@ struct SimulationAccess {
     io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
     io.array(s.wind_.velocity()); surface(io, s.surface_);
-    io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_);
+    io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_); io.array(s.plane_contact_);
     io.array(s.neighbours_); io.array(s.list_gamma_); io.array(s.list_count_); io.array(s.ref_x_); io.array(s.ref_z_); io.scalar(s.lists_stale_);
     io.scalar(s.time_); io.scalar(s.max_overlap_); io.scalar(s.steps_); io.scalar(s.fluid_samples_); io.scalar(s.next_wind_);
     io.scalar(s.packing_); io.scalar(s.fluid_change_); io.scalar(s.budget_);
@@ -49,7 +49,7 @@ void Simulation::restore(const std::vector<char>& state) {
     SimulationAccess::visit(r, *this);
     const std::size_t n = g_.size();
     if (cells_.links().size() != n || g_.z.size() != n) throw InputError("dem checkpoint: inconsistent grain arrays");
-    if (neighbours_.size() != n * list_capacity || drag_sum_.size() != n) throw InputError("dem checkpoint: inconsistent work arrays");
+    if (neighbours_.size() != n * list_capacity || drag_sum_.size() != n || plane_contact_.size() != n * config_.stress_planes.size()) throw InputError("dem checkpoint: inconsistent work arrays");
     for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);

@@ -15,6 +15,8 @@ expect_exit 2 'wavelength = 70: must be a divisor of the length' -- "$bin" dem -
 expect_exit 2 'dt = 0.05: must be at most 1/8 of the contact time' -- "$bin" dem --params "$p" --out "$tmp/x" --dt 0.05
 expect_exit 2 'shields' -- "$bin" dem --params "$p" --out "$tmp/x" --shields -1
 expect_exit 2 'wake-depth = -1: must be in \[0, 1e3\] d' -- "$bin" dem --params "$p" --out "$tmp/x" --wake-depth -1
+expect_exit 2 'stress-planes = 2: must be increasing' -- "$bin" dem --params "$p" --out "$tmp/x" --stress-planes 5 2
+expect_exit 2 'stress-planes = -1: must be in \(0, 1e4\] d' -- "$bin" dem --params "$p" --out "$tmp/x" --stress-planes -1
 expect_exit 2 'sleep-time = 0: must be in \(0, 100\]' -- "$bin" dem --params "$p" --out "$tmp/x" --sleep-time 0
 
 args=(dem --params "$p" --length 40 --bed-depth 4 --time 3 --settle-time 2 --launch-spacing 10 --shields 0.03 --snapshot-interval 0.5)

@@ -184,6 +184,27 @@ TEST(DemBed, SinusoidalBedAndInputChecks) {
     EXPECT_THROW(make_bed(b), ripples::InputError);
 }
 
+
+// The memory order the kernel relies on for locality: columns kBedColumn wide along x, bottom to
+// top within each; the fixed bottom grains are in their columns too.
+TEST(DemBed, GrainsComeInColumnsAlongX) {
+    BedSpec b;
+    b.length = 100;
+    const Grains g = make_bed(b);
+    ASSERT_GT(g.size(), 500u);
+    std::size_t fixed = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        fixed += g.motion[i] == Motion::fixed;
+        if (i == 0) continue;
+        const double c0 = std::floor(g.x[i - 1] / kBedColumn), c1 = std::floor(g.x[i] / kBedColumn);
+        ASSERT_LE(c0, c1) << "grain " << i;
+        if (c0 == c1) {
+            ASSERT_LE(g.z[i - 1], g.z[i]) << "grain " << i;
+        }
+    }
+    EXPECT_EQ(fixed, 100u);
+    EXPECT_EQ(g.motion[0], Motion::fixed);  // the lowest grain of the first column
+}
 class DemTransport : public ::testing::Test {
 protected:
     static SimulationConfig config(int threads) {

@@ -4,7 +4,7 @@
 # the threshold from a linear fit of the flux above it, the stress balance tau_f + tau_g =
 # rho_f u*^2 in the steady state, the largest overlap. Earth at Table M1 conditions is the
 # long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
-# Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png,
+# Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
 # */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
 # Rerun: bash validation/dem_transport/run.sh        (about 55 min; Titan alone 18 min on 2 threads)
 set -euo pipefail
@@ -31,3 +31,6 @@ for theta in 0.006 0.009 0.012 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
+# Grains in flight split by hop length and apex height (the paper's "particles in transport" is
+# not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
+"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{14,17,20,25} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"

@@ -20,6 +20,8 @@ struct BedSpec {
     void validate() const;
 };
 
+// Grains come out ordered by columns of kBedColumn (d) along x, bottom to top within each.
+inline constexpr double kBedColumn = 4.0;
 Grains make_bed(const BedSpec& spec);
 
 // Height of the lattice bed's top at x before settling (for the surface's first estimate).

@@ -43,6 +43,8 @@ struct SleepRule {
     double wake_depth = 0;
 };
 
+inline constexpr std::size_t kMaxStressPlanes = 16;
+
 struct SimulationConfig {
     Conditions conditions;
     ContactLaw contact;
@@ -59,7 +61,7 @@ struct SimulationConfig {
     double surface_interval = 0.1; // sqrt(d/g)
     double crossing_height = 0.7;  // crossing plane above the local surface, d
     double launch_spacing = 20;    // at t = 0 one surface grain per this length is launched; 0 = none
-    std::vector<double> stress_planes;  // heights above the mean surface where the grain-borne stress is measured
+    std::vector<double> stress_planes;  // heights above the mean surface where the grain-borne stress is measured (increasing, at most 16)
     int threads = 1;
 
     double stiffness() const;      // contact.stiffness or the automatic choice
@@ -117,7 +119,10 @@ public:
     // Crossings since the last drain (the caller logs them), x unwrapped along each grain's path.
     std::vector<calibrate::Crossing>& crossings() { return crossings_; }
     // Grain-borne shear stress through each stress plane: accumulated m vx (down minus up).
-    const std::vector<double>& plane_momentum() const { return plane_momentum_; }
+    // x-momentum carried down through each stress plane so far (per unit width): grains crossing it
+    // (m vx down minus up) plus the x-forces of contacts straddling it, integrated over time.
+    std::vector<double> plane_momentum() const;
+    std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
 
     std::vector<char> save() const;          // the complete state, for checkpoints
     void restore(const std::vector<char>& state);
@@ -146,6 +151,7 @@ private:
     std::vector<int> awake_;
     static constexpr int list_capacity = 24;
     double skin_ = 0.3;  // Verlet skin, d
+    double max_radius_ = 0.5;
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
     std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
@@ -158,7 +164,8 @@ private:
     double packing_ = 0.55, fluid_change_ = 0;
     MomentumBudget budget_;
     std::vector<calibrate::Crossing> crossings_;
-    std::vector<double> plane_momentum_;
+    std::vector<double> plane_momentum_;  // kinetic part, per plane
+    std::vector<double> plane_contact_;   // contact part, per grain x plane (summed in grain order)
 };
 
 }  // namespace ripples::dem

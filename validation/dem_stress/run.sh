@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Issue 5, item 2: the stress balance tau_fluid + tau_grains = rho_f u*^2 in steady Earth transport
+# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; 300 d bed, every grain integrated, wind started at
+# the full u*, averages over the second half of 800 sqrt(d/g)), with tau_grains the x-momentum
+# carried down by grains crossing each plane plus the x-forces of contacts straddling it.
+# PASS: |sum / (rho_f u*^2) - 1| <= 0.02 at every plane, 1 to 50 d above the mean surface.
+# Outputs (committed): earth/{stress.csv,summary.json,wind.csv,progress.log}, check.txt (events.csv,
+# surface.nc, checkpoint.bin are left out). The committed run was written to --out /tmp/earth_stress
+# (its headers say so) and copied here; the output directory does not change the run.
+# Rerun: bash validation/dem_stress/run.sh       (about 15 min on one core; resumable)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+py=${RIPPLES_PYTHON:-/usr/bin/python3}
+mkdir -p "$here/earth"
+if [[ ! -s $here/earth/summary.json ]]; then
+  "$bin" dem --params "$root/params/earth.toml" --length 300 --time 800 --seed 1 --wind-start 1 --out "$here/earth" --summary \
+    > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
+  mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
+fi
+"$py" - "$here/earth/stress.csv" <<'PY' | tee "$here/check.txt"
+import sys
+rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
+head, rows = rows[0], rows[1:]
+col = {k: i for i, k in enumerate(head)}
+print(f"{'height (d)':>10} {'tau_fluid':>10} {'tau_grains':>10} {'of which contacts':>17} {'sum/(rho u*^2)':>15}")
+worst = 0.0
+for r in rows:
+    s = float(r[col["sum_over_top"]])
+    worst = max(worst, abs(s - 1))
+    print(f"{r[col['height']]:>10} {float(r[col['tau_fluid']]):10.5f} {float(r[col['tau_grains']]):10.5f} "
+          f"{float(r[col['tau_contact']]):17.5f} {s:15.4f}")
+print(f"{'PASS' if worst <= 0.02 else 'FAIL'}: largest |sum/(rho_f u*^2) - 1| = {worst:.4f} (allowed 0.02)")
+PY
