@@ -233,6 +233,11 @@ TEST_F(DemTransport, MomentumAndMassBookkeepingClose) {
     EXPECT_LT(std::abs(sim.momentum_imbalance()), 1e-9 * sim.budget().top + 1e-12)
         << "grains " << sim.grain_momentum() - b.grains0 << " fluid " << sim.fluid_momentum_change() << " top " << b.top << " wall " << b.wall
         << " fixed " << b.fixed << " resting " << b.resting << " slept " << b.slept << " drag " << b.drag_on_fluid;
+    // (That contacts carry momentum across a plane near the surface is checked in steady transport:
+    // validation/dem_stress; here, with the bed at rest, the part is only defined and finite.)
+    const std::vector<double> contact = sim.plane_contact_momentum();
+    ASSERT_EQ(contact.size(), 2u);
+    EXPECT_TRUE(std::isfinite(contact[0] + contact[1]));
 }
 
 TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
@@ -256,6 +261,10 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
     EXPECT_EQ(one.grains().x, resumed.grains().x);
     EXPECT_EQ(one.grains().vz, resumed.grains().vz);
     EXPECT_EQ(one.wind().velocity(), resumed.wind().velocity());
+    EXPECT_EQ(one.plane_momentum(), resumed.plane_momentum());
+    two.run(2000);
+    EXPECT_EQ(one.plane_momentum(), two.plane_momentum());  // contact part summed in grain order
+    EXPECT_EQ(one.grains().x, two.grains().x);
 }
 
 // LAMMPS-style regression: the contact law against a reference file computed independently.
