@@ -21,8 +21,7 @@ from ripples_csv import read_csv  # noqa: E402
 
 here = sys.argv[1]
 root = os.path.normpath(os.path.join(here, "..", ".."))
-runs = {"earth": os.path.join(here, "earth"), "venus": os.path.join(root, "validation", "dem_transport", "venus"),
-        "titan": os.path.join(root, "validation", "dem_transport", "titan")}
+runs = {planet: os.path.join(here, planet) for planet in ("earth", "venus", "titan")}
 keys = ["mu", "alpha", "gamma_n", "gamma_eps", "eps_1d", "gamma_theta", "cot_theta_1d"]
 for planet, run_dir in runs.items():
     cal_path = os.path.join(here, f"{planet}_calibration.json")

@@ -1,31 +1,39 @@
 #!/usr/bin/env bash
-# Issue 6, item 6 (and issue 5's Earth transport run): an Earth-condition flat-bed DEM run
-# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017), calibrated into params/earth-dem.toml; Venus and
-# Titan calibrated from the transport runs of validation/dem_transport (run that first). For
-# each: the figure like Fig. 3 / Fig. 1e, the fits against Table M1, the dispersion relation from
-# the calibrated tables (tabulated path) and from the fits, side by side with Table M1's.
-# Outputs (committed): params/{earth,venus,titan}-dem.toml, earth/{summary,calibration}.json,
-# earth/stress.csv, earth/wind.csv, <planet>_calibration.json, fig3_<planet>.png,
-# dispersion_<planet>.png, dispersion_<planet>_*.csv, comparison.txt
+# Issue 6, item 6 (and issue 5's Earth transport run): flat-bed DEM runs at Table M1 conditions,
+# every grain integrated (no resting rule), calibrated into params/{earth,venus,titan}-dem.toml:
+# Earth (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; 500 d, 2000 sqrt(d/g)), Venus (300 d,
+# 1500 sqrt(d/g)) and Titan (300 d, 3000 sqrt(d/g), wind started at the full u*). For each: the
+# figure like Fig. 3 / Fig. 1e, the fits against Table M1, the dispersion relation from the
+# calibrated tables (tabulated path) and from the fits, side by side with Table M1's.
+# Outputs (committed): params/{earth,venus,titan}-dem.toml, <planet>/{summary.json,stress.csv,wind.csv,
+# progress.log}, <planet>_calibration.json, fig3_<planet>.png, dispersion_<planet>.png,
+# dispersion_<planet>_*.csv, comparison.txt
 # (events.csv, surface.nc, checkpoint.bin are left out of git; the commands remake them).
-# Rerun: bash validation/dem_calibration/run.sh      (about 40 min on one core; resumable)
+# Rerun: bash validation/dem_calibration/run.sh   (about 2 h on one core; resumable: rerun after a kill)
+# Until 2026-12-12 these runs used the resting rule (--sleep) and Venus/Titan came from
+# validation/dem_transport; validation/dem_resting found Earth's short hops flatter with the rule
+# (cot theta at 1 d -18 %), so they are now made with every grain integrated.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
-# --sleep: these runs were made with the resting rule (the default until validation/dem_resting
-# found Earth's short hops flatter with it: cot theta at 1 d -18 %); without it every grain is integrated.
-mkdir -p "$here/earth"
-if [[ ! -s $here/earth/summary.json ]]; then
-  "$bin" dem --params "$root/params/earth.toml" --length 500 --time 2000 --seed 1 --sleep --out "$here/earth" --summary \
-    > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
-  mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
-fi
+run() {  # name length time [extra dem options]
+  local name=$1 length=$2 time=$3
+  shift 3
+  mkdir -p "$here/$name"
+  [[ -s $here/$name/summary.json ]] && return 0
+  "$bin" dem --params "$root/params/$name.toml" --length "$length" --time "$time" --seed 1 --threads 1 --out "$here/$name" "$@" \
+    --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
+  mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
+}
+run venus 300 1500
+run earth 500 2000
+run titan 300 3000 --wind-start 1
 cd "$root"
 for planet in earth venus titan; do
-  if [[ $planet == earth ]]; then run=validation/dem_calibration/earth; else run=validation/dem_transport/$planet; fi
-  [[ -s $run/events.csv ]] || { echo "dem_calibration: $run/events.csv missing (run validation/dem_transport/run.sh)" >&2; continue; }
+  run=validation/dem_calibration/$planet
+  [[ -s $run/events.csv ]] || { echo "dem_calibration: $run/events.csv missing" >&2; continue; }
   "$bin" calibrate --events "$run/events.csv" --out "params/$planet-dem.toml" --min-hop 0.1 --seed 1 --summary > "$here/${planet}_calibration.json"
   # The same events linked by the most-recent rule with a wider window (unbiased on synthetic events).
   "$bin" calibrate --events "$run/events.csv" --min-hop 0.1 --seed 1 --attribution most-recent --window-dx 80 --summary \
