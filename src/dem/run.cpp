@@ -282,12 +282,13 @@ RunSummary run_dem(const RunOptions& o) {
                       "(tau_fluid + tau_grains) / (rho_f u*^2)");
     scsv << sh.render() << "height,tau_fluid,tau_grains,tau_contact,sum_over_top\n";
     const double window = sim.time() - rec.average_start;
+    const std::vector<double> carried = sim.plane_momentum(), by_contacts = sim.plane_contact_momentum();
     for (std::size_t p = 0; p < o.config.stress_planes.size() && rec.samples > 0 && window > 0; ++p) {
         const double zp = sim.surface().mean() + o.config.stress_planes[p];
         const auto face = std::min(rec.tau.size() - 1, static_cast<std::size_t>(std::llround(zp / wind.dz())));
         const double tf = rec.tau[face] / samples;
-        const double tg = (sim.plane_momentum()[p] - rec.plane_start[p]) / (L * window);
-        const double tc = (sim.plane_contact_momentum()[p] - rec.contact_start[p]) / (L * window);
+        const double tg = (carried[p] - rec.plane_start[p]) / (L * window);
+        const double tc = (by_contacts[p] - rec.contact_start[p]) / (L * window);
         const double ratio = (tf + tg) / rho_us2;
         // Every plane counts: with the contacts' part in tau_grains the balance holds down to 1 d
         // above the surface (validation/dem_stress; the kinetic part alone fell ~40 % short there).

@@ -118,8 +118,7 @@ public:
 
     // Crossings since the last drain (the caller logs them), x unwrapped along each grain's path.
     std::vector<calibrate::Crossing>& crossings() { return crossings_; }
-    // Grain-borne shear stress through each stress plane: accumulated m vx (down minus up).
-    // x-momentum carried down through each stress plane so far (per unit width): grains crossing it
+    // Grain-borne shear stress: x-momentum carried down through each stress plane so far (per unit width): grains crossing it
     // (m vx down minus up) plus the x-forces of contacts straddling it, integrated over time.
     std::vector<double> plane_momentum() const;
     std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
