@@ -16,9 +16,10 @@ const TransportLaws& earth() {
     return laws;
 }
 
-void impacts(benchmark::State& state, splash::Surface surface) {
+void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64) {
     splash::Settings s;
     s.length = 2000;
+    s.bed_refresh = bed_refresh;
     s.resolution.surface = surface;
     s.resolution.window = 1;  // smoothed with one cell: the linear surface through the generic path
     splash::Automaton a(earth(), s);
@@ -29,7 +30,11 @@ void impacts(benchmark::State& state, splash::Surface surface) {
 }
 void BM_Impacts_Default(benchmark::State& state) { impacts(state, splash::Surface::linear); }
 void BM_Impacts_GenericLanding(benchmark::State& state) { impacts(state, splash::Surface::smoothed); }
+// The strictly sequential automaton (every landing sees the bed of the event before): the baseline
+// of the staged loop.
+void BM_Impacts_Sequential(benchmark::State& state) { impacts(state, splash::Surface::linear, 1); }
 BENCHMARK(BM_Impacts_Default)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Impacts_Sequential)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_GenericLanding)->Unit(benchmark::kMillisecond);
 
 void BM_Ensemble(benchmark::State& state) {

@@ -19,6 +19,7 @@ add_library(ripples
   sweep/engines.cpp
   splash/law_tables.cpp
   splash/automaton.cpp
+  splash/automaton_stage.cpp
   splash/growth.cpp
   splash/fluxes.cpp
   splash/emergence.cpp
@@ -46,7 +47,8 @@ target_include_directories(ripples
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(netCDF REQUIRED)
-target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf ripples_warnings)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 
 add_executable(ripples_cli

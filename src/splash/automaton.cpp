@@ -43,6 +43,9 @@ Automaton::Automaton(const TransportLaws& laws, const Settings& s)
     if (!(s.repose_slope >= 0)) throw InputError("--repose-slope", "--repose-slope must be >= 0 (0 = no avalanches)");
     if (s.repose_slope > 0)
         repose_quanta_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(s.repose_slope * dx_ / quantum_)));
+    if (s.bed_refresh < 1 || s.bed_refresh > kBatch)
+        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(s.bed_refresh) + ": allowed are 1 to 64 events");
+    refresh_ = static_cast<std::uint64_t>(s.bed_refresh);
     target_ = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(s.flight_density * length_)));
     count_.assign(cells_, 0);
     queue_.assign(64, 0.0);
@@ -52,11 +55,26 @@ Automaton::Automaton(const TransportLaws& laws, const Settings& s)
         erode(cell_of(x));
         push(x);
     }
+    seen_.assign(cells_ + 2 * kPad + 1, 0.0);
+    for (int c = 0; c < cells_; ++c) refresh_seen(c);
+    refresh_ghosts();
+    changed_.clear();
+    changed_.reserve(8 * kBatch);
+}
+
+void Automaton::begin_interval() {
+    for (const int c : changed_) refresh_seen(c);
+    refresh_ghosts();
+    changed_.clear();
+    f_ = static_cast<double>(target_) / static_cast<double>(std::max<std::size_t>(queue_size_, 1));
 }
 
 void Automaton::set_bed(const std::vector<double>& heights) {
     if (static_cast<int>(heights.size()) != cells_) throw InputError("bed", "bed: need one height per cell");
     for (int i = 0; i < cells_; ++i) count_[i] = std::llround(heights[i] / quantum_);
+    for (int c = 0; c < cells_; ++c) refresh_seen(c);
+    refresh_ghosts();
+    changed_.clear();
     if (tracking_) {
         mode_sum_ = 0;
         for (int i = 0; i < cells_; ++i) mode_sum_ += static_cast<double>(count_[i]) * phase_[i];
@@ -87,7 +105,7 @@ double Automaton::height_at(double x) const { return surface(x); }
 
 double Automaton::surface(double x) const {
     x -= length_ * std::floor(x / length_);
-    if (surface_ == Surface::cell) return quantum_ * count_[cell_of(x)];
+    if (surface_ == Surface::cell) return seen_[cell_of(x) + kPad];
     auto linear = [this](double y) {
         y = y * inv_dx_ - 0.5;
         const double fl = std::floor(y);
@@ -95,7 +113,7 @@ double Automaton::surface(double x) const {
         int i = static_cast<int>(fl);
         i = i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i);
         const int j = i + 1 == cells_ ? 0 : i + 1;
-        return quantum_ * ((1.0 - f) * count_[i] + f * count_[j]);
+        return (1.0 - f) * seen_[i + kPad] + f * seen_[j + kPad];
     };
     if (surface_ == Surface::linear || window_ == 1) return linear(x);
     double sum = 0;
@@ -175,6 +193,8 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
 void Automaton::move_grain(int from, int to) {
     --count_[from];
     ++count_[to];
+    changed_.push_back(from);
+    changed_.push_back(to);
     if (tracking_) mode_sum_ += phase_[to] - phase_[from];
     ++avalanches_;
 }
@@ -240,7 +260,7 @@ T take(const std::vector<char>& in, std::size_t& pos) {
     pos += sizeof(T);
     return v;
 }
-constexpr std::uint64_t kStateTag = 0x52495050534c4131ull;  // "RIPPSLA1"
+constexpr std::uint64_t kStateTag = 0x52495050534c4132ull;  // "RIPPSLA2"
 }  // namespace
 
 std::vector<char> Automaton::save() const {
@@ -248,6 +268,8 @@ std::vector<char> Automaton::save() const {
     put(out, kStateTag);
     put(out, static_cast<std::int64_t>(cells_));
     for (auto c : count_) put(out, c);
+    for (int c = 0; c < cells_; ++c) put(out, seen_[c + kPad]);
+    put(out, f_);
     put(out, static_cast<std::uint64_t>(queue_size_));
     for (std::size_t i = 0; i < queue_size_; ++i) put(out, queue_[(head_ + i) & (queue_.size() - 1)]);
     put(out, time_);
@@ -262,6 +284,13 @@ void Automaton::restore(const std::vector<char>& in) {
     if (take<std::uint64_t>(in, pos) != kStateTag) throw InputError("checkpoint", "splash checkpoint: not an automaton state");
     if (take<std::int64_t>(in, pos) != cells_) throw InputError("checkpoint", "splash checkpoint: lattice size differs");
     for (auto& c : count_) c = take<std::int64_t>(in, pos);
+    changed_.clear();
+    for (int c = 0; c < cells_; ++c) {
+        seen_[c + kPad] = take<double>(in, pos);
+        if (seen_[c + kPad] != quantum_ * static_cast<double>(count_[c])) changed_.push_back(c);
+    }
+    refresh_ghosts();
+    f_ = take<double>(in, pos);
     const auto n = take<std::uint64_t>(in, pos);
     std::size_t cap = 64;
     while (cap < n + 1) cap *= 2;

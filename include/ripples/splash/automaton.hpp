@@ -17,12 +17,21 @@
 //
 // Time: each landing advances t by q dx / L, so that the impact flux is phi0 = 1 and t is in
 // d/phi0 (surface-model time).
+//
+// Bed refresh: landings see the bed as it was at the last multiple of Settings::bed_refresh events
+// (and f as it was then), so that the landings of one refresh interval are independent of each
+// other and are computed in stages over arrays (vectorised exp and log, no data-dependent
+// branches in the Poisson draw) before their deposits and ejections are committed in order. The
+// delay, bed_refresh q dx / L in d/phi0, is a small fraction of a flight (M q dx / L, M ~ L grains in
+// flight) and ~1e-7 of a growth time; bed_refresh = 1 is the strictly sequential automaton, and
+// validation/splash_refresh compares the two.
 #pragma once
 
 #include "ripples/splash/law_tables.hpp"
 #include "ripples/splash/rng.hpp"
 #include "ripples/transport_laws.hpp"
 
+#include <bit>
 #include <complex>
 #include <cstdint>
 #include <string>
@@ -58,6 +67,8 @@ struct Settings {
     // the linear regime, it only stops the grain-scale pits that ejections dig where landing
     // grains, flying over a narrow hole, never fill it.
     double repose_slope = 0.6;
+    // Events between refreshes of the bed (and of f) seen by landings; 1..64, 1 = strictly sequential.
+    int bed_refresh = 64;
     std::uint64_t seed = 1;
     std::uint32_t member = 0;       // ensemble member: its own random stream
 };
@@ -78,11 +89,13 @@ public:
     // flight: conserved_grains() is a new constant from here on).
     void set_bed(const std::vector<double>& heights);
     std::vector<double> heights() const;
-    double height_at(double x) const;  // the surface used for dl
+    double height_at(double x) const;  // the surface used for dl (the bed as last refreshed)
     // Actual hop of a grain leaving x_up with flat-bed hop l0 and impact angle cot: the fast
     // path used in run(), and the generic node walk it must agree with (for tests).
     double hop_on_bed(double x_up, double l0, double cot) const {
-        return surface_ == Surface::linear ? land_linear(x_up, l0, cot) : land(x_up, l0, cot);
+        if (surface_ != Surface::linear) return land(x_up, l0, cot);
+        double l;
+        return land_near(x_up, l0, cot, l) ? l : land_linear(x_up, l0, cot);
     }
     double hop_on_bed_reference(double x_up, double l0, double cot) const { return land(x_up, l0, cot); }
 
@@ -110,18 +123,59 @@ public:
 private:
     double land(double x_up, double l0, double cot) const;
     double land_linear(double x_up, double l0, double cot) const;
+    // land_linear where the root lies in the lattice interval next to the flat-bed landing point,
+    // on its side (|dl| < dx, nearly every landing of the linear regime), without data-dependent
+    // branches; false (l undefined) otherwise.
+    bool land_near(double x_up, double l0, double cot, double& l) const {
+        const double* z = seen_.data() + kPad;  // z[c]: cell c, periodic images for c in [-2, N + 2]
+        const double yu = x_up * inv_dx_ - 0.5;
+        const auto iu = fast_floor(yu);
+        const double fu = yu - static_cast<double>(iu);
+        const double z_up = (1.0 - fu) * z[iu] + fu * z[iu + 1];
+        double flat = x_up + l0;
+        flat -= length_ * static_cast<double>(fast_floor(flat * inv_length_));  // within rounding of [0, L): images
+        const double y = flat * inv_dx_ - 0.5;
+        const auto i = fast_floor(y);
+        const double f = y - static_cast<double>(i);
+        const double h0 = -cot * (z_up - ((1.0 - f) * z[i] + f * z[i + 1]));
+        // 1 where the grain is above the bed at the flat-bed landing point (the hop lengthens, the
+        // root lies beyond the next nodes), 0 below it; arithmetic on the sign bit, because a
+        // comparison here compiles to a branch that fails half the time
+        const std::uint64_t sign = std::bit_cast<std::uint64_t>(h0) >> 63;
+        const double longer = static_cast<double>(sign), step = (2.0 * longer - 1.0) * dx_;
+        const auto next = i + static_cast<std::int64_t>(sign);  // the first node on that side
+        const double t1 = (longer - f) * dx_, t2 = t1 + step;
+        const double h1 = t1 - cot * (z_up - z[next]);
+        const double h2 = t2 - cot * (z_up - z[next + 2 * static_cast<std::int64_t>(sign) - 1]);
+        // h is linear between nodes: the root in the first interval, else in the second
+        const double first = l0 + t1 * h0 / (h0 - h1), second = l0 + t1 + step * h1 / (h1 - h2);
+        const bool in_first = (h1 * step >= 0) & (l0 + t1 > 0) & (h0 != h1);
+        const bool in_second = (h2 * step >= 0) & (l0 + t2 > 0) & (h1 != h2);
+        const std::uint64_t pick = 0 - static_cast<std::uint64_t>(in_first);
+        l = std::bit_cast<double>((std::bit_cast<std::uint64_t>(first) & pick) | (std::bit_cast<std::uint64_t>(second) & ~pick));
+        return in_first | in_second;
+    }
     double surface(double x) const;
-    double node_height(int i) const { return quantum_ * static_cast<double>(count_[i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)]); }
-    const Block& random_block();  // word 0 of the current event, generated 16 events at a time
+    static constexpr int kPad = 2;  // periodic images on each side of seen_
+    double node_height(int i) const { return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad]; }
+    void refresh_seen(int cell) { seen_[cell + kPad] = quantum_ * static_cast<double>(count_[cell]); }
+    void refresh_ghosts() {
+        for (int c = 0; c < kPad; ++c) seen_[c] = seen_[cells_ + c];                    // cells -2, -1
+        for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c];     // cells N .. N + 2
+    }
+    void begin_interval();          // refresh the bed seen by landings and f
+    void stage(std::size_t n);      // landings and draws of the next n events (n <= queue size)
     void deposit(int cell) {
         if (frozen_) return;
         ++count_[cell];
+        changed_.push_back(cell);
         if (tracking_) mode_sum_ += phase_[cell];
         if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
     }
     void erode(int cell) {
         if (frozen_) return;
         --count_[cell];
+        changed_.push_back(cell);
         if (tracking_) mode_sum_ -= phase_[cell];
         if (repose_quanta_ && steeper_than_repose(cell)) relax(cell);
     }
@@ -160,15 +214,27 @@ private:
     std::uint64_t avalanches_ = 0;
     std::size_t target_;
     std::vector<std::int64_t> count_;  // grains per cell (relative)
+    // Heights q count_ as at the last refresh, what landings see; cell c at c + kPad, with the
+    // periodic images of cells -2, -1 and N, N + 1, N + 2 around them.
+    std::vector<double> seen_;
+    std::vector<int> changed_;         // cells changed since then
+    std::uint64_t refresh_;
+    double f_ = 1;                     // regulation factor as at the last refresh
     std::vector<double> queue_;        // ring buffer of take-off positions
     std::size_t head_ = 0, queue_size_ = 0;
     double time_ = 0;
     std::uint64_t events_ = 0;
     mutable std::uint64_t steep_ = 0;  // counted inside the const landing search
-    static constexpr int kBatch = 16;
+    static constexpr int kBatch = 64;  // random blocks generated at once, and the largest stage
     std::uint32_t batch_[4][kBatch] = {};
     std::uint64_t batch_base_ = ~std::uint64_t{0};
-    Block current_{};
+    // The staged events (index j = event - events_): take-off, flat-bed hop, actual hop, landing
+    // point, Poisson mean f n_up(l), mean lag, the first two lags in units of the mean, ejecta.
+    struct Staged {
+        double x_up[kBatch], l0[kBatch], l[kBatch], x_down[kBatch], mean[kBatch], eps_mean[kBatch];
+        double lag[2][kBatch];
+        int ejecta[kBatch];
+    } staged_{};
     bool tracking_ = false;
     std::vector<std::complex<double>> phase_;  // e^{-ikx_i}
     std::complex<double> mode_sum_ = 0;
