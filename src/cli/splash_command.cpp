@@ -28,7 +28,7 @@ namespace {
 struct SplashArgs {
     std::string params, laws = "power-law", out, checkpoint, surface = "linear";
     double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 1.0;
-    int members = 8, max_members = 64, window = 1, snapshots = 200, stop_after = 0;
+    int members = 8, max_members = 64, window = 1, snapshots = 200, stop_after = 0, bed_refresh = 64;
     double target_error = 0.05;
     double events = 4e7;
     std::uint64_t seed = 1;
@@ -40,7 +40,7 @@ std::string describe(const SplashArgs& a, const splash::Settings& s) {
     std::ostringstream d;
     d << "dx=" << s.resolution.dx << " quantum=" << s.resolution.quantum << " surface=" << a.surface
       << " window=" << a.window << " flight_density=" << s.flight_density << " repose_slope=" << s.repose_slope
-      << " length=" << s.length;
+      << " bed_refresh=" << s.bed_refresh << " length=" << s.length;
     return d.str();
 }
 
@@ -53,6 +53,8 @@ void run(const SplashArgs& a) {
     if (modes != 1) throw InputError("--lambda", "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
     if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads must lie in [1, 1024]");
+    if (a.bed_refresh < 1 || a.bed_refresh > 64)
+        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(a.bed_refresh) + ": allowed are 1 to 64 events");
 
     splash::Settings s;
     s.resolution.dx = a.dx;
@@ -61,6 +63,7 @@ void run(const SplashArgs& a) {
     s.resolution.window = a.window;
     s.flight_density = a.flight_density;
     s.repose_slope = a.repose_slope;
+    s.bed_refresh = a.bed_refresh;
     s.seed = a.seed;
 
     std::ostringstream config;
@@ -69,7 +72,7 @@ void run(const SplashArgs& a) {
            << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
            << "|density=" << a.flight_density << "|members=" << a.members << "|target=" << a.target_error << "|max_members=" << a.max_members
            << "|antithetic=" << a.antithetic << "|snapshots=" << a.snapshots
-           << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope;
+           << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope << "|refresh=" << a.bed_refresh;
     const std::string fingerprint = io::fnv1a_hex(config.str());
     if (!a.out.empty()) std::filesystem::create_directories(a.out);
     const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
@@ -198,6 +201,9 @@ void add_splash_command(CLI::App& app) {
         ->capture_default_str();
     c->add_option("--repose-slope", args->repose_slope,
                   "angle-of-repose relaxation: largest slope between neighbouring cells (0 = off)")
+        ->capture_default_str();
+    c->add_option("--bed-refresh", args->bed_refresh,
+                  "events between refreshes of the bed seen by landings, 1..64 (1 = strictly sequential)")
         ->capture_default_str();
     c->add_option("--stop-after", args->stop_after, "testing: checkpoint and exit as if killed after N snapshots")->group("");
     c->add_option("--snapshots", args->snapshots, "snapshots of Z for --flat")->capture_default_str();

@@ -17,6 +17,8 @@ expect_exit 2 'max-members must lie in' -- "$bin" splash --params "$p" --lambda 
 expect_exit 2 'lambda must be a finite' -- "$bin" splash --params "$p" --lambda -200
 expect_exit 2 'needs --out' -- "$bin" splash --params "$p" --flat
 expect_exit 2 'repose' -- "$bin" splash --params "$p" --lambda 200 --repose-slope -1
+expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 0
+expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 65
 
 json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --target-error 0 --summary 2>/dev/null)
 expect_exit 0 'ok' -- "$py" -c "

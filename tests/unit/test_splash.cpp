@@ -1,6 +1,7 @@
 // The splash automaton: random streams, exact conservation, reproducibility, the landing
 // search, and flat-bed statistics that must reproduce the input laws (fixed seeds; tolerances
 // are multiples of the measured standard errors).
+#include "ripples/error.hpp"
 #include "ripples/io/params.hpp"
 #include "ripples/splash/automaton.hpp"
 #include "ripples/splash/growth.hpp"
@@ -83,6 +84,32 @@ TEST(Splash, RestoredStateContinuesExactly) {
     EXPECT_EQ(a.heights(), c.heights());
     EXPECT_EQ(a.events(), c.events());
     EXPECT_DOUBLE_EQ(a.time(), c.time());
+}
+
+TEST(Splash, ChunkedRunsEqualOneRun) {
+    // The staged loop works on bed-refresh intervals; runs that stop inside one must continue it
+    // exactly, for the default interval and for the strictly sequential automaton.
+    for (const int refresh : {64, 7, 1}) {
+        Settings s;
+        s.length = 300;
+        s.bed_refresh = refresh;
+        Automaton a(planet("mars.toml"), s), b(planet("mars.toml"), s);
+        a.set_bed(sine_bed(a, 150, 1.0));
+        b.set_bed(sine_bed(b, 150, 1.0));
+        a.run(200'003);
+        for (const std::uint64_t chunk : {1u, 63u, 65u, 1000u, 129u, 198'745u}) b.run(chunk);
+        EXPECT_EQ(a.events(), b.events()) << "refresh " << refresh;
+        EXPECT_EQ(a.heights(), b.heights()) << "refresh " << refresh;
+        EXPECT_EQ(a.conserved_grains(), b.conserved_grains()) << "refresh " << refresh;
+    }
+}
+
+TEST(Splash, RejectsBadBedRefresh) {
+    for (const int refresh : {0, 65, -3}) {
+        Settings s;
+        s.bed_refresh = refresh;
+        EXPECT_THROW(Automaton(planet("earth.toml"), s), InputError) << refresh;
+    }
 }
 
 TEST(Splash, FastLandingMatchesReferenceWalk) {
