@@ -71,7 +71,13 @@ void Automaton::begin_interval() {
 
 void Automaton::set_bed(const std::vector<double>& heights) {
     if (static_cast<int>(heights.size()) != cells_) throw InputError("bed", "bed: need one height per cell");
-    for (int i = 0; i < cells_; ++i) count_[i] = std::llround(heights[i] / quantum_);
+    for (int i = 0; i < cells_; ++i) {
+        const double n = std::round(heights[i] / quantum_);
+        if (!(std::abs(n) < 1e9))
+            throw InputError("bed", "bed: height " + std::to_string(heights[i]) + " d at cell " + std::to_string(i) +
+                                        " is not finite or exceeds 1e9 grain quanta");
+        count_[i] = static_cast<std::int32_t>(n);
+    }
     for (int c = 0; c < cells_; ++c) refresh_seen(c);
     refresh_ghosts();
     changed_.clear();
@@ -267,7 +273,7 @@ std::vector<char> Automaton::save() const {
     std::vector<char> out;
     put(out, kStateTag);
     put(out, static_cast<std::int64_t>(cells_));
-    for (auto c : count_) put(out, c);
+    for (auto c : count_) put(out, static_cast<std::int64_t>(c));
     for (int c = 0; c < cells_; ++c) put(out, seen_[c + kPad]);
     put(out, f_);
     put(out, static_cast<std::uint64_t>(queue_size_));
@@ -283,7 +289,11 @@ void Automaton::restore(const std::vector<char>& in) {
     std::size_t pos = 0;
     if (take<std::uint64_t>(in, pos) != kStateTag) throw InputError("checkpoint", "splash checkpoint: not an automaton state");
     if (take<std::int64_t>(in, pos) != cells_) throw InputError("checkpoint", "splash checkpoint: lattice size differs");
-    for (auto& c : count_) c = take<std::int64_t>(in, pos);
+    for (auto& c : count_) {
+        const auto n = take<std::int64_t>(in, pos);
+        if (n < -(std::int64_t{1} << 30) || n > (std::int64_t{1} << 30)) throw InputError("checkpoint", "splash checkpoint: bed count out of range");
+        c = static_cast<std::int32_t>(n);
+    }
     changed_.clear();
     for (int c = 0; c < cells_; ++c) {
         seen_[c + kPad] = take<double>(in, pos);

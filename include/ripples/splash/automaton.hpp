@@ -213,7 +213,7 @@ private:
     std::int64_t repose_quanta_ = 0;  // largest neighbour difference in grains (0 = no relaxation)
     std::uint64_t avalanches_ = 0;
     std::size_t target_;
-    std::vector<std::int64_t> count_;  // grains per cell (relative)
+    std::vector<std::int32_t> count_;  // grains per cell (relative; 32 bits keep the lattice in L1)
     // Heights q count_ as at the last refresh, what landings see; cell c at c + kPad, with the
     // periodic images of cells -2, -1 and N, N + 1, N + 2 around them.
     std::vector<double> seen_;
