@@ -22,9 +22,10 @@
 // (and f as it was then), so that the landings of one refresh interval are independent of each
 // other and are computed in stages over arrays (vectorised exp and log, no data-dependent
 // branches in the Poisson draw) before their deposits and ejections are committed in order. The
-// delay, bed_refresh q dx / L in d/phi0, is a small fraction of a flight (M q dx / L, M ~ L grains in
-// flight) and ~1e-7 of a growth time; bed_refresh = 1 is the strictly sequential automaton, and
-// validation/splash_refresh compares the two.
+// delay, bed_refresh q dx / L in d/phi0, is a small fraction of a flight (M q dx / L, M ~ L grains
+// in flight: 6 % at L = 1000 d) and below 1e-6 of a growth time (6.4e-4 d/phi0 at L = 1000 d,
+// q = 0.01 d). bed_refresh = 1 is the strictly sequential automaton; validation/splash_refresh
+// compares the two.
 #pragma once
 
 #include "ripples/splash/law_tables.hpp"
@@ -59,7 +60,9 @@ struct Settings {
     Resolution resolution;
     // Target grains in flight per d of bed (M_target = flight_density L). f = M_target/M correlates with
     // where the current impacts are at order 1/M: with M ~ 50 this biased Venus' F_up by ~1 % and its
-    // sigma by 40 %; with M ~ 1000 the bias is below the noise (validation/splash_agreement).
+    // sigma by 40 %; with M ~ 1000 the bias is below the noise (validation/splash_agreement), except
+    // for the sequential automaton's c at Venus 1000 d (0.008 off at density 1, not with the default
+    // bed refresh, which holds f over an interval, nor at density 4: validation/splash_refresh).
     double flight_density = 1.0;
     bool frozen_bed = false;        // no bed update: for the flux-modulation test
     // Angle-of-repose relaxation: where the slope between neighbouring cells exceeds this, grains
