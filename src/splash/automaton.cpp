@@ -56,10 +56,14 @@ Automaton::Automaton(const TransportLaws& laws, const Settings& s)
         push(x);
     }
     seen_.assign(cells_ + 2 * kPad + 1, 0.0);
+    changed_.reserve(8 * kBatch);
+    refresh_all();
+}
+
+void Automaton::refresh_all() {
     for (int c = 0; c < cells_; ++c) refresh_seen(c);
     refresh_ghosts();
     changed_.clear();
-    changed_.reserve(8 * kBatch);
 }
 
 void Automaton::begin_interval() {
@@ -78,9 +82,7 @@ void Automaton::set_bed(const std::vector<double>& heights) {
                                         " is not finite or exceeds 1e9 grain quanta");
         count_[i] = static_cast<std::int32_t>(n);
     }
-    for (int c = 0; c < cells_; ++c) refresh_seen(c);
-    refresh_ghosts();
-    changed_.clear();
+    refresh_all();
     if (tracking_) {
         mode_sum_ = 0;
         for (int i = 0; i < cells_; ++i) mode_sum_ += static_cast<double>(count_[i]) * phase_[i];

@@ -126,9 +126,9 @@ public:
 private:
     double land(double x_up, double l0, double cot) const;
     double land_linear(double x_up, double l0, double cot) const;
-    // land_linear where the root lies in the lattice interval next to the flat-bed landing point,
-    // on its side (|dl| < dx, nearly every landing of the linear regime), without data-dependent
-    // branches; false (l undefined) otherwise.
+    // land_linear where the root lies within the two lattice intervals next to the flat-bed landing
+    // point, on its side (|dl| below about dx: nearly every landing of the linear regime), without
+    // data-dependent branches; false (l undefined) otherwise.
     bool land_near(double x_up, double l0, double cot, double& l) const {
         const double* z = seen_.data() + kPad;  // z[c]: cell c, periodic images for c in [-2, N + 2]
         const double yu = x_up * inv_dx_ - 0.5;
@@ -166,6 +166,7 @@ private:
         for (int c = 0; c < kPad; ++c) seen_[c] = seen_[cells_ + c];                    // cells -2, -1
         for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c];     // cells N .. N + 2
     }
+    void refresh_all();             // the bed seen by landings := the bed
     void begin_interval();          // refresh the bed seen by landings and f
     void stage(std::size_t n);      // landings and draws of the next n events (n <= queue size)
     void deposit(int cell) {
@@ -216,7 +217,7 @@ private:
     std::int64_t repose_quanta_ = 0;  // largest neighbour difference in grains (0 = no relaxation)
     std::uint64_t avalanches_ = 0;
     std::size_t target_;
-    std::vector<std::int32_t> count_;  // grains per cell (relative; 32 bits keep the lattice in L1)
+    std::vector<std::int32_t> count_;  // grains per cell (relative; 32 bits: half the cache footprint)
     // Heights q count_ as at the last refresh, what landings see; cell c at c + kPad, with the
     // periodic images of cells -2, -1 and N, N + 1, N + 2 around them.
     std::vector<double> seen_;
