@@ -16,7 +16,8 @@ const TransportLaws& earth() {
     return laws;
 }
 
-void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64) {
+void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64, bool portable_stage = false) {
+    splash::Automaton::use_portable_stage(portable_stage);
     splash::Settings s;
     s.length = 2000;
     s.bed_refresh = bed_refresh;
@@ -27,14 +28,20 @@ void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh =
     const std::uint64_t chunk = 1'000'000;
     for (auto _ : state) a.run(chunk);
     state.SetItemsProcessed(state.iterations() * chunk);
+    state.counters["avx2_stage"] = splash::Automaton::stage_uses_avx2();
+    splash::Automaton::use_portable_stage(false);
 }
 void BM_Impacts_Default(benchmark::State& state) { impacts(state, splash::Surface::linear); }
 void BM_Impacts_GenericLanding(benchmark::State& state) { impacts(state, splash::Surface::smoothed); }
 // The strictly sequential automaton (every landing sees the bed of the event before): the baseline
 // of the staged loop.
 void BM_Impacts_Sequential(benchmark::State& state) { impacts(state, splash::Surface::linear, 1); }
+// The stage's portable build where the CPU would take the AVX2 one (same bits): the baseline of
+// the run-time ISA choice.
+void BM_Impacts_PortableStage(benchmark::State& state) { impacts(state, splash::Surface::linear, 64, true); }
 BENCHMARK(BM_Impacts_Default)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_Sequential)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Impacts_PortableStage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_GenericLanding)->Unit(benchmark::kMillisecond);
 
 void BM_Ensemble(benchmark::State& state) {

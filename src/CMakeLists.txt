@@ -48,6 +48,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(netCDF REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# The automaton's staged loop again for AVX2 (no FMA: it rounds like the baseline), chosen at run
+# time (src/splash/automaton_stage.cpp); not needed when the whole build targets this machine.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
+  target_sources(ripples PRIVATE splash/automaton_stage_avx2.cpp)
+  set_source_files_properties(splash/automaton_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
+endif()
 target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 

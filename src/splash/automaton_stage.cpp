@@ -5,99 +5,42 @@
 // inversion without data-dependent branches for the usual counts. automaton_run.hpp commits them.
 #include "ripples/splash/automaton.hpp"
 
-#include <Eigen/Core>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+
+#define RIPPLES_STAGE_NAME stage_portable
+#define RIPPLES_STAGE_ATTRIBUTES
+#include "automaton_stage.inc"
 
 namespace ripples::splash {
 
 namespace {
-// 1/k for the Poisson recursion: a multiplication instead of a division per term.
-struct Reciprocals {
-    double value[1024];
-    constexpr Reciprocals() : value{} {
-        for (int k = 1; k < 1024; ++k) value[k] = 1.0 / k;
-    }
-};
-constexpr Reciprocals kReciprocal{};
-constexpr int kUnrolled = 8;  // Poisson terms evaluated for every event; P(N >= 8) < 1e-4 at mean 1.5
+// RIPPLES_SPLASH_ISA=portable in the environment, or Automaton::use_portable_stage(true), asks for
+// the baseline build of the stage (tests compare the two bit for bit).
+std::atomic<bool> portable_requested{[] {
+    const char* isa = std::getenv("RIPPLES_SPLASH_ISA");
+    return isa != nullptr && std::strcmp(isa, "portable") == 0;
+}()};
 }  // namespace
 
+void Automaton::use_portable_stage(bool portable) { portable_requested = portable; }
+
+// The AVX2 build of the stage where the CPU has it (bench/RESULTS.md).
+bool Automaton::stage_uses_avx2() {
+#ifdef RIPPLES_HAVE_AVX2_STAGE
+    static const bool cpu = __builtin_cpu_supports("avx2");
+    return cpu && !portable_requested;
+#else
+    return false;
+#endif
+}
+
 void Automaton::stage(std::size_t n) {
-    Staged& s = staged_;
-    double cot[kBatch], u_count[kBatch], uniform[2][kBatch], first_term[kBatch];
-    const std::size_t ring = queue_.size() - 1;
-    for (std::size_t j = 0; j < n; ++j) {
-        const std::uint64_t e = events_ + j;
-        const std::uint64_t base = e & ~static_cast<std::uint64_t>(kBatch - 1);
-        if (base != batch_base_) {
-            stream_.blocks<kBatch>(base, 0, batch_);
-            batch_base_ = base;
-        }
-        const int i = static_cast<int>(e - base);
-        const Hop hop = tables_.sample_hop(to_unit(batch_[0][i]));
-        s.l0[j] = hop.length;
-        cot[j] = hop.cot_theta;
-        u_count[j] = to_unit(batch_[1][i]);
-        uniform[0][j] = to_unit(batch_[2][i]);
-        uniform[1][j] = to_unit(batch_[3][i]);
-        s.x_up[j] = queue_[(head_ + j) & ring];
-    }
-    if (surface_ == Surface::linear) {
-        bool near[kBatch];
-        for (std::size_t j = 0; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
-        for (std::size_t j = 0; j < n; ++j)
-            if (!near[j]) s.l[j] = land_linear(s.x_up[j], s.l0[j], cot[j]);
-    } else {
-        for (std::size_t j = 0; j < n; ++j) s.l[j] = land(s.x_up[j], s.l0[j], cot[j]);
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-        s.x_down[j] = wrap(s.x_up[j] + s.l[j]);
-        double n_up;
-        tables_.ejection(s.l[j], n_up, s.eps_mean[j]);
-        s.mean[j] = f_ * n_up;
-    }
-
-    using Array = Eigen::Map<Eigen::ArrayXd>;
-    using ConstArray = Eigen::Map<const Eigen::ArrayXd>;
-    const auto m = static_cast<Eigen::Index>(n);
-    Array(first_term, m) = (-ConstArray(s.mean, m)).exp();
-    if (tables_.lag_shape() == LagShape::exponential) {
-        Array(s.lag[0], m) = -ConstArray(uniform[0], m).log();
-        Array(s.lag[1], m) = -ConstArray(uniform[1], m).log();
-    } else {
-        Array(s.lag[0], m).setOnes();
-        Array(s.lag[1], m).setOnes();
-    }
-
-    // Poisson by inversion, N = number of partial sums below u (they increase): the first
-    // kUnrolled terms for every event, the tail only where u lies beyond them.
-    double tail_term[kBatch], tail_sum[kBatch];
-    for (std::size_t j = 0; j < n; ++j) {
-        const double u = u_count[j], mean = s.mean[j];
-        double term = first_term[j], sum = term;
-        int count = 0;
-#pragma GCC unroll 8
-        for (int k = 1; k <= kUnrolled; ++k) {
-            count += u > sum;
-            term *= mean * kReciprocal.value[k];
-            sum += term;
-        }
-        s.ejecta[j] = count;
-        tail_term[j] = term;
-        tail_sum[j] = sum;
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-        if (s.ejecta[j] < kUnrolled) continue;
-        const double u = u_count[j], mean = s.mean[j];
-        double term = tail_term[j], sum = tail_sum[j];
-        int count = kUnrolled;
-        while (u > sum && count < 1023) {
-            ++count;
-            term *= mean * kReciprocal.value[count];
-            sum += term;
-            if (term < 1e-300 && sum < u) break;  // rounding guard at the far tail
-        }
-        s.ejecta[j] = count;
-    }
+#ifdef RIPPLES_HAVE_AVX2_STAGE
+    if (stage_uses_avx2()) return stage_avx2(n);
+#endif
+    stage_portable(n);
 }
 
 }  // namespace ripples::splash

@@ -104,6 +104,24 @@ TEST(Splash, ChunkedRunsEqualOneRun) {
     }
 }
 
+TEST(Splash, AvxStageGivesTheSameBits) {
+    if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
+    Settings s;
+    s.length = 400;
+    auto run = [&](bool portable) {
+        Automaton::use_portable_stage(portable);
+        Automaton a(planet("venus.toml"), s);
+        a.set_bed(sine_bed(a, 200, 2.0));
+        a.track_mode(2 * M_PI / 200);
+        a.run(400'000);
+        Automaton::use_portable_stage(false);
+        return std::make_pair(a.heights(), a.mode());
+    };
+    const auto avx = run(false), portable = run(true);
+    EXPECT_EQ(avx.first, portable.first);
+    EXPECT_EQ(avx.second, portable.second);
+}
+
 TEST(Splash, RejectsBadBedRefresh) {
     for (const int refresh : {0, 65, -3}) {
         Settings s;

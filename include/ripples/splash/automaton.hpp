@@ -169,6 +169,12 @@ private:
     void refresh_all();             // the bed seen by landings := the bed
     void begin_interval();          // refresh the bed seen by landings and f
     void stage(std::size_t n);      // landings and draws of the next n events (n <= queue size)
+    void stage_portable(std::size_t n);  // the same, for the x86-64 baseline and for AVX2:
+    void stage_avx2(std::size_t n);      // src/splash/automaton_stage.inc, bit-identical
+public:
+    static bool stage_uses_avx2();  // the AVX2 stage is in use (CPU has it, RIPPLES_SPLASH_ISA != portable)
+    static void use_portable_stage(bool portable);  // for tests: the baseline stage even where AVX2 is
+private:
     void deposit(int cell) {
         if (frozen_) return;
         ++count_[cell];

@@ -1,0 +1,102 @@
+// The body of Automaton::stage, compiled twice: for the portable x86-64 baseline
+// (automaton_stage.cpp) and for AVX2 without FMA (automaton_stage_avx2.cpp), which rounds every
+// operation alike, so both give the same bits. Define RIPPLES_STAGE_NAME and
+// RIPPLES_STAGE_ATTRIBUTES before including it.
+#include "ripples/splash/automaton.hpp"
+
+#include <Eigen/Core>
+
+namespace ripples::splash {
+
+namespace {
+// 1/k for the Poisson recursion: a multiplication instead of a division per term.
+struct Reciprocals {
+    double value[1024];
+    constexpr Reciprocals() : value{} {
+        for (int k = 1; k < 1024; ++k) value[k] = 1.0 / k;
+    }
+};
+constexpr Reciprocals kReciprocal{};
+constexpr int kUnrolled = 8;  // Poisson terms evaluated for every event; P(N >= 8) < 1e-4 at mean 1.5
+}  // namespace
+
+RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
+    Staged& s = staged_;
+    double cot[kBatch], u_count[kBatch], uniform[2][kBatch], first_term[kBatch];
+    const std::size_t ring = queue_.size() - 1;
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::uint64_t e = events_ + j;
+        const std::uint64_t base = e & ~static_cast<std::uint64_t>(kBatch - 1);
+        if (base != batch_base_) {
+            stream_.blocks<kBatch>(base, 0, batch_);
+            batch_base_ = base;
+        }
+        const int i = static_cast<int>(e - base);
+        const Hop hop = tables_.sample_hop(to_unit(batch_[0][i]));
+        s.l0[j] = hop.length;
+        cot[j] = hop.cot_theta;
+        u_count[j] = to_unit(batch_[1][i]);
+        uniform[0][j] = to_unit(batch_[2][i]);
+        uniform[1][j] = to_unit(batch_[3][i]);
+        s.x_up[j] = queue_[(head_ + j) & ring];
+    }
+    if (surface_ == Surface::linear) {
+        bool near[kBatch];
+        for (std::size_t j = 0; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
+        for (std::size_t j = 0; j < n; ++j)
+            if (!near[j]) s.l[j] = land_linear(s.x_up[j], s.l0[j], cot[j]);
+    } else {
+        for (std::size_t j = 0; j < n; ++j) s.l[j] = land(s.x_up[j], s.l0[j], cot[j]);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+        s.x_down[j] = wrap(s.x_up[j] + s.l[j]);
+        double n_up;
+        tables_.ejection(s.l[j], n_up, s.eps_mean[j]);
+        s.mean[j] = f_ * n_up;
+    }
+
+    using Array = Eigen::Map<Eigen::ArrayXd>;
+    using ConstArray = Eigen::Map<const Eigen::ArrayXd>;
+    const auto m = static_cast<Eigen::Index>(n);
+    Array(first_term, m) = (-ConstArray(s.mean, m)).exp();
+    if (tables_.lag_shape() == LagShape::exponential) {
+        Array(s.lag[0], m) = -ConstArray(uniform[0], m).log();
+        Array(s.lag[1], m) = -ConstArray(uniform[1], m).log();
+    } else {
+        Array(s.lag[0], m).setOnes();
+        Array(s.lag[1], m).setOnes();
+    }
+
+    // Poisson by inversion, N = number of partial sums below u (they increase): the first
+    // kUnrolled terms for every event, the tail only where u lies beyond them.
+    double tail_term[kBatch], tail_sum[kBatch];
+    for (std::size_t j = 0; j < n; ++j) {
+        const double u = u_count[j], mean = s.mean[j];
+        double term = first_term[j], sum = term;
+        int count = 0;
+#pragma GCC unroll 8
+        for (int k = 1; k <= kUnrolled; ++k) {
+            count += u > sum;
+            term *= mean * kReciprocal.value[k];
+            sum += term;
+        }
+        s.ejecta[j] = count;
+        tail_term[j] = term;
+        tail_sum[j] = sum;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+        if (s.ejecta[j] < kUnrolled) continue;
+        const double u = u_count[j], mean = s.mean[j];
+        double term = tail_term[j], sum = tail_sum[j];
+        int count = kUnrolled;
+        while (u > sum && count < 1023) {
+            ++count;
+            term *= mean * kReciprocal.value[count];
+            sum += term;
+            if (term < 1e-300 && sum < u) break;  // rounding guard at the far tail
+        }
+        s.ejecta[j] = count;
+    }
+}
+
+}  // namespace ripples::splash
