@@ -42,7 +42,12 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
     }
     if (surface_ == Surface::linear) {
         bool near[kBatch];
-        for (std::size_t j = 0; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
+#ifdef RIPPLES_STAGE_LANDING_AVX2
+        const std::size_t done = land_near_avx2(s.x_up, s.l0, cot, s.l, near, n);  // groups of four
+#else
+        const std::size_t done = 0;
+#endif
+        for (std::size_t j = done; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
         for (std::size_t j = 0; j < n; ++j)
             if (!near[j]) s.l[j] = land_linear(s.x_up[j], s.l0[j], cot[j]);
     } else {

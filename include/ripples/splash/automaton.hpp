@@ -158,6 +158,10 @@ private:
         l = std::bit_cast<double>((std::bit_cast<std::uint64_t>(first) & pick) | (std::bit_cast<std::uint64_t>(second) & ~pick));
         return in_first | in_second;
     }
+    // land_near for the first n - n % 4 of n grains, four at a time with AVX2 gathers, the same
+    // operations in the same order (automaton_stage_avx2.cpp only); returns how many it did.
+    std::size_t land_near_avx2(const double* x_up, const double* l0, const double* cot, double* l, bool* near,
+                               std::size_t n) const;
     double surface(double x) const;
     static constexpr int kPad = 2;  // periodic images on each side of seen_
     double node_height(int i) const { return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad]; }
