@@ -53,8 +53,7 @@ void run(const SplashArgs& a) {
     if (modes != 1) throw InputError("--lambda", "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
     if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads must lie in [1, 1024]");
-    if (a.bed_refresh < 1 || a.bed_refresh > 64)
-        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(a.bed_refresh) + ": allowed are 1 to 64 events");
+    splash::check_bed_refresh(a.bed_refresh);  // before any member starts
 
     splash::Settings s;
     s.resolution.dx = a.dx;

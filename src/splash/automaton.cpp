@@ -14,6 +14,11 @@ Surface surface_from_string(const std::string& s) {
     if (s == "smoothed") return Surface::smoothed;
     throw InputError("--surface", "--surface " + s + ": allowed are linear, cell, smoothed");
 }
+void check_bed_refresh(int events) {
+    if (events < 1 || events > 64)
+        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(events) + ": allowed are 1 to 64 events");
+}
+
 std::string to_string(Surface s) {
     switch (s) {
         case Surface::linear: return "linear";
@@ -43,8 +48,7 @@ Automaton::Automaton(const TransportLaws& laws, const Settings& s)
     if (!(s.repose_slope >= 0)) throw InputError("--repose-slope", "--repose-slope must be >= 0 (0 = no avalanches)");
     if (s.repose_slope > 0)
         repose_quanta_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(s.repose_slope * dx_ / quantum_)));
-    if (s.bed_refresh < 1 || s.bed_refresh > kBatch)
-        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(s.bed_refresh) + ": allowed are 1 to 64 events");
+    check_bed_refresh(s.bed_refresh);
     refresh_ = static_cast<std::uint64_t>(s.bed_refresh);
     target_ = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(s.flight_density * length_)));
     count_.assign(cells_, 0);

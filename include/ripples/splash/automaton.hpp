@@ -46,6 +46,7 @@ enum class Surface {
     smoothed,  // linear, averaged over a window of cells
 };
 Surface surface_from_string(const std::string&);  // throws InputError
+void check_bed_refresh(int events);  // Settings::bed_refresh in 1..64, else InputError (exit 2)
 std::string to_string(Surface);
 
 struct Resolution {
@@ -239,7 +240,7 @@ private:
     double time_ = 0;
     std::uint64_t events_ = 0;
     mutable std::uint64_t steep_ = 0;  // counted inside the const landing search
-    static constexpr int kBatch = 64;  // random blocks generated at once, and the largest stage
+    static constexpr int kBatch = 64;  // random blocks generated at once, the largest stage (check_bed_refresh bound)
     std::uint32_t batch_[4][kBatch] = {};
     std::uint64_t batch_base_ = ~std::uint64_t{0};
     // The staged events (index j = event - events_): take-off, flat-bed hop, actual hop, landing
