@@ -48,8 +48,18 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
         const std::size_t done = 0;
 #endif
         for (std::size_t j = done; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
+#ifdef RIPPLES_STAGE_LANDING_AVX2
+        int far[kBatch];
+        std::size_t count = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            far[count] = static_cast<int>(j);
+            count += !near[j];
+        }
+        if (count > 0) land_window_avx2(s.x_up, s.l0, cot, s.l, far, count);
+#else
         for (std::size_t j = 0; j < n; ++j)
             if (!near[j]) s.l[j] = land_linear(s.x_up[j], s.l0[j], cot[j]);
+#endif
     } else {
         for (std::size_t j = 0; j < n; ++j) s.l[j] = land(s.x_up[j], s.l0[j], cot[j]);
     }

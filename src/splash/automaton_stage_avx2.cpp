@@ -67,6 +67,83 @@ std::size_t Automaton::land_near_avx2(const double* x_up, const double* l0, cons
     return j;
 }
 
+// Automaton::land_linear on four listed grains per step, its walk over the first kWindow nodes
+// with a mask of the lanes still walking: the same operations in the same order (wrap as blends,
+// the accumulated t, the check behind the take-off before the root), so the same bits (unit test).
+void Automaton::land_window_avx2(const double* x_up, const double* l0, const double* cot, double* l, const int* which,
+                                 std::size_t count) const {
+    const double* z = seen_.data() + kPad;
+    const __m256d inv_dx = _mm256_set1_pd(inv_dx_), half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0),
+                  zero = _mm256_setzero_pd(), dx = _mm256_set1_pd(dx_), length = _mm256_set1_pd(length_),
+                  inv_length = _mm256_set1_pd(inv_length_), negate = _mm256_set1_pd(-0.0);
+    const __m128i plus_one = _mm_set1_epi32(1);
+    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    auto gather = [&](__m128i index) { return _mm256_mask_i32gather_pd(zero, z, index, all, 8); };
+    for (std::size_t g = 0; g < count; g += 4) {
+        int lane[4];
+        for (int k = 0; k < 4; ++k) lane[k] = which[g + k < count ? g + k : count - 1];  // the last group padded
+        const __m256d xu = _mm256_setr_pd(x_up[lane[0]], x_up[lane[1]], x_up[lane[2]], x_up[lane[3]]);
+        const __m256d hop = _mm256_setr_pd(l0[lane[0]], l0[lane[1]], l0[lane[2]], l0[lane[3]]);
+        const __m256d c = _mm256_setr_pd(cot[lane[0]], cot[lane[1]], cot[lane[2]], cot[lane[3]]);
+        const __m256d yu = _mm256_sub_pd(_mm256_mul_pd(xu, inv_dx), half);
+        const __m256d fl_u = _mm256_floor_pd(yu);
+        const __m128i iu = _mm256_cvttpd_epi32(fl_u);
+        const __m256d fu = _mm256_sub_pd(yu, fl_u);
+        const __m256d z_up = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(one, fu), gather(iu)),
+                                           _mm256_mul_pd(fu, gather(_mm_add_epi32(iu, plus_one))));
+        // wrap(x_up + l0): in [0, L) as it is, else reduced and then put back into range
+        const __m256d raw = _mm256_add_pd(xu, hop);
+        __m256d w = _mm256_sub_pd(raw, _mm256_mul_pd(length, _mm256_floor_pd(_mm256_mul_pd(raw, inv_length))));
+        w = _mm256_blendv_pd(w, _mm256_sub_pd(w, length), _mm256_cmp_pd(w, length, _CMP_GE_OQ));
+        w = _mm256_blendv_pd(w, _mm256_add_pd(w, length), _mm256_cmp_pd(w, zero, _CMP_LT_OQ));
+        const __m256d in_range = _mm256_and_pd(_mm256_cmp_pd(raw, zero, _CMP_GE_OQ), _mm256_cmp_pd(raw, length, _CMP_LT_OQ));
+        const __m256d flat = _mm256_blendv_pd(w, raw, in_range);
+        const __m256d y = _mm256_sub_pd(_mm256_mul_pd(flat, inv_dx), half);
+        const __m256d fl = _mm256_floor_pd(y);
+        const __m128i i = _mm256_cvttpd_epi32(fl);
+        const __m256d f = _mm256_sub_pd(y, fl);
+        const __m256d z_flat = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(one, f), gather(i)),
+                                             _mm256_mul_pd(f, gather(_mm_add_epi32(i, plus_one))));
+        const __m256d h0 = _mm256_mul_pd(_mm256_xor_pd(c, negate), _mm256_sub_pd(z_up, z_flat));
+        const __m256d flat_bed = _mm256_cmp_pd(h0, zero, _CMP_EQ_OQ);  // the walk returns l0
+        const __m256d longer = _mm256_cmp_pd(h0, zero, _CMP_LT_OQ);
+        const __m256d step = _mm256_blendv_pd(_mm256_xor_pd(dx, negate), dx, longer);
+        __m256d t = _mm256_blendv_pd(_mm256_mul_pd(_mm256_xor_pd(f, negate), dx), _mm256_mul_pd(_mm256_sub_pd(one, f), dx),
+                                     longer);
+        const __m128i longer_i = _mm256_cvtpd_epi32(_mm256_and_pd(longer, one));  // 1 or 0
+        __m128i node = _mm_add_epi32(i, longer_i);                                 // i + 1 or i
+        const __m128i dir = _mm_sub_epi32(_mm_add_epi32(longer_i, longer_i), plus_one);  // +1 or -1
+        __m256d t_prev = zero, h_prev = h0, done = flat_bed, back_at = zero;
+        __m256d tp = zero, hp = zero, tc = zero, hc = zero;  // the bracketing nodes where each lane stopped
+        for (int m = 1; m <= kWindow; ++m) {
+            const __m256d h = _mm256_sub_pd(t, _mm256_mul_pd(c, _mm256_sub_pd(z_up, gather(node))));
+            const __m256d back = _mm256_andnot_pd(longer, _mm256_cmp_pd(_mm256_add_pd(hop, t), zero, _CMP_LE_OQ));
+            const __m256d root = _mm256_blendv_pd(_mm256_cmp_pd(h, zero, _CMP_LE_OQ), _mm256_cmp_pd(h, zero, _CMP_GE_OQ), longer);
+            const __m256d stop = _mm256_andnot_pd(done, _mm256_or_pd(back, root));
+            tp = _mm256_blendv_pd(tp, t_prev, stop);
+            hp = _mm256_blendv_pd(hp, h_prev, stop);
+            tc = _mm256_blendv_pd(tc, t, stop);
+            hc = _mm256_blendv_pd(hc, h, stop);
+            back_at = _mm256_or_pd(back_at, _mm256_and_pd(stop, back));
+            done = _mm256_or_pd(done, stop);
+            if (_mm256_movemask_pd(done) == 0xf) break;
+            t_prev = t;
+            h_prev = h;
+            t = _mm256_add_pd(t, step);
+            node = _mm_add_epi32(node, dir);
+        }
+        const __m256d behind = _mm256_div_pd(_mm256_mul_pd(_mm256_add_pd(hop, tp), hop), _mm256_add_pd(hp, hop));
+        const __m256d crossing = _mm256_add_pd(
+            _mm256_add_pd(hop, tp), _mm256_div_pd(_mm256_mul_pd(_mm256_sub_pd(tc, tp), hp), _mm256_sub_pd(hp, hc)));
+        const __m256d result = _mm256_blendv_pd(_mm256_blendv_pd(crossing, behind, back_at), hop, flat_bed);
+        double out[4];
+        _mm256_storeu_pd(out, result);
+        const int found = _mm256_movemask_pd(done);
+        for (int k = 0; k < 4 && g + k < count; ++k)
+            l[lane[k]] = (found >> k) & 1 ? out[k] : land_linear(x_up[lane[k]], l0[lane[k]], cot[lane[k]]);
+    }
+}
+
 }  // namespace ripples::splash
 
 #define RIPPLES_STAGE_LANDING_AVX2

@@ -131,7 +131,7 @@ private:
     // point, on its side (|dl| below about dx: nearly every landing of the linear regime), without
     // data-dependent branches; false (l undefined) otherwise.
     bool land_near(double x_up, double l0, double cot, double& l) const {
-        const double* z = seen_.data() + kPad;  // z[c]: cell c, periodic images for c in [-2, N + 2]
+        const double* z = seen_.data() + kPad;  // z[c]: cell c, periodic images for c in [-kPad, N + kPad]
         const double yu = x_up * inv_dx_ - 0.5;
         const auto iu = fast_floor(yu);
         const double fu = yu - static_cast<double>(iu);
@@ -159,17 +159,29 @@ private:
         l = std::bit_cast<double>((std::bit_cast<std::uint64_t>(first) & pick) | (std::bit_cast<std::uint64_t>(second) & ~pick));
         return in_first | in_second;
     }
+    // land_linear for the grains listed in `which` (indices into the arrays), four at a time: the
+    // walk's first kWindow nodes with AVX2 gathers and the walk's operations in its order, so the
+    // same bits; the walk itself for grains whose landing lies further (automaton_stage_avx2.cpp).
+    void land_window_avx2(const double* x_up, const double* l0, const double* cot, double* l, const int* which,
+                          std::size_t count) const;
     // land_near for the first n - n % 4 of n grains, four at a time with AVX2 gathers, the same
     // operations in the same order (automaton_stage_avx2.cpp only); returns how many it did.
     std::size_t land_near_avx2(const double* x_up, const double* l0, const double* cot, double* l, bool* near,
                                std::size_t n) const;
     double surface(double x) const;
-    static constexpr int kPad = 2;  // periodic images on each side of seen_
+    static constexpr int kWindow = 16;     // nodes land_window_avx2 looks at
+    static constexpr int kPad = kWindow;   // periodic images on each side of seen_ (its reach)
     double node_height(int i) const { return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad]; }
     void refresh_seen(int cell) { seen_[cell + kPad] = quantum_ * static_cast<double>(count_[cell]); }
     void refresh_ghosts() {
-        for (int c = 0; c < kPad; ++c) seen_[c] = seen_[cells_ + c];                    // cells -2, -1
-        for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c];     // cells N .. N + 2
+        // cells -kPad .. -1 and N .. N + kPad, from the interior
+        if (cells_ > kPad) {
+            for (int c = 0; c < kPad; ++c) seen_[c] = seen_[cells_ + c];
+            for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c];
+        } else {  // a lattice shorter than the images: wrap more than once
+            for (int c = 0; c < kPad; ++c) seen_[c] = seen_[kPad + ((c - kPad) % cells_ + cells_) % cells_];
+            for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c % cells_];
+        }
     }
     void refresh_all();             // the bed seen by landings := the bed
     void begin_interval();          // refresh the bed seen by landings and f
