@@ -239,22 +239,11 @@ void Automaton::relax(int cell) {
     }
 }
 
-void Automaton::push(double x) {
-    if (queue_size_ == queue_.size()) {  // grow the ring, keeping order
-        std::vector<double> bigger(queue_.size() * 2);
-        for (std::size_t i = 0; i < queue_size_; ++i) bigger[i] = queue_[(head_ + i) & (queue_.size() - 1)];
-        queue_.swap(bigger);
-        head_ = 0;
-    }
-    queue_[(head_ + queue_size_) & (queue_.size() - 1)] = x;
-    ++queue_size_;
-}
-
-double Automaton::pop() {
-    const double x = queue_[head_];
-    head_ = (head_ + 1) & (queue_.size() - 1);
-    --queue_size_;
-    return x;
+void Automaton::grow_queue() {  // double the ring, keeping order
+    std::vector<double> bigger(queue_.size() * 2);
+    for (std::size_t i = 0; i < queue_size_; ++i) bigger[i] = queue_[(head_ + i) & (queue_.size() - 1)];
+    queue_.swap(bigger);
+    head_ = 0;
 }
 
 namespace {

@@ -213,8 +213,20 @@ private:
     }
     void relax(int cell);  // avalanches around a changed cell
     void move_grain(int from, int to);
-    void push(double x);
-    double pop();
+    // the queue of grains in flight, a ring buffer of take-off positions (inline: the commit calls
+    // them per event)
+    void push(double x) {
+        if (queue_size_ == queue_.size()) grow_queue();
+        queue_[(head_ + queue_size_) & (queue_.size() - 1)] = x;
+        ++queue_size_;
+    }
+    double pop() {
+        const double x = queue_[head_];
+        head_ = (head_ + 1) & (queue_.size() - 1);
+        --queue_size_;
+        return x;
+    }
+    void grow_queue();
     // floor without a libm call (the portable x86-64 baseline has no roundsd)
     static std::int64_t fast_floor(double y) {
         const auto i = static_cast<std::int64_t>(y);
