@@ -27,10 +27,10 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).
 run venus venus 300 1500
 run titan titan 300 3000 --wind-start 1
-for theta in 0.006 0.009 0.012 0.014 0.017 0.020 0.025; do
+for theta in 0.006 0.009 0.012 0.013 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{14,17,20,25} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
+"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{13,14,17,20,25} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
