@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <utility>
 
 namespace ripples::splash {
 
@@ -28,8 +29,10 @@ std::string to_string(Surface s) {
     return "?";
 }
 
-Automaton::Automaton(const TransportLaws& laws, const Settings& s)
-    : tables_(laws), stream_(s.seed, s.member), surface_(s.resolution.surface), window_(s.resolution.window),
+Automaton::Automaton(const TransportLaws& laws, const Settings& s) : Automaton(std::make_shared<const LawTables>(laws), s) {}
+
+Automaton::Automaton(std::shared_ptr<const LawTables> tables, const Settings& s)
+    : tables_(std::move(tables)), stream_(s.seed, s.member), surface_(s.resolution.surface), window_(s.resolution.window),
       frozen_(s.frozen_bed) {
     const Resolution& r = s.resolution;
     if (!(r.dx > 0) || !std::isfinite(r.dx)) throw InputError("--dx", "--dx: the lattice spacing must be > 0 (d)");

@@ -32,7 +32,7 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
             batch_base_ = base;
         }
         const int i = static_cast<int>(e - base);
-        const Hop hop = tables_.sample_hop(to_unit(batch_[0][i]));
+        const Hop hop = tables_->sample_hop(to_unit(batch_[0][i]));
         s.l0[j] = hop.length;
         cot[j] = hop.cot_theta;
         u_count[j] = to_unit(batch_[1][i]);
@@ -66,7 +66,7 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
     for (std::size_t j = 0; j < n; ++j) {
         s.x_down[j] = wrap(s.x_up[j] + s.l[j]);
         double n_up;
-        tables_.ejection(s.l[j], n_up, s.eps_mean[j]);
+        tables_->ejection(s.l[j], n_up, s.eps_mean[j]);
         s.mean[j] = f_ * n_up;
     }
 
@@ -74,7 +74,7 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
     using ConstArray = Eigen::Map<const Eigen::ArrayXd>;
     const auto m = static_cast<Eigen::Index>(n);
     Array(first_term, m) = (-ConstArray(s.mean, m)).exp();
-    if (tables_.lag_shape() == LagShape::exponential) {
+    if (tables_->lag_shape() == LagShape::exponential) {
         Array(s.lag[0], m) = -ConstArray(uniform[0], m).log();
         Array(s.lag[1], m) = -ConstArray(uniform[1], m).log();
     } else {

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -53,9 +54,10 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     // -A cos(kx). The shot noise of the two beds is largely common, the mode's response has
     // opposite sign, so the half difference keeps the linear response and cancels most of the
     // noise and every even-order (nonlinear) term.
-    Automaton a(laws, s);
+    const auto tables = std::make_shared<const LawTables>(laws);
+    Automaton a(tables, s);
     std::optional<Automaton> b;
-    if (o.antithetic) b.emplace(laws, s);
+    if (o.antithetic) b.emplace(tables, s);
     const double k = 2 * M_PI / o.lambda;
     const double amplitude = o.slope / k;
     const double cot_n = laws.moments().mean_cot_theta_n;

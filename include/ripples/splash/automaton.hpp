@@ -34,6 +34,7 @@
 
 #include <bit>
 #include <complex>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -88,6 +89,8 @@ struct NoObserver {
 class Automaton {
 public:
     Automaton(const TransportLaws& laws, const Settings& settings);
+    // On lookup tables made once for several automata (an antithetic pair: half the cache footprint).
+    Automaton(std::shared_ptr<const LawTables> tables, const Settings& settings);
 
     // Bed from heights (d) at cell centres, rounded to whole quanta (the grains in flight stay in
     // flight: conserved_grains() is a new constant from here on).
@@ -242,7 +245,7 @@ private:
         return x >= length_ ? x - length_ : (x < 0 ? x + length_ : x);
     }
 
-    LawTables tables_;
+    std::shared_ptr<const LawTables> tables_;  // shared by automata on the same laws (one copy in cache)
     Stream stream_;
     int cells_;
     double dx_, inv_dx_, length_, inv_length_, quantum_, dt_;

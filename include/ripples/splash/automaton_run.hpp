@@ -35,7 +35,7 @@ void Automaton::run(std::uint64_t count, Observer&& observer) {
                     eps = eps_mean * staged_.lag[k][j];
                 } else {
                     if ((k - 2) % 4 == 0) extra = stream_.block(events_, 1 + (k - 2) / 4);
-                    eps = tables_.lag_shape() == LagShape::exponential ? -eps_mean * std::log(to_unit(extra[(k - 2) % 4])) : eps_mean;
+                    eps = tables_->lag_shape() == LagShape::exponential ? -eps_mean * std::log(to_unit(extra[(k - 2) % 4])) : eps_mean;
                 }
                 const double x_new = wrap(x_down + eps);
                 erode(cell_of(x_new));
