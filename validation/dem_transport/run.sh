@@ -30,7 +30,10 @@ run titan titan 300 3000 --wind-start 1
 for theta in 0.006 0.009 0.012 0.013 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
+# Finite size: at Theta = 0.013 transport on the 200 d bed dies; a bed 4x longer carries 4x more
+# grains in flight, whose fluctuations die out less easily (not part of the sweep's fit).
+run earth-long-0.013 earth 800 400 --shields 0.013 --wind-start 1
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{13,14,17,20,25} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
+"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{13,14,17,20,25} "$here"/earth-long-0.013 "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
