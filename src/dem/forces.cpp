@@ -186,10 +186,15 @@ void Simulation::integrate() {
         else if (dx < -half) dx += L;
         const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz;
         if (d2 > moved) moved = d2;
-        // Flags for the serial pass: near the crossing plane or a stress plane, falling asleep.
+        // Flags for the serial pass, which records in grain order: crossed the plane h above the
+        // local surface (1; 8: upwards), near a stress plane (2), falling asleep (4). The tests run
+        // here, in parallel, so that the serial pass only visits the few grains that crossed.
         std::uint8_t f = 0;
         const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
-        if (zh > lo && zl < hi) f |= 1;
+        if (zh > lo && zl < hi) {  // near the crossing plane: did it cross, from its own motion?
+            const bool above_before = z0 > surface_.at(x0) + h, above_now = z > surface_.at(x) + h;
+            if (above_before != above_now) f |= above_now ? 1 | 8 : 1;
+        }
         if (planes && zh > plane_lo && zl < plane_hi) f |= 2;
         if (sleep) {
             const double rw = g_.radius[i] * w;

@@ -250,16 +250,13 @@ std::vector<double> Simulation::plane_momentum() const {
 }
 
 void Simulation::bookkeeping() {
-    const double h = config_.crossing_height, mean = surface_.mean();
+    const double mean = surface_.mean();
     for (const int ii : awake_) {
         const auto i = static_cast<std::size_t>(ii);
         const std::uint8_t f = flags_[i];
-        if (f & 1) {  // crossings of the plane h above the local surface, from the grain's motion only
-            const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = g_.z[i] > surface_.at(g_.x[i]) + h;
-            if (above_before != above_now)
-                crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
-                                      g_.vx[i], g_.vz[i], above_now ? 1 : -1});
-        }
+        if (f & 1)  // crossed the plane h above the local surface (tested in integrate)
+            crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
+                                  g_.vx[i], g_.vz[i], f & 8 ? 1 : -1});
         if (f & 2) {
             for (std::size_t p = 0; p < plane_momentum_.size(); ++p) {
                 const double zp = mean + config_.stress_planes[p];
