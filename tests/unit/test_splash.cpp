@@ -122,6 +122,25 @@ TEST(Splash, AvxStageGivesTheSameBits) {
     EXPECT_EQ(avx.second, portable.second);
 }
 
+TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
+    // 6 cells, fewer than the kPad = 16 images on each side: they wrap around the lattice more
+    // than once, and the windowed landing reads them.
+    if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
+    Settings s;
+    s.length = 6;
+    auto run = [&](bool portable) {
+        Automaton::use_portable_stage(portable);
+        Automaton a(planet("venus.toml"), s);
+        a.set_bed({0.0, 0.4, 0.9, 0.5, 0.1, -0.2});
+        a.run(100'000);
+        Automaton::use_portable_stage(false);
+        return std::make_pair(a.heights(), a.conserved_grains());
+    };
+    const auto avx = run(false), portable = run(true);
+    EXPECT_EQ(avx.first, portable.first);
+    EXPECT_EQ(avx.second, portable.second);
+}
+
 TEST(Splash, RejectsBadBedRefresh) {
     for (const int refresh : {0, 65, -3}) {
         Settings s;

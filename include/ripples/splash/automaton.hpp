@@ -34,8 +34,8 @@
 
 #include <bit>
 #include <complex>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
