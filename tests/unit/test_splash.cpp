@@ -104,22 +104,32 @@ TEST(Splash, ChunkedRunsEqualOneRun) {
     }
 }
 
+namespace {
+// The same events on the AVX2 stage and on the portable one, from the same bed: (heights, mode,
+// bed grains + grains in flight) at the end.
+struct StageRun {
+    std::vector<double> heights;
+    std::complex<double> mode;
+    std::int64_t grains;
+    bool operator==(const StageRun&) const = default;
+};
+StageRun run_stage(bool portable, const Settings& s, const std::vector<double>& bed, double k, std::uint64_t events) {
+    Automaton::use_portable_stage(portable);
+    Automaton a(planet("venus.toml"), s);
+    a.set_bed(bed);
+    a.track_mode(k);
+    a.run(events);
+    Automaton::use_portable_stage(false);
+    return {a.heights(), a.mode(), a.conserved_grains()};
+}
+}  // namespace
+
 TEST(Splash, AvxStageGivesTheSameBits) {
     if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
     Settings s;
     s.length = 400;
-    auto run = [&](bool portable) {
-        Automaton::use_portable_stage(portable);
-        Automaton a(planet("venus.toml"), s);
-        a.set_bed(sine_bed(a, 200, 2.0));
-        a.track_mode(2 * M_PI / 200);
-        a.run(400'000);
-        Automaton::use_portable_stage(false);
-        return std::make_pair(a.heights(), a.mode());
-    };
-    const auto avx = run(false), portable = run(true);
-    EXPECT_EQ(avx.first, portable.first);
-    EXPECT_EQ(avx.second, portable.second);
+    const std::vector<double> bed = sine_bed(Automaton(planet("venus.toml"), s), 200, 2.0);
+    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 200, 400'000), run_stage(true, s, bed, 2 * M_PI / 200, 400'000));
 }
 
 TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
@@ -128,17 +138,8 @@ TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
     if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
     Settings s;
     s.length = 6;
-    auto run = [&](bool portable) {
-        Automaton::use_portable_stage(portable);
-        Automaton a(planet("venus.toml"), s);
-        a.set_bed({0.0, 0.4, 0.9, 0.5, 0.1, -0.2});
-        a.run(100'000);
-        Automaton::use_portable_stage(false);
-        return std::make_pair(a.heights(), a.conserved_grains());
-    };
-    const auto avx = run(false), portable = run(true);
-    EXPECT_EQ(avx.first, portable.first);
-    EXPECT_EQ(avx.second, portable.second);
+    const std::vector<double> bed{0.0, 0.4, 0.9, 0.5, 0.1, -0.2};
+    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 6, 100'000), run_stage(true, s, bed, 2 * M_PI / 6, 100'000));
 }
 
 TEST(Splash, RejectsBadBedRefresh) {
