@@ -2,12 +2,15 @@
 //   SettledBed/threads/sleep  the same settled 11,000-grain bed that bench/compare_lammps.sh
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
-//                             resting grains rest (the specialised path); columns = 1 keeps
+//                             resting grains rest (the specialised path), sleep = 2 lets only
+//                             grains deeper than 3 d below the surface rest (--sleep-depth 3,
+//                             validation/dem_resting); columns = 1 keeps
 //                             make_bed's memory order (columns along x), 0 re-sorts the same
 //                             grains into rows (the order before columns: the baseline)
 //   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
 //                             started at the full u*), every grain integrated (sleep = 0, the
-//                             default of `ripples dem`) or with the resting rule (sleep = 1)
+//                             default of `ripples dem`), with the resting rule (sleep = 1) or
+//                             with resting grains only deeper than 3 d (sleep = 2)
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -80,6 +83,7 @@ void SettledBed(benchmark::State& state) {
     c.wind = false;
     c.threads = static_cast<int>(state.range(0));
     c.sleep.enabled = state.range(1) != 0;
+    if (state.range(1) == 2) c.sleep.sleep_depth = 3;
     Grains g = state.range(2) == 0 ? in_rows(settled_bed()) : settled_bed();
     Simulation sim(c, g);
     sim.run(2000);  // let the stiff contacts find their overlaps
@@ -92,15 +96,17 @@ void SettledBed(benchmark::State& state) {
     state.counters["grains"] = static_cast<double>(g.size());
     state.counters["awake"] = static_cast<double>(sim.awake());
 }
-BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1}, {1, 0}})->ArgNames({"threads", "sleep", "columns"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1, 2}, {1}})->Args({1, 0, 0})->Args({2, 0, 0})->ArgNames({"threads", "sleep", "columns"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
 void Transport(benchmark::State& state) {
-    const bool sleep = state.range(1) != 0;
-    static std::vector<char> spun_up[2];  // per resting rule: integrating every grain from a state with resting ones would freeze them
+    const auto mode = static_cast<std::size_t>(state.range(1));
+    const bool sleep = mode != 0;
+    const double sleep_depth = mode == 2 ? 3.0 : 0.0;
+    static std::vector<char> spun_up[3];  // per resting rule: integrating every grain from a state with resting ones would freeze them
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
     c.wind_start = 1.0;
-    if (spun_up[sleep].empty()) {
+    if (spun_up[mode].empty()) {
         Simulation sim(c);  // settles with the resting rule, then transport with or without it
         while (sim.time() < 30 && sim.awake() > sim.grains().size() / 100) sim.run(1000);
         Grains g = sim.grains();
@@ -109,15 +115,17 @@ void Transport(benchmark::State& state) {
                 if (m == Motion::asleep) m = Motion::awake;
         SimulationConfig t = c;
         t.sleep.enabled = sleep;
+        t.sleep.sleep_depth = sleep_depth;  // grains resting nearer the surface wake at its first update
         Simulation run(t, g);
         run.begin_transport();
         run.run(static_cast<std::uint64_t>(50.0 / run.dt()));
-        spun_up[sleep] = run.save();
+        spun_up[mode] = run.save();
     }
     c.sleep.enabled = sleep;
+    c.sleep.sleep_depth = sleep_depth;
     c.threads = static_cast<int>(state.range(0));
     Simulation sim(c);
-    sim.restore(spun_up[sleep]);
+    sim.restore(spun_up[mode]);
     const int steps = 2000;
     double awake = 0;
     for (auto _ : state) {
@@ -128,7 +136,7 @@ void Transport(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
-BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 }  // namespace
 

@@ -76,6 +76,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--wake-force", c.sleep.wake_force, "... or pressed harder than this (weights of the pressing grain) ...")->capture_default_str()->group("Resting grains");
     cmd->add_option("--wake-drag", c.sleep.wake_drag, "... or when the wind's drag on it exceeds this (its weights)")->capture_default_str()->group("Resting grains");
     cmd->add_option("--wake-depth", c.sleep.wake_depth, "touches and pushes wake resting grains only this close below the coarse-grained surface (d; 0 = no limit). Faster, but biases the splash: see validation/dem_resting")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--sleep-depth", c.sleep.sleep_depth, "only grains deeper than this below the coarse-grained surface fall asleep (d; 0 = any depth): the grains impacts hit and eject are always integrated; see validation/dem_resting")->capture_default_str()->group("Resting grains");
     cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();
     cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")->capture_default_str();
     cmd->add_option("--average-after", o.average_after, "start of the time averages (sqrt(d/g); negative = time/2)")->capture_default_str();

@@ -6,14 +6,47 @@
 // (Evaluating each contact once and scattering the partner's share in a fixed-order serial
 // pass was tried: +5 % on one core, but the pass cost the second thread most of its gain;
 // packing a partner's x, z, v, r w, r in one cache line made no measurable difference.)
+#include "contact_kernel.hpp"
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace ripples::dem {
+
+namespace kernel {
+namespace {
+std::atomic<bool> portable_requested{[] {
+    const char* isa = std::getenv("RIPPLES_DEM_ISA");
+    return isa != nullptr && std::strcmp(isa, "portable") == 0;
+}()};
+}  // namespace
+
+void use_portable(bool portable) { portable_requested = portable; }
+
+bool avx512_enabled() {
+#ifdef RIPPLES_HAVE_AVX512_CONTACTS
+    static const bool cpu = __builtin_cpu_supports("avx512f");
+    return cpu && !portable_requested;
+#else
+    return false;
+#endif
+}
+
+#ifndef RIPPLES_HAVE_AVX512_CONTACTS
+void contacts_avx512(const ContactInputs& in, const int* list, const double* list_gamma, int count, GrainContacts& g) {
+    contacts_portable(in, list, list_gamma, count, g);
+}
+#endif
+}  // namespace kernel
+
+bool Simulation::contacts_use_avx512() { return kernel::avx512_enabled(); }
+void Simulation::use_portable_contacts(bool portable) { kernel::use_portable(portable); }
 
 void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
@@ -60,8 +93,8 @@ void Simulation::rebuild_lists() {
 void Simulation::compute_forces() {
     if (lists_stale_) rebuild_lists();
     const double k = stiffness_, mu = config_.contact.friction;
-    const double gr = config_.conditions.reduced_gravity(), rho_f = config_.conditions.fluid_density();
-    const double nu = config_.conditions.viscosity(), dt = dt_, L = config_.bed.length, half = 0.5 * L;
+    const double gr = config_.conditions.reduced_gravity();
+    const double dt = dt_, L = config_.bed.length, half = 0.5 * L;
     const bool wind = config_.wind;
     const double wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed, wake_force = config_.sleep.wake_force * gr;
     const auto n_awake = static_cast<long>(awake_.size());
@@ -78,69 +111,48 @@ void Simulation::compute_forces() {
     const double reach = 2.0 * max_radius_;
     const double planes_lo = planes ? plane_z[0] - reach : 0.0, planes_hi = planes ? plane_z[planes - 1] + reach : 0.0;
     double* PLANE_CONTACT = plane_contact_.data();
+    const kernel::ContactInputs in{X, Z, VX, VZ, W, R, MO, k, mu, L, half, planes, plane_z};
+    const bool avx512 = kernel::avx512_enabled();
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
         const auto si = static_cast<std::size_t>(i);
         const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = g_.mass[si];
-        double fx = 0, fz = -mi * gr, tq = 0, fixed_x = 0, resting_x = 0;
+        kernel::GrainContacts c;
+        c.xi = xi;
+        c.zi = zi;
+        c.vxi = vxi;
+        c.vzi = vzi;
+        c.spin_i = ri * wi;
+        c.ri = ri;
+        c.fz = -mi * gr;
+        c.overlap = overlap;
         {  // drag; without wind the fluid is at rest
             const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
-            const double c = drag_coefficient(rho_f, nu, 2.0 * ri, std::sqrt(rx * rx + rz * rz));
-            fx += c * rx;
-            fz += c * rz;
-            drag_sum_[si] += c * rx;
+            const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + rz * rz));
+            c.fx += cd * rx;
+            c.fz += cd * rz;
+            drag_sum_[si] += cd * rx;
         }
-        const bool fast = vxi * vxi + vzi * vzi > wake_speed2;
-        int contacts = 0;
-        std::uint32_t wakes = 0;
+        c.fast = vxi * vxi + vzi * vzi > wake_speed2;
+        c.wake_force = wake_force * mi;
+        c.near_planes = planes && zi > planes_lo && zi < planes_hi;
+        for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
         const int* list = &neighbours_[si * list_capacity];
         const double* list_gamma = &list_gamma_[si * list_capacity];
-        const int count = list_count_[si];
-        const bool near_planes = planes && zi > planes_lo && zi < planes_hi;
-        double carried[kMaxStressPlanes];
-        for (std::size_t p = 0; p < planes; ++p) carried[p] = 0.0;
-        for (int n = 0; n < count; ++n) {
-            const int j = list[n];
-            double dx = xi - X[j];
-            if (dx > half) dx -= L;
-            else if (dx < -half) dx += L;
-            const double dz = zi - Z[j], rs = ri + R[j];
-            const double d2 = dx * dx + dz * dz;
-            if (d2 >= rs * rs || d2 == 0.0) continue;
-            const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
-            const Motion mj = MO[j];
-            const double gamma = list_gamma[n];
-            const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], ri * wi, R[j] * W[j], k, gamma, mu);
-            const double Fx = f.fx, Fz = f.fz, fn = f.normal, ft = f.torque_arm_force;
-            fx += Fx;
-            fz += Fz;
-            tq -= ri * ft;
-            ++contacts;
-            if (delta > overlap) overlap = delta;
-            if (mj == Motion::fixed) fixed_x += Fx;
-            else if (mj == Motion::asleep) {
-                resting_x += Fx;
-                if (fast || fn > wake_force * mi) wakes |= 1u << n;
-            }
-            if (near_planes) {
-                const double zj = Z[j];
-                for (std::size_t p = 0; p < planes; ++p) {
-                    if (zi < plane_z[p] && zj >= plane_z[p]) carried[p] += Fx;  // i below: the force from above
-                    else if (zj < plane_z[p] && zi >= plane_z[p] && mj != Motion::awake) carried[p] -= Fx;
-                }
-            }
-        }
-        if (near_planes)
-            for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += carried[p] * dt;
-        fx_[si] = fx;
-        fz_[si] = fz;
-        torque_[si] = tq;
-        fixed_sum_[si] += fixed_x * dt;
-        resting_sum_[si] += resting_x * dt;
-        contacts_[si] = static_cast<std::uint8_t>(contacts > 255 ? 255 : contacts);
-        wake_mask_[si] = wakes;
+        if (avx512) kernel::contacts_avx512(in, list, list_gamma, list_count_[si], c);
+        else kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
+        overlap = c.overlap;
+        if (c.near_planes)
+            for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;
+        fx_[si] = c.fx;
+        fz_[si] = c.fz;
+        torque_[si] = c.torque;
+        fixed_sum_[si] += c.fixed_x * dt;
+        resting_sum_[si] += c.resting_x * dt;
+        contacts_[si] = static_cast<std::uint8_t>(c.contacts > 255 ? 255 : c.contacts);
+        wake_mask_[si] = c.wakes;
     }
     max_overlap_ = overlap;
 }
@@ -151,6 +163,7 @@ void Simulation::integrate() {
     const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
     const float sleep_time = static_cast<float>(config_.sleep.sleep_time);
     const bool sleep = config_.sleep.enabled, planes = !config_.stress_planes.empty();
+    const double sleep_depth = config_.sleep.sleep_depth;
     const double plane_lo = surface_.mean() + (planes ? config_.stress_planes.front() : 0.0);
     const double plane_hi = surface_.mean() + (planes ? config_.stress_planes.back() : 0.0);
     const auto n_awake = static_cast<long>(awake_.size());
@@ -200,7 +213,7 @@ void Simulation::integrate() {
             const double rw = g_.radius[i] * w;
             if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
                 g_.calm_time[i] += static_cast<float>(dt);
-                if (g_.calm_time[i] >= sleep_time) f |= 4;
+                if (g_.calm_time[i] >= sleep_time && (sleep_depth <= 0 || surface_.at(x) - z > sleep_depth)) f |= 4;
             } else {
                 g_.calm_time[i] = 0;
             }

@@ -29,6 +29,7 @@ std::string describe(const RunOptions& o) {
       << c.surface_interval << " h " << c.crossing_height << " launch " << c.launch_spacing << " T " << o.time << " settle "
       << o.settle_time << " avg " << o.average_after << " snap " << o.snapshot_interval;
     for (double p : c.stress_planes) s << " plane " << p;
+    if (c.sleep.sleep_depth > 0) s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
     return s.str();
 }
 

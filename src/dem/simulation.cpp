@@ -75,6 +75,7 @@ void SimulationConfig::validate() const {
     if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6)) fail("wake-force", sleep.wake_force, "in (0, 1e6] weights");
     if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) fail("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
     if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3)) fail("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
+    if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3)) fail("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
     if (stress_planes.size() > kMaxStressPlanes) fail("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
     for (std::size_t p = 0; p < stress_planes.size(); ++p) {
         if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4)) fail("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
@@ -140,6 +141,13 @@ void Simulation::allocate_work_arrays() {
     list_count_.assign(n, 0);
     plane_contact_.assign(n * config_.stress_planes.size(), 0.0);
     lists_stale_ = true;
+    prepare_drag();
+}
+
+void Simulation::prepare_drag() {
+    drag_.resize(g_.size());
+    const double rho_f = config_.conditions.fluid_density(), nu = config_.conditions.viscosity();
+    for (std::size_t i = 0; i < g_.size(); ++i) drag_[i] = drag_constants(rho_f, nu, 2.0 * g_.radius[i]);
 }
 
 void Simulation::rebuild_awake() {
@@ -338,6 +346,11 @@ void Simulation::update_wind() {
 void Simulation::update_surface() {
     packing_ = Surface::measure_packing(g_, config_.bed.length);
     surface_.update(g_, packing_);
+    const double depth = config_.sleep.sleep_depth;
+    if (!config_.sleep.enabled || depth <= 0) return;
+    for (std::size_t i = 0; i < g_.size(); ++i)  // erosion brought the surface near: integrate it again
+        if (g_.motion[i] == Motion::asleep && surface_.at(g_.x[i]) - g_.z[i] < depth) wake(static_cast<int>(i));
+    merge_awake();
 }
 
 double Simulation::grain_momentum() const {

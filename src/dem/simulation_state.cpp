@@ -54,6 +54,7 @@ void Simulation::restore(const std::vector<char>& state) {
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
+    prepare_drag();
     const bool stale = lists_stale_;
     rebuild_awake();
     lists_stale_ = stale;

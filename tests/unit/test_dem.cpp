@@ -267,6 +267,24 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
     EXPECT_EQ(one.grains().x, two.grains().x);
 }
 
+// The AVX-512 contact loop against the portable one: the whole state after settling and
+// transport, with resting grains (wake bits), the fixed bottom and stress planes in play.
+TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
+    if (!Simulation::contacts_use_avx512()) GTEST_SKIP() << "no AVX-512 contact loop on this CPU or build";
+    auto run = [](bool portable) {
+        Simulation::use_portable_contacts(portable);
+        Simulation sim(config(1));
+        sim.run(1500);
+        sim.begin_transport();
+        sim.run(3000);
+        Simulation::use_portable_contacts(false);
+        EXPECT_GT(sim.budget().fixed + sim.budget().resting, 0.0);  // contacts with fixed and resting grains happened
+        return sim.save();
+    };
+    const std::vector<char> portable = run(true), avx512 = run(false);
+    EXPECT_TRUE(portable == avx512);
+}
+
 // LAMMPS-style regression: the contact law against a reference file computed independently.
 #include <fstream>
 #include <sstream>

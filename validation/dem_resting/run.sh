@@ -4,7 +4,8 @@
 # transport (wind started at the full u*, as in dem_transport), three bed seeds, each run three
 # ways: every grain integrated every step (the default, the reference), the resting rule (--sleep,
 # simulation.hpp), and the resting rule with --wake-depth 3 (contacts do not wake grains deeper
-# than 3 d: the fastest). Compared per seed and over the seeds: moving grains per d^2, mass
+# than 3 d), and the resting rule with --sleep-depth 3 (only grains deeper than 3 d below the
+# surface rest: the grains impacts hit and eject are always integrated). Compared per seed and over the seeds: moving grains per d^2, mass
 # flux, impacts, the splash statistics of `ripples calibrate` (<n_up>, mean hop, mean lag, cot
 # theta at 1 d, gamma_n), the mean number of awake grains and the loop's particle-steps per second.
 # Outputs (committed): comparison.txt, comparison.csv, comparison.png, */summary.json,
@@ -37,5 +38,6 @@ for seed in 1 2 3; do
   run "resting-$seed" "$seed" --sleep &
   wait
   run "wakedepth3-$seed" "$seed" --sleep --wake-depth 3
+  run "deep3-$seed" "$seed" --sleep --sleep-depth 3
 done
 "$py" "$root/scripts/compare_resting.py" "$here" | tee "$here/comparison.txt"

@@ -8,7 +8,8 @@
 // than sleep_speed while touching others for sleep_time falls asleep (velocity zeroed; it
 // still pushes on its neighbours as an immovable grain); it wakes when an awake neighbour
 // touches it faster than wake_speed or presses harder than wake_force weights (optionally only
-// within wake_depth of the surface), or when the wind's drag on it exceeds wake_drag weights.
+// within wake_depth of the surface), or when the wind's drag on it exceeds wake_drag weights;
+// with sleep_depth only grains that deep below the surface Z(x) rest (`--sleep-depth`).
 // The rule is an approximation: validation/dem_resting measures what it does to the splash
 // statistics against integrating every grain (SleepRule::enabled = false). Forces on a grain are
 // summed over its own neighbour list in a fixed order, so results do not depend on the threads.
@@ -41,6 +42,10 @@ struct SleepRule {
     // Deeper than this below the coarse-grained surface Z(x) (d) contacts do not wake resting
     // grains; 0 = no limit. Faster, but the rigid deep bed biases the splash (validation/dem_resting).
     double wake_depth = 0;
+    // Only grains deeper than this below Z(x) fall asleep (d); 0 = at any depth. Grains near the
+    // surface, the ones impacts hit and eject, are then always integrated, and resting grains the
+    // surface comes closer to than this (erosion) are woken at the next surface update.
+    double sleep_depth = 0;
 };
 
 inline constexpr std::size_t kMaxStressPlanes = 16;
@@ -123,6 +128,11 @@ public:
     std::vector<double> plane_momentum() const;
     std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
 
+    // The contact loop built for AVX-512 where the CPU has it (the same bits as the portable one;
+    // RIPPLES_DEM_ISA=portable or use_portable_contacts(true) asks for the portable loop).
+    static bool contacts_use_avx512();
+    static void use_portable_contacts(bool portable);
+
     std::vector<char> save() const;          // the complete state, for checkpoints
     void restore(const std::vector<char>& state);
 
@@ -134,6 +144,7 @@ private:
     void bookkeeping();
     void rebuild_awake();
     void allocate_work_arrays();
+    void prepare_drag();
     void build_list(int grain);
     void rebuild_lists();
     void wake(int grain);
@@ -157,6 +168,7 @@ private:
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
     std::vector<int> neighbours_, list_count_, woken_;
     std::vector<double> list_gamma_;  // per list entry: the pair's dashpot
+    std::vector<DragConstants> drag_;  // per grain, from its diameter (drag_constants)
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
     std::uint64_t fluid_samples_ = 0;

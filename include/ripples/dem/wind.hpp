@@ -60,10 +60,22 @@ private:
     std::vector<double> u_;
 };
 
+// The grain's constants of drag_coefficient, for the force kernel: the same value, bit for bit,
+// as drag_coefficient(rho_f, nu, diameter, speed) = drag_from_constants(area, root, speed).
+struct DragConstants {
+    double area;  // (pi/8) rho_f D^2
+    double root;  // sqrt(24 nu / D)
+};
+inline DragConstants drag_constants(double rho_f, double nu, double diameter) {
+    return {0.125 * 3.14159265358979323846 * rho_f * diameter * diameter, std::sqrt(24.0 * nu / diameter)};
+}
+inline double drag_from_constants(DragConstants c, double relative_speed) {
+    const double a = std::sqrt(0.5 * relative_speed) + c.root;
+    return c.area * a * a;
+}
 inline double drag_coefficient(double rho_f, double nu, double diameter, double relative_speed) {
     // C_d |u - v| = (sqrt(C_inf |u - v|) + sqrt(24 nu / D))^2
-    const double a = std::sqrt(0.5 * relative_speed) + std::sqrt(24.0 * nu / diameter);
-    return 0.125 * 3.14159265358979323846 * rho_f * diameter * diameter * a * a;
+    return drag_from_constants(drag_constants(rho_f, nu, diameter), relative_speed);
 }
 
 }  // namespace ripples::dem

@@ -1,0 +1,86 @@
+// The contact loop of the force kernel (forces.cpp) for one grain: the forces of the touching
+// entries of its neighbour list (contact_law.hpp), summed in list order, and what the run records
+// of them (fixed and resting partners' share, wake bits, stress planes). Two builds, the same bits:
+// contacts_portable here, and contacts_avx512 (contact_kernel_avx512.cpp), which evaluates eight
+// list entries at once with the scalar operations in their order and sums them in list order.
+// Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
+#pragma once
+
+#include "ripples/dem/contact_law.hpp"
+#include "ripples/dem/grains.hpp"
+#include "ripples/dem/simulation.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace ripples::dem::kernel {
+
+struct ContactInputs {  // the grains and the law, fixed for one force computation
+    const double *x, *z, *vx, *vz, *spin, *radius;
+    const Motion* motion;
+    double stiffness, friction, length, half_length;
+    std::size_t planes;
+    const double* plane_z;
+};
+
+struct GrainContacts {  // one grain: its state in, the sums out
+    double xi = 0, zi = 0, vxi = 0, vzi = 0, spin_i = 0, ri = 0;  // spin_i = r_i w_i
+    bool fast = false, near_planes = false;  // faster than the wake speed; a contact may straddle a stress plane
+    double wake_force = 0;                   // wake threshold times the grain's mass
+    double fx = 0, fz = 0, torque = 0, fixed_x = 0, resting_x = 0, overlap = 0;
+    int contacts = 0;
+    std::uint32_t wakes = 0;  // list entries to wake
+    double carried[kMaxStressPlanes];  // set by the caller for its planes
+};
+
+namespace {
+
+// One touching contact, entry n of the list (partner j): the sums in the scalar loop's order.
+[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, GrainContacts& g, int n, int j, double Fx, double Fz, double ft,
+                                               double fn, double delta) {
+    g.fx += Fx;
+    g.fz += Fz;
+    g.torque -= g.ri * ft;
+    ++g.contacts;
+    if (delta > g.overlap) g.overlap = delta;
+    const Motion mj = in.motion[j];
+    if (mj == Motion::fixed) g.fixed_x += Fx;
+    else if (mj == Motion::asleep) {
+        g.resting_x += Fx;
+        if (g.fast || fn > g.wake_force) g.wakes |= 1u << n;
+    }
+    if (g.near_planes) {
+        const double zj = in.z[j];
+        for (std::size_t p = 0; p < in.planes; ++p) {
+            if (g.zi < in.plane_z[p] && zj >= in.plane_z[p]) g.carried[p] += Fx;  // i below: the force from above
+            else if (zj < in.plane_z[p] && g.zi >= in.plane_z[p] && mj != Motion::awake) g.carried[p] -= Fx;
+        }
+    }
+}
+
+[[gnu::always_inline]] inline void contacts_portable(const ContactInputs& in, const int* list, const double* list_gamma, int count,
+                                                     GrainContacts& g) {
+    for (int n = 0; n < count; ++n) {
+        const int j = list[n];
+        double dx = g.xi - in.x[j];
+        if (dx > in.half_length) dx -= in.length;
+        else if (dx < -in.half_length) dx += in.length;
+        const double dz = g.zi - in.z[j], rs = g.ri + in.radius[j];
+        const double d2 = dx * dx + dz * dz;
+        if (d2 >= rs * rs || d2 == 0.0) continue;
+        const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
+        const PairForce f = contact_force(nx, nz, delta, g.vxi - in.vx[j], g.vzi - in.vz[j], g.spin_i, in.radius[j] * in.spin[j],
+                                          in.stiffness, list_gamma[n], in.friction);
+        add_contact(in, g, n, j, f.fx, f.fz, f.torque_arm_force, f.normal, delta);
+    }
+}
+
+}  // namespace
+
+// Where the build has it (x86-64, not RIPPLES_NATIVE) and the CPU runs it; RIPPLES_DEM_ISA=portable
+// in the environment or use_portable(true) asks for the portable loop (tests compare the two).
+bool avx512_enabled();
+void use_portable(bool portable);
+void contacts_avx512(const ContactInputs& in, const int* list, const double* list_gamma, int count, GrainContacts& g);
+
+}  // namespace ripples::dem::kernel
