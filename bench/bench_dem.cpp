@@ -3,14 +3,18 @@
 //                             runs in LAMMPS (written to bench_dem_bed.data): sleep = 0 integrates
 //                             every grain every step (kernel against kernel), sleep = 1 lets
 //                             resting grains rest (the specialised path), sleep = 2 lets only
-//                             grains deeper than 3 d below the surface rest (--sleep-depth 3,
-//                             validation/dem_resting); columns = 1 keeps
+//                             grains deeper than 3 d below the surface rest (--sleep-depth 3),
+//                             sleep = 3 also keeps contacts from waking them (--wake-depth 3: a
+//                             rigid substrate 3 d down; validation/dem_resting); columns = 1 keeps
 //                             make_bed's memory order (columns along x), 0 re-sorts the same
-//                             grains into rows (the order before columns: the baseline)
+//                             grains into rows (the order before columns: the baseline);
+//                             portable = 1 runs the portable contact loop instead of the AVX-512
+//                             one (the same bits; the baseline for it)
 //   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
 //                             started at the full u*), every grain integrated (sleep = 0, the
-//                             default of `ripples dem`), with the resting rule (sleep = 1) or
-//                             with resting grains only deeper than 3 d (sleep = 2)
+//                             default of `ripples dem`), with the resting rule (sleep = 1), with
+//                             resting grains only deeper than 3 d (sleep = 2), and with them
+//                             not woken by contacts (sleep = 3); portable as above
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -37,7 +41,10 @@ SimulationConfig earth(double length) {
     return c;
 }
 
-// Settled with a soft spring (fast), then handed to the stiff Earth contact law.
+// Settled with a soft spring (fast), then for 2 sqrt(d/g) with the stiff Earth contact law, so
+// that the grains sit at the stiff law's overlaps (about 3.5 contacts per grain; right after the
+// switch the bed first expands and has far fewer), and left at rest: both codes start from these
+// positions with zero velocities.
 const Grains& settled_bed() {
     static const Grains bed = [] {
         SimulationConfig soft = earth(kBedLength);
@@ -49,6 +56,17 @@ const Grains& settled_bed() {
         for (auto& m : g.motion)
             if (m == Motion::asleep) m = Motion::awake;
         SimulationConfig stiff = earth(kBedLength);
+        {
+            SimulationConfig every = stiff;
+            every.wind = false;
+            every.sleep.enabled = false;
+            Simulation settle(every, g);
+            settle.run(static_cast<std::uint64_t>(2.0 / settle.dt()));
+            g = settle.grains();
+            std::fill(g.vx.begin(), g.vx.end(), 0.0);
+            std::fill(g.vz.begin(), g.vz.end(), 0.0);
+            std::fill(g.spin.begin(), g.spin.end(), 0.0);
+        }
         double top = 0;
         for (double z : g.z) top = std::max(top, z);
         write_lammps_data("bench_dem_bed.data", g, kBedLength, top + 50);
@@ -83,26 +101,36 @@ void SettledBed(benchmark::State& state) {
     c.wind = false;
     c.threads = static_cast<int>(state.range(0));
     c.sleep.enabled = state.range(1) != 0;
-    if (state.range(1) == 2) c.sleep.sleep_depth = 3;
+    if (state.range(1) >= 2) c.sleep.sleep_depth = 3;
+    if (state.range(1) == 3) c.sleep.wake_depth = 3;
     Grains g = state.range(2) == 0 ? in_rows(settled_bed()) : settled_bed();
+    Simulation::use_portable_contacts(state.range(3) != 0);
     Simulation sim(c, g);
-    sim.run(2000);  // let the stiff contacts find their overlaps
-    if (c.sleep.enabled)  // and let the grains come to rest
-        while (sim.time() < 5 && sim.awake() > g.size() / 100) sim.run(1000);
+    sim.run(2000);
+    const double rest = c.sleep.sleep_depth > 0 ? 2.0 : 5.0;  // the grains that may rest come to rest
+    if (c.sleep.enabled)
+        while (sim.time() < rest && sim.awake() > g.size() / 100) sim.run(1000);
     const int steps = 200;
     for (auto _ : state) sim.run(steps);
+    Simulation::use_portable_contacts(false);
     state.counters["particle_steps_per_second"] =
         benchmark::Counter(static_cast<double>(g.size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["grains"] = static_cast<double>(g.size());
     state.counters["awake"] = static_cast<double>(sim.awake());
 }
-BENCHMARK(SettledBed)->ArgsProduct({{1, 2}, {0, 1, 2}, {1}})->Args({1, 0, 0})->Args({2, 0, 0})->ArgNames({"threads", "sleep", "columns"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(SettledBed)
+    ->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {1}, {0}})
+    ->Args({1, 0, 0, 0})
+    ->Args({2, 0, 0, 0})
+    ->Args({1, 0, 1, 1})
+    ->Args({1, 2, 1, 1})
+    ->ArgNames({"threads", "sleep", "columns", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
 void Transport(benchmark::State& state) {
     const auto mode = static_cast<std::size_t>(state.range(1));
     const bool sleep = mode != 0;
-    const double sleep_depth = mode == 2 ? 3.0 : 0.0;
-    static std::vector<char> spun_up[3];  // per resting rule: integrating every grain from a state with resting ones would freeze them
+    const double sleep_depth = mode >= 2 ? 3.0 : 0.0, wake_depth = mode == 3 ? 3.0 : 0.0;
+    static std::vector<char> spun_up[4];  // per resting rule: integrating every grain from a state with resting ones would freeze them
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
     c.wind_start = 1.0;
@@ -116,6 +144,7 @@ void Transport(benchmark::State& state) {
         SimulationConfig t = c;
         t.sleep.enabled = sleep;
         t.sleep.sleep_depth = sleep_depth;  // grains resting nearer the surface wake at its first update
+        t.sleep.wake_depth = wake_depth;
         Simulation run(t, g);
         run.begin_transport();
         run.run(static_cast<std::uint64_t>(50.0 / run.dt()));
@@ -123,7 +152,9 @@ void Transport(benchmark::State& state) {
     }
     c.sleep.enabled = sleep;
     c.sleep.sleep_depth = sleep_depth;
+    c.sleep.wake_depth = wake_depth;
     c.threads = static_cast<int>(state.range(0));
+    Simulation::use_portable_contacts(state.range(2) != 0);
     Simulation sim(c);
     sim.restore(spun_up[mode]);
     const int steps = 2000;
@@ -132,11 +163,12 @@ void Transport(benchmark::State& state) {
         sim.run(steps);
         awake += static_cast<double>(sim.awake());
     }
+    Simulation::use_portable_contacts(false);
     state.counters["particle_steps_per_second"] =
         benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
-BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2}})->ArgNames({"threads", "sleep"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})->Args({1, 0, 1})->ArgNames({"threads", "sleep", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 }  // namespace
 

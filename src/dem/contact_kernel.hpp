@@ -35,44 +35,76 @@ struct GrainContacts {  // one grain: its state in, the sums out
 
 namespace {
 
+// The running sums of one grain's contacts, a local object of the loop (its fields in
+// registers: stores to GrainContacts could alias the grain arrays, so the loops do not use it).
+struct Sums {
+    double fx, fz, torque, fixed_x, resting_x, overlap;
+    int contacts;
+    std::uint32_t wakes;
+};
+[[gnu::always_inline]] inline Sums start_sums(const GrainContacts& g) {
+    return {g.fx, g.fz, g.torque, g.fixed_x, g.resting_x, g.overlap, g.contacts, g.wakes};
+}
+[[gnu::always_inline]] inline void finish_sums(const Sums& s, GrainContacts& g) {
+    g.fx = s.fx;
+    g.fz = s.fz;
+    g.torque = s.torque;
+    g.fixed_x = s.fixed_x;
+    g.resting_x = s.resting_x;
+    g.overlap = s.overlap;
+    g.contacts = s.contacts;
+    g.wakes = s.wakes;
+}
+
+// The grain's own constants for add_contact, copied out of GrainContacts for the same reason.
+struct Grain {
+    double zi, ri, wake_force;
+    bool fast, near_planes;
+};
+
 // One touching contact, entry n of the list (partner j): the sums in the scalar loop's order.
-[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, GrainContacts& g, int n, int j, double Fx, double Fz, double ft,
-                                               double fn, double delta) {
-    g.fx += Fx;
-    g.fz += Fz;
-    g.torque -= g.ri * ft;
-    ++g.contacts;
-    if (delta > g.overlap) g.overlap = delta;
+[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, const Grain& me, Sums& s, double* carried, int n, int j, double Fx,
+                                               double Fz, double ft, double fn, double delta) {
+    s.fx += Fx;
+    s.fz += Fz;
+    s.torque -= me.ri * ft;
+    ++s.contacts;
+    if (delta > s.overlap) s.overlap = delta;
     const Motion mj = in.motion[j];
-    if (mj == Motion::fixed) g.fixed_x += Fx;
+    if (mj == Motion::fixed) s.fixed_x += Fx;
     else if (mj == Motion::asleep) {
-        g.resting_x += Fx;
-        if (g.fast || fn > g.wake_force) g.wakes |= 1u << n;
+        s.resting_x += Fx;
+        if (me.fast || fn > me.wake_force) s.wakes |= 1u << n;
     }
-    if (g.near_planes) {
+    if (me.near_planes) {
         const double zj = in.z[j];
         for (std::size_t p = 0; p < in.planes; ++p) {
-            if (g.zi < in.plane_z[p] && zj >= in.plane_z[p]) g.carried[p] += Fx;  // i below: the force from above
-            else if (zj < in.plane_z[p] && g.zi >= in.plane_z[p] && mj != Motion::awake) g.carried[p] -= Fx;
+            if (me.zi < in.plane_z[p] && zj >= in.plane_z[p]) carried[p] += Fx;  // i below: the force from above
+            else if (zj < in.plane_z[p] && me.zi >= in.plane_z[p] && mj != Motion::awake) carried[p] -= Fx;
         }
     }
 }
 
 [[gnu::always_inline]] inline void contacts_portable(const ContactInputs& in, const int* list, const double* list_gamma, int count,
                                                      GrainContacts& g) {
+    const Grain me{g.zi, g.ri, g.wake_force, g.fast, g.near_planes};
+    const double xi = g.xi, zi = g.zi, vxi = g.vxi, vzi = g.vzi, spin_i = g.spin_i, ri = g.ri;
+    const double *X = in.x, *Z = in.z, *VX = in.vx, *VZ = in.vz, *W = in.spin, *R = in.radius;
+    const double L = in.length, half = in.half_length, k = in.stiffness, mu = in.friction;
+    Sums s = start_sums(g);
     for (int n = 0; n < count; ++n) {
         const int j = list[n];
-        double dx = g.xi - in.x[j];
-        if (dx > in.half_length) dx -= in.length;
-        else if (dx < -in.half_length) dx += in.length;
-        const double dz = g.zi - in.z[j], rs = g.ri + in.radius[j];
+        double dx = xi - X[j];
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        const double dz = zi - Z[j], rs = ri + R[j];
         const double d2 = dx * dx + dz * dz;
         if (d2 >= rs * rs || d2 == 0.0) continue;
         const double dist = std::sqrt(d2), nx = dx / dist, nz = dz / dist, delta = rs - dist;
-        const PairForce f = contact_force(nx, nz, delta, g.vxi - in.vx[j], g.vzi - in.vz[j], g.spin_i, in.radius[j] * in.spin[j],
-                                          in.stiffness, list_gamma[n], in.friction);
-        add_contact(in, g, n, j, f.fx, f.fz, f.torque_arm_force, f.normal, delta);
+        const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], spin_i, R[j] * W[j], k, list_gamma[n], mu);
+        add_contact(in, me, s, g.carried, n, j, f.fx, f.fz, f.torque_arm_force, f.normal, delta);
     }
+    finish_sums(s, g);
 }
 
 }  // namespace

@@ -16,15 +16,18 @@ namespace ripples::dem::kernel {
     const __m512d L = _mm512_set1_pd(in.length), half = _mm512_set1_pd(in.half_length), minus_half = _mm512_set1_pd(-in.half_length);
     const __m512d k = _mm512_set1_pd(in.stiffness), mu = _mm512_set1_pd(in.friction), zero = _mm512_setzero_pd();
     const __m512d sign = _mm512_set1_pd(-0.0);
+    const Grain me{g.zi, g.ri, g.wake_force, g.fast, g.near_planes};
+    const double *X = in.x, *Z = in.z, *VX = in.vx, *VZ = in.vz, *W = in.spin, *R = in.radius;
+    Sums s = start_sums(g);
     alignas(64) double fx[8], fz[8], ft[8], fn[8], overlap[8];
     // The list has room for 24 entries, so eight indices from any base below count are readable.
     for (int base = 0; base < count; base += 8) {
         const int left = count - base;
         const __mmask8 valid = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
         const __m256i idx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(list + base));
-        const __m512d xj = _mm512_mask_i32gather_pd(zero, valid, idx, in.x, 8);
-        const __m512d zj = _mm512_mask_i32gather_pd(zero, valid, idx, in.z, 8);
-        const __m512d rj = _mm512_mask_i32gather_pd(zero, valid, idx, in.radius, 8);
+        const __m512d xj = _mm512_mask_i32gather_pd(zero, valid, idx, X, 8);
+        const __m512d zj = _mm512_mask_i32gather_pd(zero, valid, idx, Z, 8);
+        const __m512d rj = _mm512_mask_i32gather_pd(zero, valid, idx, R, 8);
         const __m512d dx0 = _mm512_sub_pd(xi, xj);
         const __mmask8 wrap_down = _mm512_cmp_pd_mask(dx0, half, _CMP_GT_OQ);
         const __mmask8 wrap_up = _mm512_mask_cmp_pd_mask(__mmask8(~wrap_down), dx0, minus_half, _CMP_LT_OQ);
@@ -35,9 +38,9 @@ namespace ripples::dem::kernel {
         __mmask8 touch = _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_pd(rs, rs), _CMP_NGE_UQ);
         touch = _mm512_mask_cmp_pd_mask(touch, d2, zero, _CMP_NEQ_UQ);
         if (!touch) continue;
-        const __m512d vxj = _mm512_mask_i32gather_pd(zero, touch, idx, in.vx, 8);
-        const __m512d vzj = _mm512_mask_i32gather_pd(zero, touch, idx, in.vz, 8);
-        const __m512d wj = _mm512_mask_i32gather_pd(zero, touch, idx, in.spin, 8);
+        const __m512d vxj = _mm512_mask_i32gather_pd(zero, touch, idx, VX, 8);
+        const __m512d vzj = _mm512_mask_i32gather_pd(zero, touch, idx, VZ, 8);
+        const __m512d wj = _mm512_mask_i32gather_pd(zero, touch, idx, W, 8);
         const __m512d gamma = _mm512_maskz_loadu_pd(touch, list_gamma + base);
         const __m512d dist = _mm512_sqrt_pd(d2), nx = _mm512_div_pd(dx, dist), nz = _mm512_div_pd(dz, dist);
         const __m512d delta = _mm512_sub_pd(rs, dist);
@@ -64,9 +67,10 @@ namespace ripples::dem::kernel {
         _mm512_store_pd(overlap, delta);
         for (unsigned bits = touch; bits != 0; bits &= bits - 1) {
             const int lane = __builtin_ctz(bits), n = base + lane;
-            add_contact(in, g, n, list[n], fx[lane], fz[lane], ft[lane], fn[lane], overlap[lane]);
+            add_contact(in, me, s, g.carried, n, list[n], fx[lane], fz[lane], ft[lane], fn[lane], overlap[lane]);
         }
     }
+    finish_sums(s, g);
 }
 
 }  // namespace ripples::dem::kernel
