@@ -44,7 +44,10 @@ struct SleepRule {
     double wake_depth = 0;
     // Only grains deeper than this below Z(x) fall asleep (d); 0 = at any depth. Grains near the
     // surface, the ones impacts hit and eject, are then always integrated, and resting grains the
-    // surface comes closer to than this (erosion) are woken at the next surface update.
+    // surface comes closer to than this (erosion) are woken at the next surface update. With 3 d
+    // (and contacts still waking deep grains) Earth's transport and splash statistics match
+    // integrating every grain within 1.3 standard errors (validation/dem_resting); with
+    // wake_depth 3 as well the rigid substrate shortens the hops by 28 %.
     double sleep_depth = 0;
 };
 
