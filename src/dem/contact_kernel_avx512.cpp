@@ -3,7 +3,7 @@
 // (no FMA: this file is built with -mno-fma -ffp-contract=off, so every result rounds as in the
 // portable build), and the touching lanes summed one by one in list order. Only the touching
 // test runs for every listed partner; the force, with its square root and two divisions, for the
-// eight at once. Nothing but contacts_avx512 may be defined here (tests/cli/dem_avx512_symbols.sh).
+// eight at once. Nothing but contacts_avx512 may be defined here (tests/cli/isa_symbols.sh).
 #include "contact_kernel.hpp"
 
 #include <immintrin.h>
