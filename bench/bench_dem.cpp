@@ -5,7 +5,9 @@
 //                             resting grains rest (the specialised path), sleep = 2 lets only
 //                             grains deeper than 3 d below the surface rest (--sleep-depth 3),
 //                             sleep = 3 also keeps contacts from waking them (--wake-depth 3: a
-//                             rigid substrate 3 d down; validation/dem_resting); columns = 1 keeps
+//                             rigid substrate 3 d down), sleep = 4 lets grains deeper than 2 d
+//                             rest (--sleep-depth 2); only sleep = 2 leaves the splash unchanged
+//                             (validation/dem_resting); columns = 1 keeps
 //                             make_bed's memory order (columns along x), 0 re-sorts the same
 //                             grains into rows (the order before columns: the baseline);
 //                             portable = 1 runs the portable contact loop instead of the AVX-512
@@ -14,7 +16,8 @@
 //                             started at the full u*), every grain integrated (sleep = 0, the
 //                             default of `ripples dem`), with the resting rule (sleep = 1), with
 //                             resting grains only deeper than 3 d (sleep = 2), and with them
-//                             not woken by contacts (sleep = 3); portable as above
+//                             not woken by contacts (sleep = 3), or deeper than 2 d (sleep = 4);
+//                             portable as above
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -101,7 +104,7 @@ void SettledBed(benchmark::State& state) {
     c.wind = false;
     c.threads = static_cast<int>(state.range(0));
     c.sleep.enabled = state.range(1) != 0;
-    if (state.range(1) >= 2) c.sleep.sleep_depth = 3;
+    if (state.range(1) >= 2) c.sleep.sleep_depth = state.range(1) == 4 ? 2 : 3;
     if (state.range(1) == 3) c.sleep.wake_depth = 3;
     Grains g = state.range(2) == 0 ? in_rows(settled_bed()) : settled_bed();
     Simulation::use_portable_contacts(state.range(3) != 0);
@@ -124,13 +127,15 @@ BENCHMARK(SettledBed)
     ->Args({2, 0, 0, 0})
     ->Args({1, 0, 1, 1})
     ->Args({1, 2, 1, 1})
+    ->Args({1, 4, 1, 0})
+    ->Args({2, 4, 1, 0})
     ->ArgNames({"threads", "sleep", "columns", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
 void Transport(benchmark::State& state) {
     const auto mode = static_cast<std::size_t>(state.range(1));
     const bool sleep = mode != 0;
-    const double sleep_depth = mode >= 2 ? 3.0 : 0.0, wake_depth = mode == 3 ? 3.0 : 0.0;
-    static std::vector<char> spun_up[4];  // per resting rule: integrating every grain from a state with resting ones would freeze them
+    const double sleep_depth = mode == 4 ? 2.0 : (mode >= 2 ? 3.0 : 0.0), wake_depth = mode == 3 ? 3.0 : 0.0;
+    static std::vector<char> spun_up[5];  // per resting rule: integrating every grain from a state with resting ones would freeze them
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
     c.wind_start = 1.0;
@@ -168,7 +173,7 @@ void Transport(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
-BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})->Args({1, 0, 1})->ArgNames({"threads", "sleep", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})->Args({1, 0, 1})->Args({1, 4, 0})->Args({2, 4, 0})->ArgNames({"threads", "sleep", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 }  // namespace
 

@@ -2,7 +2,8 @@
 # DEM throughput against LAMMPS on the same settled bed, stiffness and time step, measured in
 # one run (issue 5): particle-steps per second of ripples_bench_dem's SettledBed cases and of
 # LAMMPS (pair gran/hooke, bench/lammps/settled_bed.in) on 1 core and on 2 MPI ranks.
-# usage: bench/compare_lammps.sh [BUILD_DIR]      (LAMMPS: scripts/install-deps.sh --with-lammps)
+# usage: bench/compare_lammps.sh [BUILD_DIR [FILTER]]   (LAMMPS: scripts/install-deps.sh --with-lammps)
+#        FILTER: a --benchmark_filter for ripples_bench_dem (default: every SettledBed and Transport case)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$root/build}" && pwd)
@@ -10,7 +11,7 @@ command -v lmp > /dev/null || { echo "compare_lammps: lmp not found; run scripts
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-"$build/bin/ripples_bench_dem" --benchmark_filter='SettledBed|Transport' --benchmark_format=json > ripples.json
+"$build/bin/ripples_bench_dem" --benchmark_filter="${2:-SettledBed|Transport}" --benchmark_format=json > ripples.json
 read -r kn dt mu zeta grains < <(awk '{v[$1] = $2} END {print v["kn"], v["dt"], v["mu"], v["zeta"], v["grains"]}' bench_dem_bed.params)
 # LAMMPS' damping is gamma_n m_eff v_n; ours 2 zeta sqrt(m_eff k_n) v_n: equal for two grains of diameter d.
 gamman=$(python3 -c "import math; print(2*$zeta*math.sqrt($kn/(math.pi/12)))")

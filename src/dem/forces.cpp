@@ -3,6 +3,8 @@
 // rebuilt when some awake grain has moved more than skin/2 since its list was made.
 // Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
 // loops run in parallel without races and the sums' order does not depend on the threads.
+// One grain's contacts are summed by contact_kernel.hpp (portable, or AVX-512 where the CPU has
+// it: the same bits).
 // (Evaluating each contact once and scattering the partner's share in a fixed-order serial
 // pass was tried: +5 % on one core, but the pass cost the second thread most of its gain;
 // packing a partner's x, z, v, r w, r in one cache line made no measurable difference.)

@@ -6,7 +6,7 @@
 # simulation.hpp), and the resting rule with --wake-depth 3 (contacts do not wake grains deeper
 # than 3 d), and the resting rule with --sleep-depth 3 (only grains deeper than 3 d below the
 # surface rest: the grains impacts hit and eject are always integrated), and that with --wake-depth 3
-# as well (an erodible rigid substrate 3 d below the surface). Compared per seed and over the seeds: moving grains per d^2, mass
+# as well (an erodible rigid substrate 3 d below the surface), and --sleep-depth 2. Compared per seed and over the seeds: moving grains per d^2, mass
 # flux, impacts, the splash statistics of `ripples calibrate` (<n_up>, mean hop, mean lag, cot
 # theta at 1 d, gamma_n), the mean number of awake grains and the loop's particle-steps per second.
 # Outputs (committed): comparison.txt, comparison.csv, comparison.png, */summary.json,
@@ -41,5 +41,6 @@ for seed in 1 2 3; do
   run "wakedepth3-$seed" "$seed" --sleep --wake-depth 3
   run "deep3-$seed" "$seed" --sleep --sleep-depth 3
   run "deep3rigid-$seed" "$seed" --sleep --sleep-depth 3 --wake-depth 3
+  run "deep2-$seed" "$seed" --sleep --sleep-depth 2
 done
 "$py" "$root/scripts/compare_resting.py" "$here" | tee "$here/comparison.txt"
