@@ -23,38 +23,23 @@ struct ContactInputs {  // the grains and the law, fixed for one force computati
     const double* plane_z;
 };
 
+// The running sums of one grain's contacts. The loops keep them in a local copy (in registers:
+// stores through GrainContacts could alias the grain arrays) and write it back once.
+struct ContactSums {
+    double fx = 0, fz = 0, torque = 0, fixed_x = 0, resting_x = 0, overlap = 0;
+    int contacts = 0;
+    std::uint32_t wakes = 0;  // list entries to wake
+};
+
 struct GrainContacts {  // one grain: its state in, the sums out
     double xi = 0, zi = 0, vxi = 0, vzi = 0, spin_i = 0, ri = 0;  // spin_i = r_i w_i
     bool fast = false, near_planes = false;  // faster than the wake speed; a contact may straddle a stress plane
     double wake_force = 0;                   // wake threshold times the grain's mass
-    double fx = 0, fz = 0, torque = 0, fixed_x = 0, resting_x = 0, overlap = 0;
-    int contacts = 0;
-    std::uint32_t wakes = 0;  // list entries to wake
+    ContactSums sums;
     double carried[kMaxStressPlanes];  // set by the caller for its planes
 };
 
 namespace {
-
-// The running sums of one grain's contacts, a local object of the loop (its fields in
-// registers: stores to GrainContacts could alias the grain arrays, so the loops do not use it).
-struct Sums {
-    double fx, fz, torque, fixed_x, resting_x, overlap;
-    int contacts;
-    std::uint32_t wakes;
-};
-[[gnu::always_inline]] inline Sums start_sums(const GrainContacts& g) {
-    return {g.fx, g.fz, g.torque, g.fixed_x, g.resting_x, g.overlap, g.contacts, g.wakes};
-}
-[[gnu::always_inline]] inline void finish_sums(const Sums& s, GrainContacts& g) {
-    g.fx = s.fx;
-    g.fz = s.fz;
-    g.torque = s.torque;
-    g.fixed_x = s.fixed_x;
-    g.resting_x = s.resting_x;
-    g.overlap = s.overlap;
-    g.contacts = s.contacts;
-    g.wakes = s.wakes;
-}
 
 // The grain's own constants for add_contact, copied out of GrainContacts for the same reason.
 struct Grain {
@@ -63,7 +48,7 @@ struct Grain {
 };
 
 // One touching contact, entry n of the list (partner j): the sums in the scalar loop's order.
-[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, const Grain& me, Sums& s, double* carried, int n, int j, double Fx,
+[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, const Grain& me, ContactSums& s, double* carried, int n, int j, double Fx,
                                                double Fz, double ft, double fn, double delta) {
     s.fx += Fx;
     s.fz += Fz;
@@ -91,7 +76,7 @@ struct Grain {
     const double xi = g.xi, zi = g.zi, vxi = g.vxi, vzi = g.vzi, spin_i = g.spin_i, ri = g.ri;
     const double *X = in.x, *Z = in.z, *VX = in.vx, *VZ = in.vz, *W = in.spin, *R = in.radius;
     const double L = in.length, half = in.half_length, k = in.stiffness, mu = in.friction;
-    Sums s = start_sums(g);
+    ContactSums s = g.sums;
     for (int n = 0; n < count; ++n) {
         const int j = list[n];
         double dx = xi - X[j];
@@ -104,7 +89,7 @@ struct Grain {
         const PairForce f = contact_force(nx, nz, delta, vxi - VX[j], vzi - VZ[j], spin_i, R[j] * W[j], k, list_gamma[n], mu);
         add_contact(in, me, s, g.carried, n, j, f.fx, f.fz, f.torque_arm_force, f.normal, delta);
     }
-    finish_sums(s, g);
+    g.sums = s;
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace ripples::dem::kernel {
     const __m512d sign = _mm512_set1_pd(-0.0);
     const Grain me{g.zi, g.ri, g.wake_force, g.fast, g.near_planes};
     const double *X = in.x, *Z = in.z, *VX = in.vx, *VZ = in.vz, *W = in.spin, *R = in.radius;
-    Sums s = start_sums(g);
+    ContactSums s = g.sums;
     alignas(64) double fx[8], fz[8], ft[8], fn[8], overlap[8];
     // The list has room for 24 entries, so eight indices from any base below count are readable.
     for (int base = 0; base < count; base += 8) {
@@ -70,7 +70,7 @@ namespace ripples::dem::kernel {
             add_contact(in, me, s, g.carried, n, list[n], fx[lane], fz[lane], ft[lane], fn[lane], overlap[lane]);
         }
     }
-    finish_sums(s, g);
+    g.sums = s;
 }
 
 }  // namespace ripples::dem::kernel

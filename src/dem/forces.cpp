@@ -128,13 +128,13 @@ void Simulation::compute_forces() {
         c.vzi = vzi;
         c.spin_i = ri * wi;
         c.ri = ri;
-        c.fz = -mi * gr;
-        c.overlap = overlap;
+        c.sums.fz = -mi * gr;
+        c.sums.overlap = overlap;
         {  // drag; without wind the fluid is at rest
             const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
             const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + rz * rz));
-            c.fx += cd * rx;
-            c.fz += cd * rz;
+            c.sums.fx += cd * rx;
+            c.sums.fz += cd * rz;
             drag_sum_[si] += cd * rx;
         }
         c.fast = vxi * vxi + vzi * vzi > wake_speed2;
@@ -145,16 +145,16 @@ void Simulation::compute_forces() {
         const double* list_gamma = &list_gamma_[si * list_capacity];
         if (avx512) kernel::contacts_avx512(in, list, list_gamma, list_count_[si], c);
         else kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
-        overlap = c.overlap;
+        overlap = c.sums.overlap;
         if (c.near_planes)
             for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;
-        fx_[si] = c.fx;
-        fz_[si] = c.fz;
-        torque_[si] = c.torque;
-        fixed_sum_[si] += c.fixed_x * dt;
-        resting_sum_[si] += c.resting_x * dt;
-        contacts_[si] = static_cast<std::uint8_t>(c.contacts > 255 ? 255 : c.contacts);
-        wake_mask_[si] = c.wakes;
+        fx_[si] = c.sums.fx;
+        fz_[si] = c.sums.fz;
+        torque_[si] = c.sums.torque;
+        fixed_sum_[si] += c.sums.fixed_x * dt;
+        resting_sum_[si] += c.sums.resting_x * dt;
+        contacts_[si] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
+        wake_mask_[si] = c.sums.wakes;
     }
     max_overlap_ = overlap;
 }
