@@ -54,10 +54,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
   target_sources(ripples PRIVATE splash/automaton_stage_avx2.cpp)
   set_source_files_properties(splash/automaton_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
   set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
-  # The DEM's contact loop for AVX-512 likewise (src/dem/contact_kernel_avx512.cpp); GCC 12 warns
-  # falsely about the undefined vectors inside its own AVX-512 intrinsics' headers.
-  target_sources(ripples PRIVATE dem/contact_kernel_avx512.cpp)
-  set_source_files_properties(dem/contact_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")
+  # The DEM's time step for AVX-512 likewise (src/dem/step_kernel_avx512.cpp; F, VL, BW, DQ as
+  # every AVX-512 CPU since Skylake-SP has); GCC 12 warns falsely about the undefined vectors
+  # inside its own AVX-512 intrinsics' headers.
+  target_sources(ripples PRIVATE dem/step_kernel_avx512.cpp)
+  set_source_files_properties(dem/step_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(dem/forces.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX512_CONTACTS)
 endif()
 target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen ripples_warnings)

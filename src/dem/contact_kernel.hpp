@@ -1,7 +1,7 @@
 // The contact loop of the force kernel (forces.cpp) for one grain: the forces of the touching
 // entries of its neighbour list (contact_law.hpp), summed in list order, and what the run records
 // of them (fixed and resting partners' share, wake bits, stress planes). Two builds, the same bits:
-// contacts_portable here, and contacts_avx512 (contact_kernel_avx512.cpp), which evaluates eight
+// contacts_portable here, and grain_contacts in step_kernel_avx512.cpp, which evaluates eight
 // list entries at once with the scalar operations in their order and sums them in list order.
 // Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
 #pragma once
@@ -98,6 +98,5 @@ struct Grain {
 // in the environment or use_portable(true) asks for the portable loop (tests compare the two).
 bool avx512_enabled();
 void use_portable(bool portable);
-void contacts_avx512(const ContactInputs& in, const int* list, const double* list_gamma, int count, GrainContacts& g);
 
 }  // namespace ripples::dem::kernel

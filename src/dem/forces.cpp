@@ -1,17 +1,20 @@
 // The force kernel: gravity, drag and contacts on every awake grain (contact_law.hpp), over
 // Verlet neighbour lists (all grains within r_i + r_j + skin, resting and fixed ones too),
-// rebuilt when some awake grain has moved more than skin/2 since its list was made.
-// Each grain sums its own contacts (no Newton's-third-law sharing between grains), so the
-// loops run in parallel without races and the sums' order does not depend on the threads.
-// One grain's contacts are summed by contact_kernel.hpp (portable, or AVX-512 where the CPU has
-// it: the same bits).
+// rebuilt when some awake grain has moved more than skin/2 since its list was made; then the
+// integration. Each grain sums its own contacts (no Newton's-third-law sharing between grains),
+// so the loops run in parallel without races and the sums' order does not depend on the threads.
+// Both passes are written twice, the same bits: the portable loops here (one grain's contacts in
+// contact_kernel.hpp) and, where the CPU has AVX-512, step_kernel_avx512.cpp over blocks of eight
+// grain ids (the few tests that need the surface Z(x) finish here).
 // (Evaluating each contact once and scattering the partner's share in a fixed-order serial
 // pass was tried: +5 % on one core, but the pass cost the second thread most of its gain;
 // packing a partner's x, z, v, r w, r in one cache line made no measurable difference.)
 #include "contact_kernel.hpp"
+#include "step_kernel.hpp"
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/simulation.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -27,13 +30,15 @@ std::atomic<bool> portable_requested{[] {
     const char* isa = std::getenv("RIPPLES_DEM_ISA");
     return isa != nullptr && std::strcmp(isa, "portable") == 0;
 }()};
+constexpr long kChunk = 32;  // blocks per parallel work item
 }  // namespace
 
 void use_portable(bool portable) { portable_requested = portable; }
 
 bool avx512_enabled() {
 #ifdef RIPPLES_HAVE_AVX512_CONTACTS
-    static const bool cpu = __builtin_cpu_supports("avx512f");
+    static const bool cpu = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+                            __builtin_cpu_supports("avx512dq");
     return cpu && !portable_requested;
 #else
     return false;
@@ -41,14 +46,24 @@ bool avx512_enabled() {
 }
 
 #ifndef RIPPLES_HAVE_AVX512_CONTACTS
-void contacts_avx512(const ContactInputs& in, const int* list, const double* list_gamma, int count, GrainContacts& g) {
-    contacts_portable(in, list, list_gamma, count, g);
-}
+double forces_avx512(const ForcePass&, const AwakeBlock*, long, double) { throw std::logic_error("dem: no AVX-512 kernel in this build"); }
+IntegrateResult integrate_avx512(const IntegratePass&, const AwakeBlock*, long, int*) { throw std::logic_error("dem: no AVX-512 kernel in this build"); }
 #endif
 }  // namespace kernel
 
 bool Simulation::contacts_use_avx512() { return kernel::avx512_enabled(); }
 void Simulation::use_portable_contacts(bool portable) { kernel::use_portable(portable); }
+
+void Simulation::remake_blocks() {
+    blocks_.clear();
+    for (const int i : awake_) {
+        const int first = i & ~7;
+        if (blocks_.empty() || blocks_.back().first != first) blocks_.push_back({first, 0u});
+        blocks_.back().awake |= 1u << (i - first);
+    }
+    pending_.resize(blocks_.size() * 8);
+    blocks_stale_ = false;
+}
 
 void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
@@ -114,8 +129,46 @@ void Simulation::compute_forces() {
     const double planes_lo = planes ? plane_z[0] - reach : 0.0, planes_hi = planes ? plane_z[planes - 1] + reach : 0.0;
     double* PLANE_CONTACT = plane_contact_.data();
     const kernel::ContactInputs in{X, Z, VX, VZ, W, R, MO, k, mu, L, half, planes, plane_z};
-    const bool avx512 = kernel::avx512_enabled();
     double overlap = max_overlap_;
+    if (kernel::avx512_enabled()) {
+        if (blocks_stale_) remake_blocks();
+        kernel::ForcePass p{};
+        p.contacts = in;
+        p.mass = g_.mass.data();
+        p.drag = drag_.data();
+        p.gravity = gr;
+        if (wind) {
+            p.wind = wind_.velocity().data();
+            p.wind_cells = static_cast<long>(wind_.cells());
+            p.wind_dz = wind_.dz();
+        }
+        p.wake_speed2 = wake_speed2;
+        p.wake_force = wake_force;
+        p.planes_lo = planes_lo;
+        p.planes_hi = planes_hi;
+        p.neighbours = neighbours_.data();
+        p.list_gamma = list_gamma_.data();
+        p.list_count = list_count_.data();
+        p.list_capacity = list_capacity;
+        p.dt = dt;
+        p.fx = fx_.data();
+        p.fz = fz_.data();
+        p.torque = torque_.data();
+        p.drag_sum = drag_sum_.data();
+        p.fixed_sum = fixed_sum_.data();
+        p.resting_sum = resting_sum_.data();
+        p.plane_contact = PLANE_CONTACT;
+        p.contacts_out = contacts_.data();
+        p.wake_mask = wake_mask_.data();
+        const auto blocks = static_cast<long>(blocks_.size()), chunks = (blocks + kernel::kChunk - 1) / kernel::kChunk;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+        for (long c = 0; c < chunks; ++c) {
+            const long b0 = c * kernel::kChunk;
+            overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(kernel::kChunk, blocks - b0), overlap);
+        }
+        max_overlap_ = overlap;
+        return;
+    }
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const int i = awake_[static_cast<std::size_t>(a)];
@@ -143,8 +196,7 @@ void Simulation::compute_forces() {
         for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
         const int* list = &neighbours_[si * list_capacity];
         const double* list_gamma = &list_gamma_[si * list_capacity];
-        if (avx512) kernel::contacts_avx512(in, list, list_gamma, list_count_[si], c);
-        else kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
+        kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
         overlap = c.sums.overlap;
         if (c.near_planes)
             for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;
@@ -171,6 +223,53 @@ void Simulation::integrate() {
     const auto n_awake = static_cast<long>(awake_.size());
     double moved = 0;
     long bad = -1;
+    if (kernel::avx512_enabled()) {
+        if (blocks_stale_) remake_blocks();
+        kernel::IntegratePass p{};
+        p.x = g_.x.data(); p.z = g_.z.data(); p.vx = g_.vx.data(); p.vz = g_.vz.data(); p.spin = g_.spin.data();
+        p.image = g_.image.data();
+        p.calm_time = g_.calm_time.data();
+        p.fx = fx_.data(); p.fz = fz_.data(); p.torque = torque_.data();
+        p.mass = g_.mass.data(); p.inertia = g_.inertia.data(); p.radius = g_.radius.data();
+        p.ref_x = ref_x_.data(); p.ref_z = ref_z_.data();
+        p.contacts = contacts_.data();
+        p.old_x = old_x_.data(); p.old_z = old_z_.data();
+        p.flags = flags_.data();
+        p.dt = dt;
+        p.length = L;
+        p.speed_limit = 0.25 * L / dt;
+        p.band_lo = lo;
+        p.band_hi = hi;
+        p.planes = planes;
+        p.plane_lo = plane_lo;
+        p.plane_hi = plane_hi;
+        p.sleep = sleep;
+        p.sleep_speed2 = vs2;
+        p.sleep_time = sleep_time;
+        p.sleep_depth = sleep_depth;
+        // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
+        p.deep_below = surface_.highest() - sleep_depth + 1e-9;
+        const auto blocks = static_cast<long>(blocks_.size()), chunks = (blocks + kernel::kChunk - 1) / kernel::kChunk;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
+        for (long c = 0; c < chunks; ++c) {
+            const long b0 = c * kernel::kChunk;
+            int* pending = pending_.data() + b0 * 8;
+            const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(kernel::kChunk, blocks - b0), pending);
+            moved = std::max(moved, r.moved);
+            bad = std::max(bad, r.bad);
+            for (int n = 0; n < r.pending; ++n) {  // the tests of the portable loop below
+                const auto i = static_cast<std::size_t>(pending[n]);
+                std::uint8_t f = flags_[i];
+                const double x = g_.x[i], z = g_.z[i];
+                if (f & kernel::kPendingCrossing) {
+                    const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = z > surface_.at(x) + h;
+                    if (above_before != above_now) f |= above_now ? 1 | 8 : 1;
+                }
+                if ((f & kernel::kPendingDepth) && surface_.at(x) - z > sleep_depth) f |= 4;
+                flags_[i] = f & ~(kernel::kPendingCrossing | kernel::kPendingDepth);
+            }
+        }
+    } else
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const auto i = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);

@@ -155,6 +155,7 @@ void Simulation::rebuild_awake() {
     for (std::size_t i = 0; i < g_.size(); ++i)
         if (g_.motion[i] == Motion::awake) awake_.push_back(static_cast<int>(i));
     lists_stale_ = true;
+    blocks_stale_ = true;
 }
 
 void Simulation::wake(int j) {
@@ -179,6 +180,7 @@ void Simulation::fall_asleep(int i) {
 
 // The awake list after wake()/fall_asleep(): sorted by id, so loops run in a fixed order.
 void Simulation::merge_awake() {
+    if (slept_any_ || !woken_.empty()) blocks_stale_ = true;
     if (slept_any_) std::erase_if(awake_, [this](int i) { return g_.motion[static_cast<std::size_t>(i)] != Motion::awake; });
     if (!woken_.empty()) {
         std::sort(woken_.begin(), woken_.end());

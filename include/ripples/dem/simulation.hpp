@@ -53,6 +53,13 @@ struct SleepRule {
 
 inline constexpr std::size_t kMaxStressPlanes = 16;
 
+// Grains first .. first + 7 (first a multiple of 8) and which of them are awake (bit n: grain
+// first + n): the unit the AVX-512 passes of the time step work on (src/dem/step_kernel.hpp).
+struct AwakeBlock {
+    std::int32_t first;
+    std::uint32_t awake;
+};
+
 struct SimulationConfig {
     Conditions conditions;
     ContactLaw contact;
@@ -153,6 +160,7 @@ private:
     void wake(int grain);
     void fall_asleep(int grain);
     void merge_awake();
+    void remake_blocks();
 
     SimulationConfig config_;
     Grains g_;
@@ -162,6 +170,9 @@ private:
     double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
     std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1, next_wind_ = 1;  // wind_every_: the longest wind interval
     std::vector<int> awake_;
+    std::vector<AwakeBlock> blocks_;  // awake_ in blocks of eight ids, remade when awake_ changes
+    bool blocks_stale_ = true;
+    std::vector<int> pending_;  // grains the AVX-512 integration leaves to the portable tests
     static constexpr int list_capacity = 24;
     double skin_ = 0.3;  // Verlet skin, d
     double max_radius_ = 0.5;

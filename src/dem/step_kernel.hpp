@@ -1,0 +1,71 @@
+// The time step's two passes over the awake grains (forces.cpp) built for AVX-512
+// (step_kernel_avx512.cpp): eight consecutive grain ids at a time, the awake ones of them
+// masked in, each operation of the portable loops applied lane by lane in the same order (no
+// FMA), so the same bits. The grains' drag and gravity, the integration and the tests it makes
+// run across the eight grains; each grain's contacts run over its list as in contact_kernel.hpp.
+// What needs the surface Z(x) (the crossing test and the depth test of the resting rule) is
+// left to the portable caller for the few grains that need it ("pending").
+// Internal to src/dem.
+#pragma once
+
+#include "contact_kernel.hpp"
+#include "ripples/dem/wind.hpp"
+
+#include <cstdint>
+
+namespace ripples::dem::kernel {
+
+struct ForcePass {  // compute_forces: the grains, the laws and where the results go
+    ContactInputs contacts;
+    const double* mass;
+    const DragConstants* drag;
+    double gravity;                         // reduced gravity, g (1 - rho_f / rho_p)
+    const double* wind = nullptr;           // the wind column's velocities (null: fluid at rest)
+    long wind_cells = 0;
+    double wind_dz = 1;
+    double wake_speed2, wake_force;         // the resting rule's wake thresholds (force per unit mass)
+    double planes_lo, planes_hi;            // a grain between these may touch across a stress plane
+    const int* neighbours;                  // list_capacity entries per grain
+    const double* list_gamma;
+    const int* list_count;
+    int list_capacity;
+    double dt;
+    double *fx, *fz, *torque, *drag_sum, *fixed_sum, *resting_sum, *plane_contact;
+    std::uint8_t* contacts_out;
+    std::uint32_t* wake_mask;
+};
+
+// Flags integrate() leaves for the portable caller to finish (besides its own 1, 2, 4, 8).
+inline constexpr std::uint8_t kPendingCrossing = 16;  // near the crossing plane: test with Z(x)
+inline constexpr std::uint8_t kPendingDepth = 32;     // calm long enough: deep enough to rest?
+
+struct IntegratePass {
+    double *x, *z, *vx, *vz, *spin;
+    std::int32_t* image;
+    float* calm_time;
+    const double *fx, *fz, *torque, *mass, *inertia, *radius, *ref_x, *ref_z;
+    const std::uint8_t* contacts;
+    double *old_x, *old_z;
+    std::uint8_t* flags;
+    double dt, length, speed_limit;     // |vx| + |vz| beyond speed_limit is a blow-up
+    double band_lo, band_hi;            // the crossing plane lies between these heights
+    bool planes;
+    double plane_lo, plane_hi;
+    bool sleep;
+    double sleep_speed2;
+    float sleep_time;
+    double sleep_depth, deep_below;     // with a depth rule only grains below deep_below may be deep enough
+};
+
+struct IntegrateResult {
+    double moved = 0;  // largest squared displacement since the lists were built
+    long bad = -1;     // the largest id of a grain with a non-finite force or a runaway speed
+    int pending = 0;   // grains written to the pending array
+};
+
+// Over blocks [0, count): returns the largest overlap (starting from `overlap`).
+double forces_avx512(const ForcePass& p, const AwakeBlock* blocks, long count, double overlap);
+// Over blocks [0, count); pending: room for 8 count grain ids.
+IntegrateResult integrate_avx512(const IntegratePass& p, const AwakeBlock* blocks, long count, int* pending);
+
+}  // namespace ripples::dem::kernel
