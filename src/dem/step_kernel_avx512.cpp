@@ -22,38 +22,107 @@ inline __m512d wrap(__m512d dx, __m512d L, __m512d half, __m512d minus_half) {
     return _mm512_mask_add_pd(_mm512_mask_sub_pd(dx, down, dx, L), up, dx, L);
 }
 
-// contacts_portable (contact_kernel.hpp) for one grain, eight list entries at a time.
-[[gnu::always_inline]] inline void grain_contacts(const ContactInputs& in, const int* list, const double* list_gamma, int count, const Grain& me,
-                                                  double xi_, double vxi_, double vzi_, double spin_i_, ContactSums& s, double* carried) {
-    const __m512d xi = _mm512_set1_pd(xi_), zi = _mm512_set1_pd(me.zi), ri = _mm512_set1_pd(me.ri);
-    const __m512d vxi = _mm512_set1_pd(vxi_), vzi = _mm512_set1_pd(vzi_), spin_i = _mm512_set1_pd(spin_i_);
+// The contacts of the awake grains of one block, as contacts_portable (contact_kernel.hpp) for
+// each: their lists laid end to end, so that eight entries of any grains fill the vector lanes
+// (a list holds about five entries, two or three of them touching). The grain's own values come
+// from the block's vectors by lane (a permute, not a gather); the touching entries are packed
+// in order, their forces computed eight at a time, then summed grain by grain in list order.
+constexpr int kMaxEntries = 8 * Simulation::kListCapacity + 8;  // eight lists and a vector of slack
+
+struct BlockContacts {
+    alignas(64) int partner[kMaxEntries], owner[kMaxEntries], position[kMaxEntries];
+    alignas(64) double gamma[kMaxEntries];
+    int entries = 0;
+    // The touching entries, packed in entry order, and their forces.
+    alignas(64) int t_partner[kMaxEntries], t_owner[kMaxEntries], t_position[kMaxEntries];
+    alignas(64) double t_dx[kMaxEntries], t_dz[kMaxEntries], t_d2[kMaxEntries], t_rs[kMaxEntries], t_rj[kMaxEntries], t_gamma[kMaxEntries];
+    alignas(64) double fx[kMaxEntries], fz[kMaxEntries], ft[kMaxEntries], fn[kMaxEntries], overlap[kMaxEntries];
+    int touching = 0;
+};
+
+struct BlockGrains {  // the block's awake grains, lane by lane
+    __m512d x, z, vx, vz, spin, r;  // spin = r w
+};
+
+[[gnu::always_inline]] inline void lay_out_lists(const ForcePass& p, int first, unsigned awake, BlockContacts& c) {
+    const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    c.entries = 0;
+    for (unsigned bits = awake; bits != 0; bits &= bits - 1) {
+        const int lane = __builtin_ctz(bits);
+        const std::size_t base = static_cast<std::size_t>(first + lane) * static_cast<std::size_t>(p.list_capacity);
+        const int n = p.list_count[first + lane];
+        // Eight at a time: the list has room for a multiple of eight, the buffer a vector of slack.
+        for (int o = 0; o < n; o += 8) {
+            const int e = c.entries + o;
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + e), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.neighbours + base + o)));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.owner + e), _mm256_set1_epi32(lane));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.position + e), _mm256_add_epi32(lanes, _mm256_set1_epi32(o)));
+            _mm512_storeu_pd(c.gamma + e, _mm512_loadu_pd(p.list_gamma + base + o));
+        }
+        c.entries += n;
+    }
+}
+
+inline __m256i load8(const int* v) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v)); }
+inline void store8(int* to, __m256i v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), v); }
+// The touching lanes of v moved to the front (in order) and stored at `to` (register compress:
+// the memory form is slow on some CPUs); the lanes after them are don't-care slack.
+inline void pack(double* to, __mmask8 keep, __m512d v) { _mm512_storeu_pd(to, _mm512_maskz_compress_pd(keep, v)); }
+inline void pack(int* to, __mmask8 keep, __m256i v) { store8(to, _mm256_maskz_compress_epi32(keep, v)); }
+
+[[gnu::always_inline]] inline void find_touching(const ContactInputs& in, const BlockGrains& g, BlockContacts& c) {
     const __m512d L = _mm512_set1_pd(in.length), half = _mm512_set1_pd(in.half_length), minus_half = _mm512_set1_pd(-in.half_length);
-    const __m512d k = _mm512_set1_pd(in.stiffness), mu = _mm512_set1_pd(in.friction), zero = _mm512_setzero_pd();
-    const __m512i sign = _mm512_set1_epi64(INT64_MIN);
-    alignas(64) double fx[8], fz[8], ft[8], fn[8], overlap[8];
-    // The list has room for list_capacity (a multiple of 8) entries: eight from any base below count are readable.
-    for (int base = 0; base < count; base += 8) {
-        const int left = count - base;
+    const __m512d zero = _mm512_setzero_pd();
+    c.touching = 0;
+    for (int base = 0; base < c.entries; base += 8) {
+        const int left = c.entries - base;
         const __mmask8 valid = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
-        const __m256i idx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(list + base));
-        const __m512d xj = _mm512_mask_i32gather_pd(zero, valid, idx, in.x, 8);
-        const __m512d zj = _mm512_mask_i32gather_pd(zero, valid, idx, in.z, 8);
-        const __m512d rj = _mm512_mask_i32gather_pd(zero, valid, idx, in.radius, 8);
-        const __m512d dx = wrap(_mm512_sub_pd(xi, xj), L, half, minus_half);
-        const __m512d dz = _mm512_sub_pd(zi, zj), rs = _mm512_add_pd(ri, rj);
+        const __m256i j = load8(c.partner + base), own = load8(c.owner + base);
+        const __m512i lane = _mm512_cvtepi32_epi64(own);
+        const __m512d xj = _mm512_mask_i32gather_pd(zero, valid, j, in.x, 8);
+        const __m512d zj = _mm512_mask_i32gather_pd(zero, valid, j, in.z, 8);
+        const __m512d rj = _mm512_mask_i32gather_pd(zero, valid, j, in.radius, 8);
+        const __m512d dx = wrap(_mm512_sub_pd(_mm512_permutexvar_pd(lane, g.x), xj), L, half, minus_half);
+        const __m512d dz = _mm512_sub_pd(_mm512_permutexvar_pd(lane, g.z), zj), rs = _mm512_add_pd(_mm512_permutexvar_pd(lane, g.r), rj);
         const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
         // Touching: !(d2 >= rs^2) && d2 != 0, as the scalar loop's test (unordered compares).
         __mmask8 touch = _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_pd(rs, rs), _CMP_NGE_UQ);
         touch = _mm512_mask_cmp_pd_mask(touch, d2, zero, _CMP_NEQ_UQ);
         if (!touch) continue;
-        const __m512d vxj = _mm512_mask_i32gather_pd(zero, touch, idx, in.vx, 8);
-        const __m512d vzj = _mm512_mask_i32gather_pd(zero, touch, idx, in.vz, 8);
-        const __m512d wj = _mm512_mask_i32gather_pd(zero, touch, idx, in.spin, 8);
-        const __m512d gamma = _mm512_maskz_loadu_pd(touch, list_gamma + base);
+        const int t = c.touching;
+        pack(c.t_partner + t, touch, j);
+        pack(c.t_owner + t, touch, own);
+        pack(c.t_position + t, touch, load8(c.position + base));
+        pack(c.t_dx + t, touch, dx);
+        pack(c.t_dz + t, touch, dz);
+        pack(c.t_d2 + t, touch, d2);
+        pack(c.t_rs + t, touch, rs);
+        pack(c.t_rj + t, touch, rj);
+        pack(c.t_gamma + t, touch, _mm512_loadu_pd(c.gamma + base));
+        c.touching += __builtin_popcount(touch);
+    }
+}
+
+// contact_force (contact_law.hpp) for the packed touching entries, operation for operation.
+[[gnu::always_inline]] inline void touching_forces(const ContactInputs& in, const BlockGrains& g, BlockContacts& c) {
+    const __m512d k = _mm512_set1_pd(in.stiffness), mu = _mm512_set1_pd(in.friction), zero = _mm512_setzero_pd();
+    const __m512i sign = _mm512_set1_epi64(INT64_MIN);
+    for (int t = 0; t < c.touching; t += 8) {
+        const int left = c.touching - t;
+        const __mmask8 valid = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
+        const __m256i j = load8(c.t_partner + t);
+        const __m512i lane = _mm512_cvtepi32_epi64(load8(c.t_owner + t));
+        const __m512d vxj = _mm512_mask_i32gather_pd(zero, valid, j, in.vx, 8);
+        const __m512d vzj = _mm512_mask_i32gather_pd(zero, valid, j, in.vz, 8);
+        const __m512d wj = _mm512_mask_i32gather_pd(zero, valid, j, in.spin, 8);
+        // Lanes past the last touching entry hold stale values: zeros instead, and d2 = 1.
+        const __m512d dx = _mm512_maskz_loadu_pd(valid, c.t_dx + t), dz = _mm512_maskz_loadu_pd(valid, c.t_dz + t);
+        const __m512d rs = _mm512_maskz_loadu_pd(valid, c.t_rs + t), gamma = _mm512_maskz_loadu_pd(valid, c.t_gamma + t);
+        const __m512d d2 = _mm512_mask_loadu_pd(_mm512_set1_pd(1.0), valid, c.t_d2 + t);
         const __m512d dist = _mm512_sqrt_pd(d2), nx = _mm512_div_pd(dx, dist), nz = _mm512_div_pd(dz, dist);
         const __m512d delta = _mm512_sub_pd(rs, dist);
-        // contact_force (contact_law.hpp), operation for operation.
-        const __m512d vrx = _mm512_sub_pd(vxi, vxj), vrz = _mm512_sub_pd(vzi, vzj), spin_j = _mm512_mul_pd(rj, wj);
+        const __m512d vrx = _mm512_sub_pd(_mm512_permutexvar_pd(lane, g.vx), vxj), vrz = _mm512_sub_pd(_mm512_permutexvar_pd(lane, g.vz), vzj);
+        const __m512d spin_i = _mm512_permutexvar_pd(lane, g.spin), spin_j = _mm512_mul_pd(_mm512_maskz_loadu_pd(valid, c.t_rj + t), wj);
         const __m512d normal = _mm512_sub_pd(_mm512_mul_pd(k, delta),
                                              _mm512_mul_pd(gamma, _mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vrz, nz))));
         const __m512d vt = _mm512_sub_pd(_mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(negate(vrx), nz), _mm512_mul_pd(vrz, nx)), spin_i), spin_j);
@@ -61,15 +130,11 @@ inline __m512d wrap(__m512d dx, __m512d L, __m512d half, __m512d minus_half) {
         // -copysign(capped, vt)
         const __m512i signed_ft = _mm512_or_si512(_mm512_andnot_si512(sign, _mm512_castpd_si512(capped)), _mm512_and_si512(sign, _mm512_castpd_si512(vt)));
         const __m512d tangential = _mm512_castsi512_pd(_mm512_xor_si512(signed_ft, sign));
-        _mm512_store_pd(fx, _mm512_sub_pd(_mm512_mul_pd(normal, nx), _mm512_mul_pd(tangential, nz)));
-        _mm512_store_pd(fz, _mm512_add_pd(_mm512_mul_pd(normal, nz), _mm512_mul_pd(tangential, nx)));
-        _mm512_store_pd(ft, tangential);
-        _mm512_store_pd(fn, normal);
-        _mm512_store_pd(overlap, delta);
-        for (unsigned bits = touch; bits != 0; bits &= bits - 1) {
-            const int lane = __builtin_ctz(bits), n = base + lane;
-            add_contact(in, me, s, carried, n, list[n], fx[lane], fz[lane], ft[lane], fn[lane], overlap[lane]);
-        }
+        _mm512_store_pd(c.fx + t, _mm512_sub_pd(_mm512_mul_pd(normal, nx), _mm512_mul_pd(tangential, nz)));
+        _mm512_store_pd(c.fz + t, _mm512_add_pd(_mm512_mul_pd(normal, nz), _mm512_mul_pd(tangential, nx)));
+        _mm512_store_pd(c.ft + t, tangential);
+        _mm512_store_pd(c.fn + t, normal);
+        _mm512_store_pd(c.overlap + t, delta);
     }
 }
 
@@ -103,7 +168,8 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
     const __m512d wake_force = _mm512_set1_pd(p.wake_force), half = _mm512_set1_pd(0.5);
     const __m512d planes_lo = _mm512_set1_pd(p.planes_lo), planes_hi = _mm512_set1_pd(p.planes_hi);
     const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-    alignas(64) double xs[8], zs[8], vxs[8], vzs[8], spins[8], radii[8], fx0[8], fz0[8], wake[8];
+    alignas(64) double zs[8], radii[8], fx0[8], fz0[8], wake[8];
+    BlockContacts c;
     for (long b = 0; b < count; ++b) {
         const int first = blocks[b].first;
         const __mmask8 m = static_cast<__mmask8>(blocks[b].awake);
@@ -125,13 +191,14 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
         const __mmask8 fast = _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vz, vz)), wake_speed2, _CMP_GT_OQ);
         __mmask8 near = 0;
         if (in.planes) near = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, z, planes_lo, _CMP_GT_OQ), z, planes_hi, _CMP_LT_OQ);
-        _mm512_store_pd(xs, x);
+        const BlockGrains grains{x, z, vx, vz, _mm512_mul_pd(r, w), r};
+        lay_out_lists(p, first, m, c);
+        find_touching(in, grains, c);
+        touching_forces(in, grains, c);
         _mm512_store_pd(zs, z);
-        _mm512_store_pd(vxs, vx);
-        _mm512_store_pd(vzs, vz);
-        _mm512_store_pd(spins, _mm512_mul_pd(r, w));
         _mm512_store_pd(radii, r);
         _mm512_store_pd(wake, _mm512_mul_pd(wake_force, mass));
+        int t = 0;  // the packed touching entries, grain by grain (lane order), each grain's in list order
         for (unsigned bits = m; bits != 0; bits &= bits - 1) {
             const int lane = __builtin_ctz(bits), i = first + lane;
             const auto si = static_cast<std::size_t>(i);
@@ -142,8 +209,8 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
             s.overlap = overlap;
             double carried[kMaxStressPlanes];
             for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
-            const std::size_t entries = si * static_cast<std::size_t>(p.list_capacity);
-            grain_contacts(in, p.neighbours + entries, p.list_gamma + entries, p.list_count[si], me, xs[lane], vxs[lane], vzs[lane], spins[lane], s, carried);
+            for (; t < c.touching && c.t_owner[t] == lane; ++t)
+                add_contact(in, me, s, carried, c.t_position[t], c.t_partner[t], c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
             overlap = s.overlap;
             if (me.near_planes)
                 for (std::size_t q = 0; q < in.planes; ++q) p.plane_contact[si * in.planes + q] += carried[q] * p.dt;

@@ -269,20 +269,46 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
 
 // The AVX-512 contact loop against the portable one: the whole state after settling and
 // transport, with resting grains (wake bits), the fixed bottom and stress planes in play.
+// The AVX-512 passes of the time step against the portable loops: the whole state after
+// transport, and the crossing events, bit for bit.
 TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
     if (!Simulation::contacts_use_avx512()) GTEST_SKIP() << "no AVX-512 contact loop on this CPU or build";
-    auto run = [](bool portable) {
+    auto transport = [](const SimulationConfig& c, const Grains* bed, std::uint64_t settle, bool portable) {
         Simulation::use_portable_contacts(portable);
-        Simulation sim(config(1));
-        sim.run(1500);
+        Simulation sim = bed ? Simulation(c, *bed) : Simulation(c);
+        sim.run(settle);
         sim.begin_transport();
-        sim.run(3000);
+        sim.run(8000);
         Simulation::use_portable_contacts(false);
-        EXPECT_GT(sim.budget().fixed + sim.budget().resting, 0.0);  // contacts with fixed and resting grains happened
-        return sim.save();
+        EXPECT_GT(sim.budget().fixed + sim.budget().resting, 0.0);  // contacts with fixed or resting grains
+        std::vector<char> state = sim.save();
+        for (const auto& e : sim.crossings()) {  // the crossing test is left to the portable code
+            for (const double v : {static_cast<double>(e.grain), e.t, e.x, e.z, e.vx, e.vz, static_cast<double>(e.direction)}) {
+                const char* bytes = reinterpret_cast<const char*>(&v);
+                state.insert(state.end(), bytes, bytes + sizeof v);
+            }
+        }
+        EXPECT_GT(sim.crossings().size(), 0u);
+        return std::pair{state, sim.budget().resting};
     };
-    const std::vector<char> portable = run(true), avx512 = run(false);
-    EXPECT_TRUE(portable == avx512);
+    {  // a fresh bed, one thread, the resting rule's bookkeeping on (nothing comes to rest this soon)
+        const auto portable = transport(config(1), nullptr, 1500, true), avx512 = transport(config(1), nullptr, 1500, false);
+        EXPECT_TRUE(portable.first == avx512.first);
+    }
+    // A bed settled at rest, two threads, only grains 2 d down resting (the depth test is left to
+    // the portable code too) and quick to fall asleep again: contacts with resting grains.
+    SimulationConfig quiet = config(1);
+    quiet.wind = false;
+    quiet.contact.stiffness = 2e5;
+    Simulation settle(quiet);
+    while (settle.time() < 30 && settle.awake() > 0) settle.run(500);
+    ASSERT_EQ(settle.awake(), 0u);
+    SimulationConfig c = config(2);
+    c.sleep.sleep_depth = 2;
+    c.sleep.sleep_time = 0.05;
+    const auto portable = transport(c, &settle.grains(), 0, true), avx512 = transport(c, &settle.grains(), 0, false);
+    EXPECT_GT(portable.second, 0.0);
+    EXPECT_TRUE(portable.first == avx512.first);
 }
 
 // LAMMPS-style regression: the contact law against a reference file computed independently.

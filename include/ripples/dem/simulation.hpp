@@ -141,6 +141,7 @@ public:
     // The contact loop built for AVX-512 where the CPU has it (the same bits as the portable one;
     // RIPPLES_DEM_ISA=portable or use_portable_contacts(true) asks for the portable loop).
     static bool contacts_use_avx512();
+    static constexpr int kListCapacity = 24;  // neighbour list entries per grain (a multiple of 8)
     static void use_portable_contacts(bool portable);
 
     std::vector<char> save() const;          // the complete state, for checkpoints
@@ -173,7 +174,7 @@ private:
     std::vector<AwakeBlock> blocks_;  // awake_ in blocks of eight ids, remade when awake_ changes
     bool blocks_stale_ = true;
     std::vector<int> pending_;  // grains the AVX-512 integration leaves to the portable tests
-    static constexpr int list_capacity = 24;
+    static constexpr int list_capacity = kListCapacity;
     double skin_ = 0.3;  // Verlet skin, d
     double max_radius_ = 0.5;
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
