@@ -63,6 +63,33 @@ void Simulation::remake_blocks() {
     }
     pending_.resize(blocks_.size() * 8);
     blocks_stale_ = false;
+    entries_stale_ = true;
+}
+
+void Simulation::lay_out_lists() {
+    std::size_t total = 0;
+    for (auto& b : blocks_) {
+        b.entry_begin = static_cast<std::int32_t>(total);
+        for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) total += static_cast<std::size_t>(list_count_[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
+        b.entry_count = static_cast<std::int32_t>(total) - b.entry_begin;
+    }
+    for (auto* v : {&entry_owner_, &entry_position_}) v->assign(total + 8, 0);
+    entry_partner_.assign(total + 8, 0);
+    entry_gamma_.assign(total + 8, 0.0);
+    std::size_t e = 0;
+    for (const auto& b : blocks_) {
+        for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) {
+            const int lane = __builtin_ctz(bits);
+            const auto i = static_cast<std::size_t>(b.first + lane);
+            for (int n = 0; n < list_count_[i]; ++n, ++e) {
+                entry_partner_[e] = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
+                entry_gamma_[e] = list_gamma_[i * list_capacity + static_cast<std::size_t>(n)];
+                entry_owner_[e] = static_cast<std::uint8_t>(lane);
+                entry_position_[e] = static_cast<std::uint8_t>(n);
+            }
+        }
+    }
+    entries_stale_ = false;
 }
 
 void Simulation::build_list(int i) {
@@ -105,6 +132,7 @@ void Simulation::rebuild_lists() {
 #pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)]);
     lists_stale_ = false;
+    entries_stale_ = true;
 }
 
 void Simulation::compute_forces() {
@@ -146,10 +174,11 @@ void Simulation::compute_forces() {
         p.wake_force = wake_force;
         p.planes_lo = planes_lo;
         p.planes_hi = planes_hi;
-        p.neighbours = neighbours_.data();
-        p.list_gamma = list_gamma_.data();
-        p.list_count = list_count_.data();
-        p.list_capacity = list_capacity;
+        if (entries_stale_) lay_out_lists();
+        p.entry_partner = entry_partner_.data();
+        p.entry_owner = entry_owner_.data();
+        p.entry_position = entry_position_.data();
+        p.entry_gamma = entry_gamma_.data();
         p.dt = dt;
         p.fx = fx_.data();
         p.fz = fz_.data();

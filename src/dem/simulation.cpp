@@ -163,6 +163,7 @@ void Simulation::wake(int j) {
     g_.motion[sj] = Motion::awake;
     g_.calm_time[sj] = 0;
     build_list(j);  // its cell is current: it has not moved since it fell asleep
+    entries_stale_ = true;
     woken_.push_back(j);
 }
 

@@ -25,10 +25,12 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
     double wind_dz = 1;
     double wake_speed2, wake_force;         // the resting rule's wake thresholds (force per unit mass)
     double planes_lo, planes_hi;            // a grain between these may touch across a stress plane
-    const int* neighbours;                  // list_capacity entries per grain
-    const double* list_gamma;
-    const int* list_count;
-    int list_capacity;
+    // The neighbour lists of each block's awake grains end to end (AwakeBlock::entry_begin):
+    // partner, owner (lane in the block), position in the owner's list, the pair's dashpot;
+    // eight entries of slack at the end.
+    const int* entry_partner;
+    const std::uint8_t *entry_owner, *entry_position;
+    const double* entry_gamma;
     double dt;
     double *fx, *fz, *torque, *drag_sum, *fixed_sum, *resting_sum, *plane_contact;
     std::uint8_t* contacts_out;

@@ -23,45 +23,25 @@ inline __m512d wrap(__m512d dx, __m512d L, __m512d half, __m512d minus_half) {
 }
 
 // The contacts of the awake grains of one block, as contacts_portable (contact_kernel.hpp) for
-// each: their lists laid end to end, so that eight entries of any grains fill the vector lanes
-// (a list holds about five entries, two or three of them touching). The grain's own values come
-// from the block's vectors by lane (a permute, not a gather); the touching entries are packed
-// in order, their forces computed eight at a time, then summed grain by grain in list order.
+// each: their lists laid end to end (Simulation::lay_out_lists, remade when a list or the awake
+// set changes), so that eight entries of any grains fill the vector lanes (a list holds about
+// five entries, two or three of them touching). The grain's own values come from the block's
+// vectors by lane (a permute, not a gather); the touching entries are packed in order, their
+// forces computed eight at a time, then summed grain by grain in list order.
 constexpr int kMaxEntries = 8 * Simulation::kListCapacity + 8;  // eight lists and a vector of slack
 
-struct BlockContacts {
-    alignas(64) int partner[kMaxEntries], owner[kMaxEntries], position[kMaxEntries];
-    alignas(64) double gamma[kMaxEntries];
-    int entries = 0;
-    // The touching entries, packed in entry order, and their forces.
+struct BlockContacts {  // the touching entries, packed in entry order, and their forces
     alignas(64) int t_partner[kMaxEntries], t_owner[kMaxEntries], t_position[kMaxEntries];
     alignas(64) double t_dx[kMaxEntries], t_dz[kMaxEntries], t_d2[kMaxEntries], t_rs[kMaxEntries], t_rj[kMaxEntries], t_gamma[kMaxEntries];
     alignas(64) double fx[kMaxEntries], fz[kMaxEntries], ft[kMaxEntries], fn[kMaxEntries], overlap[kMaxEntries];
+    alignas(64) double torque_arm[kMaxEntries];  // r_i F_t
     int touching = 0;
+    double largest_overlap = 0;
 };
 
 struct BlockGrains {  // the block's awake grains, lane by lane
     __m512d x, z, vx, vz, spin, r;  // spin = r w
 };
-
-[[gnu::always_inline]] inline void lay_out_lists(const ForcePass& p, int first, unsigned awake, BlockContacts& c) {
-    const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    c.entries = 0;
-    for (unsigned bits = awake; bits != 0; bits &= bits - 1) {
-        const int lane = __builtin_ctz(bits);
-        const std::size_t base = static_cast<std::size_t>(first + lane) * static_cast<std::size_t>(p.list_capacity);
-        const int n = p.list_count[first + lane];
-        // Eight at a time: the list has room for a multiple of eight, the buffer a vector of slack.
-        for (int o = 0; o < n; o += 8) {
-            const int e = c.entries + o;
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + e), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.neighbours + base + o)));
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.owner + e), _mm256_set1_epi32(lane));
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.position + e), _mm256_add_epi32(lanes, _mm256_set1_epi32(o)));
-            _mm512_storeu_pd(c.gamma + e, _mm512_loadu_pd(p.list_gamma + base + o));
-        }
-        c.entries += n;
-    }
-}
 
 inline __m256i load8(const int* v) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v)); }
 inline void store8(int* to, __m256i v) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), v); }
@@ -69,15 +49,22 @@ inline void store8(int* to, __m256i v) { _mm256_storeu_si256(reinterpret_cast<__
 // the memory form is slow on some CPUs); the lanes after them are don't-care slack.
 inline void pack(double* to, __mmask8 keep, __m512d v) { _mm512_storeu_pd(to, _mm512_maskz_compress_pd(keep, v)); }
 inline void pack(int* to, __mmask8 keep, __m256i v) { store8(to, _mm256_maskz_compress_epi32(keep, v)); }
+inline __m256i load8_bytes(const std::uint8_t* v) { return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(v))); }
 
-[[gnu::always_inline]] inline void find_touching(const ContactInputs& in, const BlockGrains& g, BlockContacts& c) {
+[[gnu::always_inline]] inline void find_touching(const ForcePass& p, const AwakeBlock& block, const BlockGrains& g, BlockContacts& c) {
+    const ContactInputs& in = p.contacts;
+    const int* partner = p.entry_partner + block.entry_begin;
+    const std::uint8_t* owner = p.entry_owner + block.entry_begin;
+    const std::uint8_t* position = p.entry_position + block.entry_begin;
+    const double* gamma = p.entry_gamma + block.entry_begin;
+    const int entries = block.entry_count;
     const __m512d L = _mm512_set1_pd(in.length), half = _mm512_set1_pd(in.half_length), minus_half = _mm512_set1_pd(-in.half_length);
     const __m512d zero = _mm512_setzero_pd();
     c.touching = 0;
-    for (int base = 0; base < c.entries; base += 8) {
-        const int left = c.entries - base;
+    for (int base = 0; base < entries; base += 8) {
+        const int left = entries - base;
         const __mmask8 valid = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
-        const __m256i j = load8(c.partner + base), own = load8(c.owner + base);
+        const __m256i j = load8(partner + base), own = load8_bytes(owner + base);
         const __m512i lane = _mm512_cvtepi32_epi64(own);
         const __m512d xj = _mm512_mask_i32gather_pd(zero, valid, j, in.x, 8);
         const __m512d zj = _mm512_mask_i32gather_pd(zero, valid, j, in.z, 8);
@@ -92,13 +79,13 @@ inline void pack(int* to, __mmask8 keep, __m256i v) { store8(to, _mm256_maskz_co
         const int t = c.touching;
         pack(c.t_partner + t, touch, j);
         pack(c.t_owner + t, touch, own);
-        pack(c.t_position + t, touch, load8(c.position + base));
+        pack(c.t_position + t, touch, load8_bytes(position + base));
         pack(c.t_dx + t, touch, dx);
         pack(c.t_dz + t, touch, dz);
         pack(c.t_d2 + t, touch, d2);
         pack(c.t_rs + t, touch, rs);
         pack(c.t_rj + t, touch, rj);
-        pack(c.t_gamma + t, touch, _mm512_loadu_pd(c.gamma + base));
+        pack(c.t_gamma + t, touch, _mm512_loadu_pd(gamma + base));
         c.touching += __builtin_popcount(touch);
     }
 }
@@ -107,6 +94,7 @@ inline void pack(int* to, __mmask8 keep, __m256i v) { store8(to, _mm256_maskz_co
 [[gnu::always_inline]] inline void touching_forces(const ContactInputs& in, const BlockGrains& g, BlockContacts& c) {
     const __m512d k = _mm512_set1_pd(in.stiffness), mu = _mm512_set1_pd(in.friction), zero = _mm512_setzero_pd();
     const __m512i sign = _mm512_set1_epi64(INT64_MIN);
+    __m512d largest = zero;
     for (int t = 0; t < c.touching; t += 8) {
         const int left = c.touching - t;
         const __mmask8 valid = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
@@ -135,7 +123,13 @@ inline void pack(int* to, __mmask8 keep, __m256i v) { store8(to, _mm256_maskz_co
         _mm512_store_pd(c.ft + t, tangential);
         _mm512_store_pd(c.fn + t, normal);
         _mm512_store_pd(c.overlap + t, delta);
+        _mm512_store_pd(c.torque_arm + t, _mm512_mul_pd(_mm512_permutexvar_pd(lane, g.r), tangential));
+        largest = _mm512_mask_max_pd(largest, valid, delta, largest);
     }
+    alignas(64) double lanes[8];
+    _mm512_store_pd(lanes, largest);
+    c.largest_overlap = 0;
+    for (const double d : lanes) c.largest_overlap = d > c.largest_overlap ? d : c.largest_overlap;
 }
 
 // WindColumn::at for eight heights: linear to 0 at the wall below the first cell centre,
@@ -170,6 +164,11 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
     const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
     alignas(64) double zs[8], radii[8], fx0[8], fz0[8], wake[8];
     BlockContacts c;
+    struct {  // each lane's sums, stored together at the end of the block
+        alignas(64) double fx[8], fz[8], torque[8], fixed[8], resting[8];
+        alignas(64) int contacts[8];
+        alignas(64) std::uint32_t wakes[8];
+    } sums{};
     for (long b = 0; b < count; ++b) {
         const int first = blocks[b].first;
         const __mmask8 m = static_cast<__mmask8>(blocks[b].awake);
@@ -192,8 +191,7 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
         __mmask8 near = 0;
         if (in.planes) near = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, z, planes_lo, _CMP_GT_OQ), z, planes_hi, _CMP_LT_OQ);
         const BlockGrains grains{x, z, vx, vz, _mm512_mul_pd(r, w), r};
-        lay_out_lists(p, first, m, c);
-        find_touching(in, grains, c);
+        find_touching(p, blocks[b], grains, c);
         touching_forces(in, grains, c);
         _mm512_store_pd(zs, z);
         _mm512_store_pd(radii, r);
@@ -201,27 +199,59 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
         int t = 0;  // the packed touching entries, grain by grain (lane order), each grain's in list order
         for (unsigned bits = m; bits != 0; bits &= bits - 1) {
             const int lane = __builtin_ctz(bits), i = first + lane;
-            const auto si = static_cast<std::size_t>(i);
-            const Grain me{zs[lane], radii[lane], wake[lane], (fast >> lane & 1) != 0, (near >> lane & 1) != 0};
-            ContactSums s;
-            s.fx = fx0[lane];
-            s.fz = fz0[lane];
-            s.overlap = overlap;
-            double carried[kMaxStressPlanes];
-            for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
-            for (; t < c.touching && c.t_owner[t] == lane; ++t)
-                add_contact(in, me, s, carried, c.t_position[t], c.t_partner[t], c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
-            overlap = s.overlap;
-            if (me.near_planes)
+            const int t0 = t;
+            if (near >> lane & 1) {  // add_contact with the stress planes
+                const auto si = static_cast<std::size_t>(i);
+                const Grain me{zs[lane], radii[lane], wake[lane], (fast >> lane & 1) != 0, true};
+                ContactSums s;
+                s.fx = fx0[lane];
+                s.fz = fz0[lane];
+                double carried[kMaxStressPlanes];
+                for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
+                for (; t < c.touching && c.t_owner[t] == lane; ++t)
+                    add_contact(in, me, s, carried, c.t_position[t], c.t_partner[t], c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
                 for (std::size_t q = 0; q < in.planes; ++q) p.plane_contact[si * in.planes + q] += carried[q] * p.dt;
-            p.fx[si] = s.fx;
-            p.fz[si] = s.fz;
-            p.torque[si] = s.torque;
-            p.fixed_sum[si] += s.fixed_x * p.dt;
-            p.resting_sum[si] += s.resting_x * p.dt;
-            p.contacts_out[si] = static_cast<std::uint8_t>(s.contacts > 255 ? 255 : s.contacts);
-            p.wake_mask[si] = s.wakes;
+                sums.fx[lane] = s.fx;
+                sums.fz[lane] = s.fz;
+                sums.torque[lane] = s.torque;
+                sums.fixed[lane] = s.fixed_x;
+                sums.resting[lane] = s.resting_x;
+                sums.wakes[lane] = s.wakes;
+            } else {  // add_contact's sums in its order; the overlap is in c.largest_overlap
+                double fx = fx0[lane], fz = fz0[lane], torque = 0, fixed = 0, resting = 0;
+                std::uint32_t wakes = 0;
+                const bool fast_i = (fast >> lane & 1) != 0;
+                const double wake_i = wake[lane];
+                for (; t < c.touching && c.t_owner[t] == lane; ++t) {
+                    fx += c.fx[t];
+                    fz += c.fz[t];
+                    torque -= c.torque_arm[t];
+                    const Motion mj = in.motion[c.t_partner[t]];
+                    if (mj == Motion::fixed) fixed += c.fx[t];
+                    else if (mj == Motion::asleep) {
+                        resting += c.fx[t];
+                        if (fast_i || c.fn[t] > wake_i) wakes |= 1u << c.t_position[t];
+                    }
+                }
+                sums.fx[lane] = fx;
+                sums.fz[lane] = fz;
+                sums.torque[lane] = torque;
+                sums.fixed[lane] = fixed;
+                sums.resting[lane] = resting;
+                sums.wakes[lane] = wakes;
+            }
+            sums.contacts[lane] = t - t0;
         }
+        if (c.largest_overlap > overlap) overlap = c.largest_overlap;
+        const __m512d dt = _mm512_set1_pd(p.dt);
+        _mm512_mask_storeu_pd(p.fx + first, m, _mm512_load_pd(sums.fx));
+        _mm512_mask_storeu_pd(p.fz + first, m, _mm512_load_pd(sums.fz));
+        _mm512_mask_storeu_pd(p.torque + first, m, _mm512_load_pd(sums.torque));
+        _mm512_mask_storeu_pd(p.fixed_sum + first, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.fixed_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.fixed), dt)));
+        _mm512_mask_storeu_pd(p.resting_sum + first, m,
+                              _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.resting_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.resting), dt)));
+        _mm256_mask_cvtepi32_storeu_epi8(p.contacts_out + first, m, _mm256_min_epi32(load8(sums.contacts), _mm256_set1_epi32(255)));
+        _mm256_mask_storeu_epi32(p.wake_mask + first, m, _mm256_load_si256(reinterpret_cast<const __m256i*>(sums.wakes)));
     }
     return overlap;
 }
@@ -288,11 +318,18 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
             if (p.sleep_depth <= 0) asleep = ready;
             else deep = _mm512_mask_cmp_pd_mask(ready, z, deep_below, _CMP_LT_OQ);
         }
-        for (unsigned bits = m; bits != 0; bits &= bits - 1) {
-            const int lane = __builtin_ctz(bits), i = first + lane;
-            const unsigned f = (band >> lane & 1u) * kPendingCrossing | (near_planes >> lane & 1u) * 2u | (asleep >> lane & 1u) * 4u | (deep >> lane & 1u) * kPendingDepth;
-            p.flags[i] = static_cast<std::uint8_t>(f);
-            if (f & (kPendingCrossing | kPendingDepth)) pending[out.pending++] = i;
+        const __m256i none = _mm256_setzero_si256();
+        __m256i f = _mm256_mask_mov_epi32(none, band, _mm256_set1_epi32(kPendingCrossing));
+        f = _mm256_mask_or_epi32(f, near_planes, f, _mm256_set1_epi32(2));
+        f = _mm256_mask_or_epi32(f, asleep, f, _mm256_set1_epi32(4));
+        f = _mm256_mask_or_epi32(f, deep, f, _mm256_set1_epi32(kPendingDepth));
+        _mm256_mask_cvtepi32_storeu_epi8(p.flags + first, m, f);
+        const __mmask8 left = __mmask8(band | deep);
+        if (left) {
+            const int n = __builtin_popcount(left);  // (a masked store: the array has room for exactly these)
+            const __m256i ids = _mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+            _mm256_mask_storeu_epi32(pending + out.pending, __mmask8((1u << n) - 1u), _mm256_maskz_compress_epi32(left, ids));
+            out.pending += n;
         }
         if (bad) out.bad = first + 31 - __builtin_clz(bad);
     }

@@ -58,6 +58,7 @@ inline constexpr std::size_t kMaxStressPlanes = 16;
 struct AwakeBlock {
     std::int32_t first;
     std::uint32_t awake;
+    std::int32_t entry_begin = 0, entry_count = 0;  // their neighbour lists laid end to end (Simulation::lay_out_lists)
 };
 
 struct SimulationConfig {
@@ -162,6 +163,7 @@ private:
     void fall_asleep(int grain);
     void merge_awake();
     void remake_blocks();
+    void lay_out_lists();
 
     SimulationConfig config_;
     Grains g_;
@@ -174,6 +176,11 @@ private:
     std::vector<AwakeBlock> blocks_;  // awake_ in blocks of eight ids, remade when awake_ changes
     bool blocks_stale_ = true;
     std::vector<int> pending_;  // grains the AVX-512 integration leaves to the portable tests
+    // The blocks' lists end to end for the AVX-512 force pass, remade when a list or the blocks change.
+    std::vector<int> entry_partner_;
+    std::vector<std::uint8_t> entry_owner_, entry_position_;
+    std::vector<double> entry_gamma_;
+    bool entries_stale_ = true;
     static constexpr int list_capacity = kListCapacity;
     double skin_ = 0.3;  // Verlet skin, d
     double max_radius_ = 0.5;
