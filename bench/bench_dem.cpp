@@ -10,8 +10,8 @@
 //                             (validation/dem_resting); columns = 1 keeps
 //                             make_bed's memory order (columns along x), 0 re-sorts the same
 //                             grains into rows (the order before columns: the baseline);
-//                             portable = 1 runs the portable contact loop instead of the AVX-512
-//                             one (the same bits; the baseline for it)
+//                             portable = 1 runs the portable loops instead of the AVX-512
+//                             time step (the same bits; the baseline for it)
 //   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
 //                             started at the full u*), every grain integrated (sleep = 0, the
 //                             default of `ripples dem`), with the resting rule (sleep = 1), with

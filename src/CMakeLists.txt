@@ -54,9 +54,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
   target_sources(ripples PRIVATE splash/automaton_stage_avx2.cpp)
   set_source_files_properties(splash/automaton_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
   set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
-  # The DEM's time step for AVX-512 likewise (src/dem/step_kernel_avx512.cpp; F, VL, BW, DQ as
-  # every AVX-512 CPU since Skylake-SP has); GCC 12 warns falsely about the undefined vectors
-  # inside its own AVX-512 intrinsics' headers.
+endif()
+# The DEM's time step for AVX-512 likewise (src/dem/step_kernel_avx512.cpp; F, VL, BW, DQ as
+# every AVX-512 CPU since Skylake-SP has), in native builds too: the compiler does not write
+# these passes from the portable loops. GCC 12 warns falsely about the undefined vectors inside
+# its own AVX-512 intrinsics' headers.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(ripples PRIVATE dem/step_kernel_avx512.cpp)
   set_source_files_properties(dem/step_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")

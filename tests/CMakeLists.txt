@@ -13,7 +13,7 @@ add_executable(ripples_unit_tests
   unit/test_dem.cpp
 )
 target_link_libraries(ripples_unit_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
-target_compile_definitions(ripples_unit_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(ripples_unit_tests PRIVATE RIPPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" $<$<BOOL:${RIPPLES_NATIVE}>:RIPPLES_NATIVE_BUILD>)
 gtest_discover_tests(ripples_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # CLI contract: exit status, messages and --summary, run as a user would.

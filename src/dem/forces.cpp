@@ -30,7 +30,8 @@ std::atomic<bool> portable_requested{[] {
     const char* isa = std::getenv("RIPPLES_DEM_ISA");
     return isa != nullptr && std::strcmp(isa, "portable") == 0;
 }()};
-constexpr long kChunk = 32;  // blocks per parallel work item
+// Blocks per parallel work item: at most 32, and four items per thread at least (small beds).
+long chunk_size(long blocks, int threads) { return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L); }
 }  // namespace
 
 void use_portable(bool portable) { portable_requested = portable; }
@@ -189,11 +190,12 @@ void Simulation::compute_forces() {
         p.plane_contact = PLANE_CONTACT;
         p.contacts_out = contacts_.data();
         p.wake_mask = wake_mask_.data();
-        const auto blocks = static_cast<long>(blocks_.size()), chunks = (blocks + kernel::kChunk - 1) / kernel::kChunk;
+        const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+        const long chunks = (blocks + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
         for (long c = 0; c < chunks; ++c) {
-            const long b0 = c * kernel::kChunk;
-            overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(kernel::kChunk, blocks - b0), overlap);
+            const long b0 = c * chunk;
+            overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
         }
         max_overlap_ = overlap;
         return;
@@ -278,12 +280,13 @@ void Simulation::integrate() {
         p.sleep_depth = sleep_depth;
         // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
         p.deep_below = surface_.highest() - sleep_depth + 1e-9;
-        const auto blocks = static_cast<long>(blocks_.size()), chunks = (blocks + kernel::kChunk - 1) / kernel::kChunk;
+        const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+        const long chunks = (blocks + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
         for (long c = 0; c < chunks; ++c) {
-            const long b0 = c * kernel::kChunk;
+            const long b0 = c * chunk;
             int* pending = pending_.data() + b0 * 8;
-            const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(kernel::kChunk, blocks - b0), pending);
+            const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
             moved = std::max(moved, r.moved);
             bad = std::max(bad, r.bad);
             for (int n = 0; n < r.pending; ++n) {  // the tests of the portable loop below

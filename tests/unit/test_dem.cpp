@@ -267,12 +267,14 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
     EXPECT_EQ(one.grains().x, two.grains().x);
 }
 
-// The AVX-512 contact loop against the portable one: the whole state after settling and
-// transport, with resting grains (wake bits), the fixed bottom and stress planes in play.
 // The AVX-512 passes of the time step against the portable loops: the whole state after
-// transport, and the crossing events, bit for bit.
+// transport, and the crossing events, bit for bit, with resting grains (wake bits), the fixed
+// bottom and stress planes in play.
 TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
-    if (!Simulation::contacts_use_avx512()) GTEST_SKIP() << "no AVX-512 contact loop on this CPU or build";
+    if (!Simulation::contacts_use_avx512()) GTEST_SKIP() << "no AVX-512 time step on this CPU or build";
+#ifdef RIPPLES_NATIVE_BUILD
+    GTEST_SKIP() << "-march=native: the portable loops may be contracted to FMA";
+#endif
     auto transport = [](const SimulationConfig& c, const Grains* bed, std::uint64_t settle, bool portable) {
         Simulation::use_portable_contacts(portable);
         Simulation sim = bed ? Simulation(c, *bed) : Simulation(c);

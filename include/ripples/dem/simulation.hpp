@@ -139,8 +139,8 @@ public:
     std::vector<double> plane_momentum() const;
     std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
 
-    // The contact loop built for AVX-512 where the CPU has it (the same bits as the portable one;
-    // RIPPLES_DEM_ISA=portable or use_portable_contacts(true) asks for the portable loop).
+    // The time step's passes built for AVX-512, used where the CPU has it (the same bits as the
+    // portable loops; RIPPLES_DEM_ISA=portable or use_portable_contacts(true) asks for those).
     static bool contacts_use_avx512();
     static constexpr int kListCapacity = 24;  // neighbour list entries per grain (a multiple of 8)
     static void use_portable_contacts(bool portable);
