@@ -6,7 +6,7 @@
 # long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
 # Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
 # */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
-# Rerun: bash validation/dem_transport/run.sh        (about 55 min; Titan alone 18 min on 2 threads)
+# Rerun: bash validation/dem_transport/run.sh        (about 70 min; Titan alone 18 min on 2 threads)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -33,7 +33,10 @@ done
 # Finite size: at Theta = 0.013 transport on the 200 d bed dies; a bed 4x longer carries 4x more
 # grains in flight, whose fluctuations die out less easily (not part of the sweep's fit).
 run earth-long-0.013 earth 800 400 --shields 0.013 --wind-start 1
+# Closer to threshold on a bed 8x longer (seventh session, with the faster kernel; --threads 2
+# leaves the result unchanged): whether the model sustains the paper's rarefied ~1/50 d^-2 there.
+run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads 2
 "$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{13,14,17,20,25} "$here"/earth-long-0.013 "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
+"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{13,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
