@@ -32,7 +32,7 @@ namespace ripples::dem {
 struct SleepRule {
     // Off by default: with resting grains Earth's short hops come out flatter (cot theta at 1 d
     // -18 %, <n_up> -4 %, 2-3 standard errors over three seeds; validation/dem_resting), so the
-    // rule is not shown to leave the splash unchanged; on, a run is about twice as fast.
+    // rule is not shown to leave the splash unchanged; on, Earth transport runs 1.6x faster.
     bool enabled = false;
     double sleep_speed = 0.05;  // sqrt(g d)
     double sleep_time = 0.5;    // sqrt(d/g)
