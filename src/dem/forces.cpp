@@ -74,17 +74,18 @@ void Simulation::lay_out_lists() {
         for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) total += static_cast<std::size_t>(list_count_[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
         b.entry_count = static_cast<std::int32_t>(total) - b.entry_begin;
     }
-    for (auto* v : {&entry_owner_, &entry_position_}) v->assign(total + 8, 0);
-    entry_partner_.assign(total + 8, 0);
-    entry_gamma_.assign(total + 8, 0.0);
+    // Every entry below total is written next; the eight of slack are only read into masked lanes.
+    for (auto* v : {&entry_owner_, &entry_position_}) v->resize(total + 8, 0);
+    entry_partner_.resize(total + 8, 0);
+    entry_gamma_.resize(total + 8, 0.0);
     std::size_t e = 0;
     for (const auto& b : blocks_) {
         for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) {
             const int lane = __builtin_ctz(bits);
             const auto i = static_cast<std::size_t>(b.first + lane);
             for (int n = 0; n < list_count_[i]; ++n, ++e) {
-                entry_partner_[e] = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
-                entry_gamma_[e] = list_gamma_[i * list_capacity + static_cast<std::size_t>(n)];
+                entry_partner_[e] = neighbours_[i * kListCapacity + static_cast<std::size_t>(n)];
+                entry_gamma_[e] = list_gamma_[i * kListCapacity + static_cast<std::size_t>(n)];
                 entry_owner_[e] = static_cast<std::uint8_t>(lane);
                 entry_position_[e] = static_cast<std::uint8_t>(n);
             }
@@ -97,8 +98,8 @@ void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
     const double xi = g_.x[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
-    int* out = &neighbours_[si * list_capacity];
-    double* out_gamma = &list_gamma_[si * list_capacity];
+    int* out = &neighbours_[si * kListCapacity];
+    double* out_gamma = &list_gamma_[si * kListCapacity];
     int count = 0;
     CellGrid::Neighbour nb[9];
     const int nn = cells_.neighbours(cells_.cell_of(xi, zi), nb);
@@ -112,7 +113,7 @@ void Simulation::build_list(int i) {
             // (r_i + r_j) + skin: the same sum from either side, so two lists made at once are symmetric.
             const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + skin_;
             if (dx * dx + dz * dz >= r * r) continue;
-            if (count == list_capacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
+            if (count == kListCapacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
             // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
             const double meff = g_.motion[sj] == Motion::fixed ? mi : mi * g_.mass[sj] / (mi + g_.mass[sj]);
             out_gamma[count] = two_zeta_sqrt_k * std::sqrt(meff);
@@ -225,8 +226,8 @@ void Simulation::compute_forces() {
         c.wake_force = wake_force * mi;
         c.near_planes = planes && zi > planes_lo && zi < planes_hi;
         for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-        const int* list = &neighbours_[si * list_capacity];
-        const double* list_gamma = &list_gamma_[si * list_capacity];
+        const int* list = &neighbours_[si * kListCapacity];
+        const double* list_gamma = &list_gamma_[si * kListCapacity];
         kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
         overlap = c.sums.overlap;
         if (c.near_planes)

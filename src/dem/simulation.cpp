@@ -136,8 +136,8 @@ void Simulation::allocate_work_arrays() {
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
-    neighbours_.assign(n * list_capacity, -1);
-    list_gamma_.assign(n * list_capacity, 0.0);
+    neighbours_.assign(n * kListCapacity, -1);
+    list_gamma_.assign(n * kListCapacity, 0.0);
     list_count_.assign(n, 0);
     plane_contact_.assign(n * config_.stress_planes.size(), 0.0);
     lists_stale_ = true;
@@ -278,7 +278,7 @@ void Simulation::bookkeeping() {
             const std::uint32_t mask = wake_mask_[i];
             wake_mask_[i] = 0;
             for (int n = 0; n < list_count_[i]; ++n) {
-                const int j = neighbours_[i * list_capacity + static_cast<std::size_t>(n)];
+                const int j = neighbours_[i * kListCapacity + static_cast<std::size_t>(n)];
                 const auto sj = static_cast<std::size_t>(j);
                 const double depth = config_.sleep.wake_depth;
                 if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && (depth == 0 || surface_.at(g_.x[sj]) - g_.z[sj] < depth)) wake(j);

@@ -49,7 +49,7 @@ void Simulation::restore(const std::vector<char>& state) {
     SimulationAccess::visit(r, *this);
     const std::size_t n = g_.size();
     if (cells_.links().size() != n || g_.z.size() != n) throw InputError("dem checkpoint: inconsistent grain arrays");
-    if (neighbours_.size() != n * list_capacity || drag_sum_.size() != n || plane_contact_.size() != n * config_.stress_planes.size()) throw InputError("dem checkpoint: inconsistent work arrays");
+    if (neighbours_.size() != n * kListCapacity || drag_sum_.size() != n || plane_contact_.size() != n * config_.stress_planes.size()) throw InputError("dem checkpoint: inconsistent work arrays");
     for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);

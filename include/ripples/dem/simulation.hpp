@@ -181,7 +181,6 @@ private:
     std::vector<std::uint8_t> entry_owner_, entry_position_;
     std::vector<double> entry_gamma_;
     bool entries_stale_ = true;
-    static constexpr int list_capacity = kListCapacity;
     double skin_ = 0.3;  // Verlet skin, d
     double max_radius_ = 0.5;
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
