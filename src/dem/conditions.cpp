@@ -36,9 +36,37 @@ Conditions conditions_from_params(const io::Params& p) {
     return c;
 }
 
+namespace {
+
+// Restitution of a head-on collision under the spring-dashpot with no tension, damping ratio zeta
+// (time in 1/omega_0): x = e^{-zeta t} sin(w t) / w, v = e^{-zeta t} (cos w t - (zeta/w) sin w t),
+// w = sqrt(1 - zeta^2), and the grains part when the force x + 2 zeta v reaches zero, which happens
+// in (pi/2w, pi/w] for zeta < 1/sqrt(2) (Schwager & Poschel 2007, Granular Matter 9, 465).
+double restitution_without_tension(double zeta) {
+    const double w = std::sqrt(1.0 - zeta * zeta);
+    auto velocity = [&](double t) { return std::exp(-zeta * t) * (std::cos(w * t) - zeta / w * std::sin(w * t)); };
+    auto force = [&](double t) { return std::exp(-zeta * t) * std::sin(w * t) / w + 2.0 * zeta * velocity(t); };
+    double lo = 0.5 * std::numbers::pi / w, hi = std::numbers::pi / w;
+    for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (force(mid) > 0 ? lo : hi) = mid;
+    }
+    return -velocity(hi);
+}
+
+}  // namespace
+
+double ContactLaw::lowest_restitution() { return restitution_without_tension(kLargestDampingRatio); }
+
 double ContactLaw::damping_ratio() const {
-    const double le = std::log(restitution);
-    return -le / std::sqrt(std::numbers::pi * std::numbers::pi + le * le);
+    if (restitution >= 1.0) return 0.0;
+    // restitution_without_tension falls monotonically from 1 at zeta = 0: bisect for e_n.
+    double lo = 0.0, hi = kLargestDampingRatio;
+    for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (restitution_without_tension(mid) > restitution ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 double ContactLaw::dashpot(double reduced_mass) const {
@@ -55,7 +83,8 @@ void ContactLaw::validate() const {
         throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
     };
     if (!(std::isfinite(stiffness) && stiffness >= 0)) fail("stiffness", stiffness, ">= 0 (0 = automatic)");
-    if (!(restitution > 0 && restitution <= 1)) fail("restitution", restitution, "in (0, 1]");
+    if (!(restitution >= lowest_restitution() && restitution <= 1))
+        fail("restitution", restitution, "in [0.21, 1] (a spring-dashpot without tension restitutes no less)");
     if (!(friction >= 0 && std::isfinite(friction))) fail("friction", friction, ">= 0");
 }
 

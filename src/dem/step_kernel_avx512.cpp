@@ -111,10 +111,11 @@ inline __m256i load8_bytes(const std::uint8_t* v) { return _mm256_cvtepu8_epi32(
         const __m512d delta = _mm512_sub_pd(rs, dist);
         const __m512d vrx = _mm512_sub_pd(_mm512_permutexvar_pd(lane, g.vx), vxj), vrz = _mm512_sub_pd(_mm512_permutexvar_pd(lane, g.vz), vzj);
         const __m512d spin_i = _mm512_permutexvar_pd(lane, g.spin), spin_j = _mm512_mul_pd(_mm512_maskz_loadu_pd(valid, c.t_rj + t), wj);
-        const __m512d normal = _mm512_sub_pd(_mm512_mul_pd(k, delta),
-                                             _mm512_mul_pd(gamma, _mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vrz, nz))));
+        // max(raw, 0) gives +0 for raw = -0 or NaN, as raw > 0 ? raw : 0 does.
+        const __m512d normal = _mm512_max_pd(_mm512_sub_pd(_mm512_mul_pd(k, delta),
+                                             _mm512_mul_pd(gamma, _mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vrz, nz)))), zero);
         const __m512d vt = _mm512_sub_pd(_mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(negate(vrx), nz), _mm512_mul_pd(vrz, nx)), spin_i), spin_j);
-        const __m512d capped = _mm512_min_pd(_mm512_mul_pd(gamma, absolute(vt)), _mm512_mul_pd(mu, absolute(normal)));  // viscous < coulomb ? viscous : coulomb
+        const __m512d capped = _mm512_min_pd(_mm512_mul_pd(gamma, absolute(vt)), _mm512_mul_pd(mu, normal));  // viscous < coulomb ? viscous : coulomb
         // -copysign(capped, vt)
         const __m512i signed_ft = _mm512_or_si512(_mm512_andnot_si512(sign, _mm512_castpd_si512(capped)), _mm512_and_si512(sign, _mm512_castpd_si512(vt)));
         const __m512d tangential = _mm512_castsi512_pd(_mm512_xor_si512(signed_ft, sign));

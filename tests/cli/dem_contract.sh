@@ -10,7 +10,7 @@ printf '[transport]\nmu = 750\nalpha = 0\nl_min = 0.1\ngamma_n = 0.4\ngamma_eps 
 expect_exit 0 'sqrt\(d/g\)' -- "$bin" dem --help
 expect_exit 2 'needs a \[planet\] table' -- "$bin" dem --params "$tmp/noplanet.toml" --out "$tmp/x"
 expect_exit 2 'length = 5: must be in \[20, 1e6\] d' -- "$bin" dem --params "$p" --out "$tmp/x" --length 5
-expect_exit 2 'restitution = 1.5: must be in \(0, 1\]' -- "$bin" dem --params "$p" --out "$tmp/x" --restitution 1.5
+expect_exit 2 'restitution = 1.5: must be in \[0.21, 1\]' -- "$bin" dem --params "$p" --out "$tmp/x" --restitution 1.5
 expect_exit 2 'wavelength = 70: must be a divisor of the length' -- "$bin" dem --params "$p" --out "$tmp/x" --length 200 --wavelength 70 --amplitude 1
 expect_exit 2 'dt = 0.05: must be at most 1/8 of the contact time' -- "$bin" dem --params "$p" --out "$tmp/x" --dt 0.05
 expect_exit 2 'shields' -- "$bin" dem --params "$p" --out "$tmp/x" --shields -1

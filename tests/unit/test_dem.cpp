@@ -33,7 +33,9 @@ double overlap(const Grains& g) {
 }  // namespace
 
 TEST(DemContact, BinaryCollisionRestitution) {
+    for (bool portable : {true, false})
     for (double e : {0.9, 0.5}) {
+        Simulation::use_portable_contacts(portable);  // both force passes (AVX-512 where the CPU has it)
         SimulationConfig c = quiet_config();
         c.contact.restitution = e;
         Grains g;
@@ -41,6 +43,8 @@ TEST(DemContact, BinaryCollisionRestitution) {
         g.add(21.2, 30.0, 0.45, Motion::awake);  // unequal sizes: the reduced mass matters
         g.vx[0] = 1.0;
         g.vx[1] = -1.0;
+        const double m0 = g.mass[0], m1 = g.mass[1];
+        c.time_step = c.contact.contact_time(m0 * m1 / (m0 + m1)) / 400;  // the law's restitution, not the integrator's error
         Simulation sim(c, g);
         bool touched = false;
         for (int s = 0; s < 200000; ++s) {
@@ -51,11 +55,13 @@ TEST(DemContact, BinaryCollisionRestitution) {
         ASSERT_TRUE(touched);
         const Grains& a = sim.grains();
         const double restitution = (a.vx[1] - a.vx[0]) / 2.0;
-        // Symplectic Euler at dt = t_c/20: the error is O(dt/t_c) ~ 1 %.
-        EXPECT_NEAR(restitution, e, 0.01 * e) << "e_n = " << e;
+        // The damping ratio is set for e_n without tension (Schwager & Poschel); with the dashpot
+        // allowed to pull, e = 0.5 would come out 0.44. Symplectic Euler at dt = t_c/400: 0.1 %.
+        EXPECT_NEAR(restitution, e, 0.005 * e) << "e_n = " << e << (portable ? " (portable passes)" : "");
         // Momentum conserved exactly by the pair forces.
         EXPECT_NEAR(a.mass[0] * a.vx[0] + a.mass[1] * a.vx[1], a.mass[0] - a.mass[1], 1e-9);
     }
+    Simulation::use_portable_contacts(false);
 }
 
 TEST(DemContact, GrainOnFixedGrainRestitution) {
@@ -313,7 +319,7 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
     EXPECT_TRUE(portable.first == avx512.first);
 }
 
-// LAMMPS-style regression: the contact law against a reference file computed independently.
+// LAMMPS-style regression: the contact law against tests/reference/dem_contact_force.py.
 #include <fstream>
 #include <sstream>
 
@@ -333,7 +339,31 @@ TEST(DemContact, ForceLawMatchesReferenceFile) {
             EXPECT_NEAR(got, want, 1e-12 * (1 + std::abs(want))) << line;
         ++rows;
     }
-    EXPECT_EQ(rows, 6);
+    EXPECT_EQ(rows, 7);
+}
+
+// Over random contacts: the normal force never pulls, the tangential force never exceeds
+// mu F_n and never drives the slip.
+TEST(DemContact, NoTensionAndCoulombCapOverRandomContacts) {
+    std::uint64_t state = 12345;
+    auto uniform = [&](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    int pulling_dashpots = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const double angle = uniform(0, 2 * std::numbers::pi), nx = std::cos(angle), nz = std::sin(angle);
+        const double delta = uniform(0, 0.01), vrx = uniform(-30, 30), vrz = uniform(-30, 30);
+        const double si = uniform(-5, 5), sj = uniform(-5, 5), gamma = uniform(1, 50);
+        const PairForce f = contact_force(nx, nz, delta, vrx, vrz, si, sj, 7.1e5, gamma, 0.5);
+        pulling_dashpots += 7.1e5 * delta - gamma * (vrx * nx + vrz * nz) < 0;
+        ASSERT_GE(f.normal, 0.0);
+        EXPECT_LE(std::abs(f.torque_arm_force), 0.5 * f.normal * (1 + 1e-12));
+        const double vt = -vrx * nz + vrz * nx - si - sj;
+        EXPECT_LE(f.torque_arm_force * vt, 0.0);
+        EXPECT_NEAR(f.fx * nx + f.fz * nz, f.normal, 1e-9 * (1 + f.normal));
+    }
+    EXPECT_GT(pulling_dashpots, 1000);  // the sample does reach the contacts that would pull
 }
 
 TEST(DemBed, PeriodicImagesKeepPathsContinuous) {
