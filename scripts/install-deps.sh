@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libgsl-dev libeigen3-dev libfftw3-dev libcli11-dev libtomlplusplus-dev libnetcdf-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
-  python3-matplotlib python3-numpy python3-netcdf4
+  python3-matplotlib python3-numpy python3-scipy python3-netcdf4
 )
 # --with-lammps: also LAMMPS (GRANULAR package), the baseline of bench/compare_lammps.sh.
 [[ "${1:-}" == "--with-lammps" ]] && packages+=(lammps)

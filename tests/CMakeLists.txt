@@ -34,3 +34,11 @@ gtest_discover_tests(ripples_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(ripples_dem_physics_tests physics/test_dem_physics.cpp)
 target_link_libraries(ripples_dem_physics_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
 gtest_discover_tests(ripples_dem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics TIMEOUT 600)
+
+# The committed dispersion references are what the independent Python evaluation gives.
+find_program(RIPPLES_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(RIPPLES_SYSTEM_PYTHON)
+  add_test(NAME reference.dispersion_independent
+           COMMAND ${RIPPLES_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/dispersion_reference.py --check)
+  set_tests_properties(reference.dispersion_independent PROPERTIES LABELS cli)
+endif()

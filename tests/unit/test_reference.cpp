@@ -1,13 +1,13 @@
-// Regression against reference files, one per planet (LAMMPS force-style tests): sigma and c
-// at fixed wavelengths, as computed when the file was made. Regenerate after an intended
-// change with  RIPPLES_UPDATE_REFERENCE=1 ./ripples_unit_tests --gtest_filter='Reference*'
+// The dispersion relation against reference files, one per planet and lag model (LAMMPS
+// force-style tests): sigma and c at fixed wavelengths, evaluated independently of libripples by
+// tests/reference/dispersion_reference.py (QUADPACK quadrature of the SI formula, written out
+// from the paper). Rerun that script, not this test, to regenerate them.
 #include "ripples/dispersion/dispersion_relation.hpp"
 #include "ripples/io/params.hpp"
 #include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -15,25 +15,14 @@ using namespace ripples;
 
 namespace {
 const double kLambdas[] = {10, 20, 50, 100, 150, 200, 300, 500, 1000, 3000, 10000, 1e5};
-// Within each method's own accuracy: the closed form is exact to rounding, the quadrature path
-// (used for exact lag transforms) to ~1e-7, so a change of method details moves it at that level.
-double tolerance(dispersion::LagModel lag) { return lag == dispersion::LagModel::first_order ? 1e-10 : 1e-6; }
+// The closed form (first-order lag) agrees with the independent quadrature to 1e-8 at every
+// wavelength; the Filon-Legendre path (exact lag transforms) to its own accuracy, ~3e-8 at 10 d.
+double tolerance(dispersion::LagModel lag) { return lag == dispersion::LagModel::first_order ? 1e-8 : 2e-7; }
 
 void check_reference(const std::string& planet, dispersion::LagModel lag) {
     const std::string file = std::string(RIPPLES_SOURCE_DIR) + "/tests/reference/dispersion_" + planet + "_" +
                              dispersion::to_string(lag) + ".csv";
     const dispersion::DispersionRelation rel(io::load_params(test::params_path(planet + ".toml")).laws(), {.lag = lag});
-    if (std::getenv("RIPPLES_UPDATE_REFERENCE")) {
-        std::ofstream out(file);
-        out << "# reference dispersion relation, params/" << planet << ".toml, lag " << dispersion::to_string(lag)
-            << "; units: lambda d, sigma phi0/d, c phi0\nlambda,sigma,c\n";
-        out.precision(17);
-        for (double l : kLambdas) {
-            const auto m = rel.at_wavelength(l);
-            out << l << ',' << m.sigma << ',' << m.c << '\n';
-        }
-        return;
-    }
     std::ifstream in(file);
     ASSERT_TRUE(in) << "missing reference file " << file;
     std::string line;
