@@ -15,6 +15,7 @@
 #include "ripples/splash/theory.hpp"
 
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,7 +28,7 @@ namespace {
 
 struct SplashArgs {
     std::string params, laws = "power-law", out, checkpoint, surface = "linear";
-    double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.01, flight_density = 1.0;
+    double repose_slope = 0.6, lambda = 0, slope = 0.02, duration = 0, length = 0, dx = 1, quantum = 0.0025, flight_density = 1.0;
     int members = 8, max_members = 64, window = 1, snapshots = 200, stop_after = 0, bed_refresh = 64;
     double target_error = 0.05;
     double events = 4e7;
@@ -44,7 +45,43 @@ std::string describe(const SplashArgs& a, const splash::Settings& s) {
     return d.str();
 }
 
+// --flat outputs in --out: the space-time NetCDF, the late-time spectrum and its figure.
+void write_emergence(const SplashArgs& a, const splash::Settings& s, splash::EmergenceResult& r) {
+    r.spacetime.attributes = {{"title", "bed height Z(x, t) from a flat bed, ripples splash automaton"},
+                              {"source", "ripples " + io::version()},
+                              {"params", a.params},
+                              {"resolution", describe(a, s)},
+                              {"seed", std::to_string(a.seed)},
+                              {"comment", "lengths in grain diameters d, time in d/phi0"}};
+    io::write_spacetime(a.out + "/spacetime.nc", r.spacetime);
+    std::ostringstream csv;
+    csv << io::Header("splash spectrum").add("units", "wavelength in d; power |Z^_n|^2 in d^2 (mean over the late quarter)")
+               .add("params", a.params).add("seed", std::to_string(a.seed)).render()
+        << "wavelength,power\n";
+    for (std::size_t n = 0; n < r.power.size(); ++n) csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
+    io::write_atomically(a.out + "/spectrum.csv", csv.str());
+    if (a.plot) run_plot_script("plot_spacetime.py", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
+}
+
+// --frozen output in --out: the measured flux modulations next to the theory's.
+void write_fluxes(const SplashArgs& a, const splash::Settings& s, const splash::FluxModulation& f, const dispersion::Mode& m) {
+    std::ostringstream csv;
+    csv << io::Header("splash frozen-bed flux modulations")
+               .add("units", "F = phi^ / (phi0 k Z^), dimensionless; lambda in d")
+               .add("params", a.params).add("lambda", io::format_number(a.lambda)).add("resolution", describe(a, s))
+               .add("events", io::format_number(static_cast<double>(f.events))).add("seed", std::to_string(a.seed)).render()
+        << "flux,re,im,err,theory_re,theory_im\n";
+    auto row = [&](const char* name, std::complex<double> v, double err, std::complex<double> t) {
+        csv << name << ',' << io::format_number(v.real()) << ',' << io::format_number(v.imag()) << ',' << io::format_number(err)
+            << ',' << io::format_number(t.real()) << ',' << io::format_number(t.imag()) << '\n';
+    };
+    row("down", f.flux_down, f.flux_down_err, m.flux_down);
+    row("up", f.flux_up, f.flux_up_err, m.flux_up);
+    io::write_atomically(a.out + "/fluxes.csv", csv.str());
+}
+
 void run(const SplashArgs& a) {
+    if (a.out.empty() && !a.summary) throw InputError("--out", "nothing would be written: give --out DIR, --summary, or both");
     const io::Params params = io::load_params(a.params);
     const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
     if (a.lambda < 0 || !std::isfinite(a.lambda))
@@ -91,6 +128,7 @@ void run(const SplashArgs& a) {
             .add("theory_flux_down_re", m.flux_down.real()).add("theory_flux_down_im", m.flux_down.imag())
             .add("theory_flux_up_re", m.flux_up.real()).add("theory_flux_up_im", m.flux_up.imag())
             .add("events", static_cast<long long>(f.events));
+        if (!a.out.empty()) write_fluxes(a, s, f, m);
     } else if (a.lambda > 0) {
         splash::GrowthOptions o;
         o.lambda = a.lambda;
@@ -130,7 +168,6 @@ void run(const SplashArgs& a) {
             io::write_atomically(a.out + "/growth.csv", csv.str());
         }
     } else {
-        if (a.out.empty()) throw InputError("--out", "--flat needs --out DIR for the NetCDF space-time file");
         const auto sum = dispersion::summarize(rel);
         s.length = a.length > 0 ? a.length : 4096;
         splash::EmergenceOptions o;
@@ -142,24 +179,11 @@ void run(const SplashArgs& a) {
         o.progress = true;
         o.stop_after = a.stop_after;
         splash::EmergenceResult r = splash::run_emergence(laws, o);
-        r.spacetime.attributes = {{"title", "bed height Z(x, t) from a flat bed, ripples splash automaton"},
-                                  {"source", "ripples " + io::version()},
-                                  {"params", a.params},
-                                  {"resolution", describe(a, s)},
-                                  {"seed", std::to_string(a.seed)},
-                                  {"comment", "lengths in grain diameters d, time in d/phi0"}};
-        io::write_spacetime(a.out + "/spacetime.nc", r.spacetime);
-        std::ostringstream csv;
-        csv << io::Header("splash spectrum").add("units", "wavelength in d; power |Z^_n|^2 in d^2 (mean over the late quarter)")
-                   .add("params", a.params).add("seed", std::to_string(a.seed)).render()
-            << "wavelength,power\n";
-        for (std::size_t n = 0; n < r.power.size(); ++n) csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
-        io::write_atomically(a.out + "/spectrum.csv", csv.str());
-        if (a.plot) run_plot_script("plot_spacetime.py", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
+        if (!a.out.empty()) write_emergence(a, s, r);
         j.add("lambda_emergent", r.lambda_emergent).add("c_emergent", r.c_emergent)
             .add("lambda_max_theory", sum.lambda_max).add("c_at_lambda_max_theory", sum.c_at_lambda_max)
-            .add("length", s.length).add("duration", r.duration).add("events", static_cast<long long>(r.events))
-            .add("netcdf", a.out + "/spacetime.nc");
+            .add("length", s.length).add("duration", r.duration).add("events", static_cast<long long>(r.events));
+        if (!a.out.empty()) j.add("netcdf", a.out + "/spacetime.nc");
     }
     if (a.summary) std::cout << j.str() << "\n";
 }
@@ -209,7 +233,7 @@ void add_splash_command(CLI::App& app) {
     c->add_option("--events", args->events, "impacts for --frozen")->capture_default_str();
     c->add_option("--seed", args->seed, "random seed; same seed, same result, whatever --threads")->capture_default_str();
     c->add_option("--threads", args->threads, "threads for ensemble members")->capture_default_str();
-    c->add_option("--out", args->out, "output directory (growth.csv, or spacetime.nc, spectrum.csv, spacetime.png)");
+    c->add_option("--out", args->out, "output directory: growth.csv (--lambda), fluxes.csv (--frozen), spacetime.nc, spectrum.csv, spacetime.png (--flat); optional with --summary");
     c->add_option("--checkpoint", args->checkpoint, "checkpoint file (default DIR/splash.checkpoint with --out)");
     c->add_flag("!--no-plot", args->plot, "skip the PNG");
     c->add_flag("--summary", args->summary,

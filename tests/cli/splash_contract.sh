@@ -5,20 +5,31 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 p="$src/params/earth.toml"
 py=/usr/bin/python3
 
-expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p"
-expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p" --lambda 200 --flat --out "$tmp/x"
-expect_exit 2 'quantum must be > 0' -- "$bin" splash --params "$p" --lambda 200 --quantum 0
-expect_exit 2 'lattice spacing must be > 0' -- "$bin" splash --params "$p" --lambda 200 --dx -1
-expect_exit 2 'allowed are linear, cell, smoothed' -- "$bin" splash --params "$p" --lambda 200 --surface bumpy
-expect_exit 2 'members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 1
-expect_exit 2 'slope' -- "$bin" splash --params "$p" --lambda 200 --slope 2
-expect_exit 2 'target-error must be >= 0' -- "$bin" splash --params "$p" --lambda 200 --target-error -1
-expect_exit 2 'max-members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 16 --max-members 8
-expect_exit 2 'lambda must be a finite' -- "$bin" splash --params "$p" --lambda -200
-expect_exit 2 'needs --out' -- "$bin" splash --params "$p" --flat
-expect_exit 2 'repose' -- "$bin" splash --params "$p" --lambda 200 --repose-slope -1
-expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 0
-expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 65
+expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p" --summary
+expect_exit 2 'exactly one of --lambda' -- "$bin" splash --params "$p" --lambda 200 --flat --out "$tmp/x" --summary
+expect_exit 2 'quantum must be > 0' -- "$bin" splash --params "$p" --lambda 200 --quantum 0 --summary
+expect_exit 2 'lattice spacing must be > 0' -- "$bin" splash --params "$p" --lambda 200 --dx -1 --summary
+expect_exit 2 'allowed are linear, cell, smoothed' -- "$bin" splash --params "$p" --lambda 200 --surface bumpy --summary
+expect_exit 2 'members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 1 --summary
+expect_exit 2 'slope' -- "$bin" splash --params "$p" --lambda 200 --slope 2 --summary
+expect_exit 2 'target-error must be >= 0' -- "$bin" splash --params "$p" --lambda 200 --target-error -1 --summary
+expect_exit 2 'max-members must lie in' -- "$bin" splash --params "$p" --lambda 200 --members 16 --max-members 8 --summary
+expect_exit 2 'lambda must be a finite' -- "$bin" splash --params "$p" --lambda -200 --summary
+expect_exit 2 'nothing would be written' -- "$bin" splash --params "$p" --flat
+expect_exit 2 'repose' -- "$bin" splash --params "$p" --lambda 200 --repose-slope -1 --summary
+expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 0 --summary
+expect_exit 2 'bed-refresh' -- "$bin" splash --params "$p" --lambda 200 --bed-refresh 65 --summary
+
+# --flat --summary needs no --out (and writes nothing); --frozen --out writes fluxes.csv
+mkdir "$tmp/empty"
+json=$(cd "$tmp/empty" && "$bin" splash --params "$p" --flat --length 256 --duration 20 --snapshots 20 --summary 2>/dev/null)
+expect_exit 0 'ok' -- "$py" -c "
+import json,sys; j=json.loads(sys.argv[1]); assert j['lambda_emergent'] > 0 and 'netcdf' not in j, j; print('ok')" "$json"
+expect_exit 0 'empty' -- bash -c "[ -z \"\$(ls -A '$tmp/empty')\" ] && echo empty"
+expect_exit 0 '' -- "$bin" splash --params "$p" --frozen --lambda 250 --events 200000 --out "$tmp/frozen"
+expect_exit 0 'ok' -- "$py" -c "
+import sys; sys.path.insert(0, '$src/scripts'); import ripples_csv
+r = ripples_csv.read_csv('$tmp/frozen/fluxes.csv'); assert len(r) == 2 and all(r['err'] > 0), r; print('ok')"
 
 json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --target-error 0 --summary 2>/dev/null)
 expect_exit 0 'ok' -- "$py" -c "

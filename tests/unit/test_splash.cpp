@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace ripples;
 using namespace ripples::splash;
@@ -180,44 +181,42 @@ TEST(Splash, HopChangeIsGeometric) {
 }
 
 namespace {
-// Flat-bed event statistics, binned in ln l.
+// Flat-bed event statistics, binned in ln l, against the laws themselves: n_up(l) and eps(l) of
+// each impact's actual hop come from TransportLaws, not from the automaton's lookup tables.
 struct Stats {
     static constexpr int kBins = 8;
+    const TransportLaws* laws = nullptr;
     double edges[kBins + 1];
     double hops = 0, hop_sum = 0, hop_sq = 0;
     double below[kBins + 1] = {};          // count of hops below each edge
-    double n_sum[kBins] = {}, mu_sum[kBins] = {}, impacts[kBins] = {};
-    double eps_sum[kBins] = {}, eps_mean_sum[kBins] = {}, eps_sq[kBins] = {}, ejecta_count[kBins] = {};
-    int current = 0;
+    double n_sum[kBins] = {}, law_sum[kBins] = {}, impacts[kBins] = {};
+    double eps_sum[kBins] = {}, eps_law_sum[kBins] = {}, eps_law_sq[kBins] = {}, ejecta_count[kBins] = {};
+    std::vector<double> pending;  // lags of the impact whose landed() comes next
     int bin(double l) const {
         for (int b = 0; b < kBins; ++b)
             if (l < edges[b + 1]) return b;
         return kBins - 1;
     }
-    void landed(double, double, double l, int ejecta, double mean) {
+    void landed(double, double, double l, int ejecta, double) {
         hops += 1;
         hop_sum += l;
         hop_sq += l * l;
         for (int e = 0; e <= kBins; ++e) below[e] += l < edges[e];
-        current = bin(l);
-        n_sum[current] += ejecta;
-        mu_sum[current] += mean;
-        impacts[current] += 1;
+        const int b = bin(l);
+        n_sum[b] += ejecta;
+        law_sum[b] += laws->replacement_capacity(l);
+        impacts[b] += 1;
+        const double eps = laws->mean_lag(l);
+        for (double lag : pending) {
+            eps_sum[b] += lag;
+            eps_law_sum[b] += eps;
+            eps_law_sq[b] += eps * eps;
+            ejecta_count[b] += 1;
+        }
+        pending.clear();
     }
-    void ejected(double, double eps, double eps_mean) {
-        // called before landed() for the same impact: bin by the stored mean instead
-        const int b = eps_bin(eps_mean);
-        eps_sum[b] += eps;
-        eps_mean_sum[b] += eps_mean;
-        eps_sq[b] += (eps - eps_mean) * (eps - eps_mean);
-        ejecta_count[b] += 1;
-    }
-    double eps_edges[kBins + 1];
-    int eps_bin(double m) const {
-        for (int b = 0; b < kBins; ++b)
-            if (m < eps_edges[b + 1]) return b;
-        return kBins - 1;
-    }
+    // called for each ejection of an impact before that impact's landed()
+    void ejected(double, double eps, double) { pending.push_back(eps); }
 };
 }  // namespace
 
@@ -230,10 +229,9 @@ TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
         s.resolution.quantum = 1e-6;  // a flat bed stays flat: Z changes by 1e-6 d per grain
         Automaton a(laws, s);
         Stats st;
+        st.laws = &laws;
         const double lo = std::max(laws.support_lower(), 0.05), hi = 20 * laws.moments().mean_hop;
         for (int e = 0; e <= Stats::kBins; ++e) st.edges[e] = lo * std::pow(hi / lo, double(e) / Stats::kBins);
-        const double elo = laws.mean_lag(lo), ehi = laws.mean_lag(hi);
-        for (int e = 0; e <= Stats::kBins; ++e) st.eps_edges[e] = elo * std::pow(ehi / elo, double(e) / Stats::kBins);
         const double n = 2'000'000;
         a.run(static_cast<std::uint64_t>(n), st);
 
@@ -245,23 +243,25 @@ TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
             const double p = test::integrate([&](double l) { return laws.hop_length_pdf(l); }, laws.support_lower(), st.edges[e]);
             EXPECT_NEAR(st.below[e] / st.hops, p, 5 * std::sqrt(p * (1 - p) / st.hops) + 2e-4) << name << " edge " << st.edges[e];
         }
-        // ejecta per impact: Poisson counts against their means, per bin of the actual hop
+        // ejecta per impact against n_up(l) of the law, per bin of the actual hop: Poisson standard
+        // errors, plus 1 % for the regulation factor f = M_target / M (mean 1, fluctuating by ~1/sqrt(M)).
         for (int b = 0; b < Stats::kBins; ++b) {
             if (st.impacts[b] < 1000) continue;
-            EXPECT_NEAR(st.n_sum[b], st.mu_sum[b], 5 * std::sqrt(st.mu_sum[b])) << name << " bin " << b;
+            EXPECT_NEAR(st.n_sum[b], st.law_sum[b], 5 * std::sqrt(st.law_sum[b]) + 0.01 * st.law_sum[b]) << name << " bin " << b;
         }
-        // the regulation factor averages to one: mean Poisson mean over impacts vs <n_up> = 1
-        double mu = 0, count = 0;
+        // <n_up> = 1 over all impacts (Methods: the steady-state constraint)
+        double ejecta = 0, count = 0;
         for (int b = 0; b < Stats::kBins; ++b) {
-            mu += st.mu_sum[b];
+            ejecta += st.n_sum[b];
             count += st.impacts[b];
         }
-        EXPECT_NEAR(mu / count, 1.0, 0.01) << name;
-        // lags: exponential with mean eps(l), standard error eps/sqrt(count)
+        EXPECT_NEAR(ejecta / count, 1.0, 0.01) << name;
+        // lags against eps(l) of the law: exponential, so the standard error of a mean of m lags
+        // of means eps_i is sqrt(sum eps_i^2) / m
         for (int b = 0; b < Stats::kBins; ++b) {
             if (st.ejecta_count[b] < 1000) continue;
-            EXPECT_NEAR(st.eps_sum[b] / st.ejecta_count[b], st.eps_mean_sum[b] / st.ejecta_count[b],
-                        5 * std::sqrt(st.eps_sq[b]) / st.ejecta_count[b])
+            EXPECT_NEAR(st.eps_sum[b] / st.ejecta_count[b], st.eps_law_sum[b] / st.ejecta_count[b],
+                        5 * std::sqrt(st.eps_law_sq[b]) / st.ejecta_count[b])
                 << name << " lag bin " << b;
         }
     }

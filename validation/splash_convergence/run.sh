@@ -1,61 +1,102 @@
 #!/usr/bin/env bash
-# Issue 3, item 2: convergence of the automaton to the linear theory as the resolution is
-# refined. Earth, lambda = 1000 d (and 250 d): sigma and c against the grain quantum q, for the
-# linear surface (default), a smoothed surface (5 cells) and the cell surface.
-# Outputs (committed): convergence.csv, convergence.png.  Rerun: bash validation/splash_convergence/run.sh
+# Convergence of the automaton to the linear theory (exponential lag), one knob at a time, at the
+# points where a bias would show first: Mars at lambda = 150 d (shorter than <l>), Earth at 250 d
+# (next to lambda_max) and Venus at 1000 d (small sigma). Each knob is varied around the defaults
+# with every other setting at its default:
+#   quantum (grain quantum q, d), dx (lattice spacing, d), slope (initial k A), bed_refresh
+#   (events between refreshes of the bed seen by landings), flight_density (grains in flight per
+#   d), repose_slope (angle-of-repose relaxation; 0 = off).
+# Each point: antithetic pairs in rounds of 8 until sigma_err <= 5 % of sigma_max, seed 1.
+# Outputs (committed): convergence.csv, convergence.txt, convergence.png and cache/ (one --summary
+# JSON per point). Points already in cache/ are not rerun, so a killed run resumes.
+# Rerun: bash validation/splash_convergence/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
-out=$here/convergence.csv
-{
-  echo "# ripples $("$bin" --version) splash convergence study; params/earth.toml; 8 members, seed 1, duration 1/sigma_max"
-  echo "# units: lambda, quantum in d; sigma in phi0/d; c in phi0"
-  echo "lambda,surface,window,quantum,sigma,sigma_err,c,c_err,sigma_theory,c_theory"
-} > "$out.tmp"
-for lambda in 1000 250; do
-  for spec in "linear 1" "smoothed 5" "cell 1"; do
-    set -- $spec
-    [[ $lambda == 250 && $1 != linear ]] && continue
-    for q in 0.1 0.05 0.02 0.01 0.005; do
-      [[ $1 != linear && ( $q == 0.005 || $q == 0.1 ) ]] && continue
-      j=$("$bin" splash --params "$root/params/earth.toml" --lambda $lambda --members 8 --quantum $q --surface $1 \
-            --window $2 --seed 1 --summary 2>/dev/null)
-      "$py" -c "import json,sys; j=json.loads(sys.argv[1]); print(','.join(str(x) for x in [$lambda,'$1',$2,$q,j['sigma'],j['sigma_err'],j['c'],j['c_err'],j['sigma_theory'],j['c_theory']]))" "$j" >> "$out.tmp"
-      tail -1 "$out.tmp"
-    done
+cache=$here/cache
+mkdir -p "$cache"
+
+declare -A values=(
+  [quantum]="0.02 0.01 0.005 0.0025 0.00125"
+  [dx]="0.5 1 2"
+  [slope]="0.01 0.02 0.04"
+  [bed-refresh]="1 64"
+  [flight-density]="0.25 1 4"
+  [repose-slope]="0 0.6"
+)
+knobs=${KNOBS:-"quantum dx slope bed-refresh flight-density repose-slope"}  # KNOBS=... measures a subset
+
+point() {  # planet lambda knob value
+  local file="$cache/$1-$2-$3-$4.json"
+  [[ -s $file ]] && return
+  "$bin" splash --params "$root/params/$1.toml" --lambda "$2" --seed 1 --"$3" "$4" --summary 2>/dev/null > "$file.tmp"
+  mv "$file.tmp" "$file"
+  echo "measured $1 $2 --$3 $4" >&2
+}
+
+for spec in "mars 150" "earth 250" "venus 1000"; do
+  set -- $spec
+  for knob in $knobs; do
+    for v in ${values[$knob]}; do point "$1" "$2" "$knob" "$v"; done
   done
 done
-mv "$out.tmp" "$out"
-"$py" - "$here" <<'PY'
-import os, sys
+
+"$py" - "$here" "$("$bin" --version)" "$knobs" <<'PY'
+import json, os, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import numpy as np
-here = sys.argv[1]
-rows = [l.strip().split(",") for l in open(os.path.join(here, "convergence.csv")) if not l.startswith("#")][1:]
-fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
-for col, lam in enumerate(("1000", "250")):
-    for surf, mark in (("linear", "o-"), ("smoothed", "s--"), ("cell", "^:")):
-        r = [x for x in rows if x[0] == lam and x[1] == surf]
+here, version, knobs = sys.argv[1], sys.argv[2], sys.argv[3].split()
+rows = []
+for name in sorted(os.listdir(os.path.join(here, "cache"))):
+    if not name.endswith(".json"):
+        continue
+    planet, lam, rest = name[:-5].split("-", 2)
+    knob, value = rest.rsplit("-", 1)
+    j = json.load(open(os.path.join(here, "cache", name)))
+    rows.append((planet, float(lam), knob, float(value), j))
+with open(os.path.join(here, "convergence.csv.tmp"), "w") as f:
+    f.write(f"# ripples {version} splash convergence, one knob at a time (others at their defaults); seed 1, default effort\n")
+    f.write("# units: lambda, quantum, dx in d; sigma in phi0/d; c in phi0; z = (measured - theory) / standard error\n")
+    f.write("planet,lambda,knob,value,sigma,sigma_err,sigma_theory,z_sigma,c,c_err,c_theory,z_c,members,events\n")
+    for p, lam, knob, v, j in rows:
+        zs = (j["sigma"] - j["sigma_theory"]) / j["sigma_err"]
+        zc = (j["c"] - j["c_theory"]) / j["c_err"]
+        f.write(f"{p},{lam:g},{knob},{v:g},{j['sigma']:.6e},{j['sigma_err']:.3e},{j['sigma_theory']:.6e},{zs:.2f},"
+                f"{j['c']:.6f},{j['c_err']:.6f},{j['c_theory']:.6f},{zc:.2f},{j['members']},{j['events']}\n")
+os.replace(os.path.join(here, "convergence.csv.tmp"), os.path.join(here, "convergence.csv"))
+
+with open(os.path.join(here, "convergence.txt"), "w") as f:
+    f.write(f"{'planet':6} {'lambda':>6} {'knob':>15} {'value':>8} {'z_sigma':>8} {'z_c':>7} {'c - c_theory':>13} {'members':>7}\n")
+    for p, lam, knob, v, j in rows:
+        zs = (j["sigma"] - j["sigma_theory"]) / j["sigma_err"]
+        zc = (j["c"] - j["c_theory"]) / j["c_err"]
+        f.write(f"{p:6} {lam:6.0f} {knob:>15} {v:8g} {zs:+8.2f} {zc:+7.2f} {j['c'] - j['c_theory']:+13.4f} {j['members']:7d}\n")
+print(open(os.path.join(here, "convergence.txt")).read(), end="")
+
+colours = {"mars": "tab:red", "earth": "tab:blue", "venus": "goldenrod"}
+fig, axes = plt.subplots(2, len(knobs), figsize=(3.2 * len(knobs), 6.4), sharey="row")
+for col, knob in enumerate(knobs):
+    for p in colours:
+        r = sorted((v, j) for pp, lam, k, v, j in rows if pp == p and k == knob)
         if not r:
             continue
-        q = np.array([float(x[3]) for x in r])
-        s, se, st = (np.array([float(x[i]) for x in r]) for i in (4, 5, 8))
-        c, ce, ct = (np.array([float(x[i]) for x in r]) for i in (6, 7, 9))
-        axes[0, col].errorbar(q, s / st, yerr=se / abs(st), fmt=mark, label=surf, capsize=2)
-        axes[1, col].errorbar(q, c - ct, yerr=ce, fmt=mark, label=surf, capsize=2)
-    axes[0, col].axhline(1, color="k", lw=0.8)
-    axes[1, col].axhline(0, color="k", lw=0.8)
-    axes[0, col].set_title(f"Earth, lambda = {lam} d")
-    axes[0, col].set_ylabel(r"$\sigma_{splash}/\sigma_{theory}$")
-    axes[1, col].set_ylabel(r"$c_{splash}-c_{theory}$ ($\varphi_0$)")
-    axes[1, col].set_xlabel("grain quantum q (d)")
+        x = [v for v, _ in r]
+        axes[0, col].plot(x, [(j["sigma"] - j["sigma_theory"]) / j["sigma_err"] for _, j in r], "o-", color=colours[p], label=p)
+        axes[1, col].plot(x, [(j["c"] - j["c_theory"]) / j["c_err"] for _, j in r], "o-", color=colours[p], label=p)
     for ax in axes[:, col]:
-        ax.set_xscale("log"); ax.grid(alpha=0.3); ax.legend(fontsize=8)
-fig.suptitle("splash automaton: convergence to the linear theory (exponential lag) as q -> 0", fontsize=10)
-fig.tight_layout(); fig.savefig(os.path.join(here, "convergence.png"), dpi=130)
+        ax.axhspan(-3, 3, color="0.9")
+        ax.axhline(0, color="k", lw=0.8)
+        if knob in ("quantum", "dx", "flight-density", "bed-refresh"):
+            ax.set_xscale("log")
+        ax.grid(alpha=0.3)
+    axes[1, col].set_xlabel(knob)
+axes[0, 0].set_ylabel(r"$(\sigma - \sigma_{theory})/\mathrm{s.e.}$")
+axes[1, 0].set_ylabel(r"$(c - c_{theory})/\mathrm{s.e.}$")
+axes[0, 0].legend(fontsize=8, title="Mars 150 d, Earth 250 d, Venus 1000 d", title_fontsize=7)
+fig.suptitle("splash automaton against the linear theory, one knob at a time (grey: within 3 standard errors)", fontsize=10)
+fig.tight_layout()
+fig.savefig(os.path.join(here, "convergence.png"), dpi=120)
 PY
-echo "wrote $out and convergence.png"

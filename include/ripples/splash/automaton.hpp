@@ -1,4 +1,4 @@
-// The kinetic splash automaton: a reduced Monte Carlo surface model (issue 3).
+// The kinetic splash automaton: a reduced Monte Carlo surface model.
 //
 // A periodic lattice of bed heights Z_i = q n_i (n_i integer grain counts, q the grain quantum)
 // and a queue of grains in flight. One event: the oldest grain in flight lands. Its flat-bed hop
@@ -23,8 +23,8 @@
 // other and are computed in stages over arrays (vectorised exp and log, no data-dependent
 // branches in the Poisson draw) before their deposits and ejections are committed in order. The
 // delay, bed_refresh q dx / L in d/phi0, is a small fraction of a flight (M q dx / L, M ~ L grains
-// in flight: 6 % at L = 1000 d) and below 1e-6 of a growth time (6.4e-4 d/phi0 at L = 1000 d,
-// q = 0.01 d). bed_refresh = 1 is the strictly sequential automaton; validation/splash_refresh
+// in flight: 6 % at L = 1000 d) and below 1e-6 of a growth time (1.6e-4 d/phi0 at L = 1000 d,
+// q = 0.0025 d). bed_refresh = 1 is the strictly sequential automaton; validation/splash_refresh
 // compares the two.
 #pragma once
 
@@ -52,7 +52,11 @@ std::string to_string(Surface);
 
 struct Resolution {
     double dx = 1.0;         // lattice spacing (d)
-    double quantum = 0.01;   // bed-height change per grain, q (d); convergence study in validation/
+    // Bed-height change per grain, q (d). The bed's grain-scale roughness grows with q, and landings
+    // on a rough bed bias the modes (Mars at 150 d: c -7 % at q = 0.01, within 1 standard error from
+    // q = 0.0025: validation/splash_convergence). Noise variance scales with q, so at a target error
+    // the cost hardly depends on it.
+    double quantum = 0.0025;
     Surface surface = Surface::linear;
     int window = 1;          // cells averaged for Surface::smoothed
 };
