@@ -4,6 +4,8 @@
 #include "ripples/splash/law_tables.hpp"
 #include "ripples/splash/rng.hpp"
 
+#include <gsl/gsl_cdf.h>
+
 #include <cmath>
 #include <queue>
 
@@ -11,6 +13,8 @@ namespace ripples::calibrate {
 
 EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
     if (!(o.length > 0) || o.impacts < 1) throw InputError("synthetic: need length > 0 and impacts >= 1");
+    if (!(o.angle_scatter >= 0 && o.angle_scatter < 3))
+        throw InputError("--angle-scatter", "--angle-scatter " + std::to_string(o.angle_scatter) + ": must lie in [0, 3)");
     const splash::LawTables tables(laws);
     const splash::Stream stream(o.seed, 0x5Eu);
     EventLog log;
@@ -26,10 +30,12 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
     auto launch = [&](std::uint64_t grain, double t, double x) {
         const splash::Block b = stream.block(draw++, 1);
         const splash::Hop hop = tables.sample_hop(splash::to_unit(b[0]));
-        const double t_f = std::sqrt(2 * hop.length / hop.cot_theta);  // tan theta = 1 / cot theta
-        const double vx = hop.length / t_f, vz = vx / hop.cot_theta;
+        const double s = o.angle_scatter;
+        const double cot = hop.cot_theta * std::exp(s * gsl_cdf_ugaussian_Pinv(splash::to_unit(b[1])) - 0.5 * s * s);
+        const double t_f = std::sqrt(2 * hop.length / cot);  // tan theta = 1 / cot theta
+        const double vx = hop.length / t_f, vz = vx / cot;
         log.crossings.push_back({grain, t, x, 0.7, vx, vz, +1});
-        flights.push({t + t_f, x, hop.length, hop.cot_theta, grain});
+        flights.push({t + t_f, x, hop.length, cot, grain});
     };
     const auto target = static_cast<std::size_t>(std::max(16.0, o.flight_density * o.length));
     for (std::size_t i = 0; i < target; ++i) {

@@ -16,7 +16,7 @@ namespace {
 
 struct CalibrateArgs {
     std::string events, format = "ripples", out, synthetic, events_out, attribution = "most-energetic";
-    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000, min_hop = 0, flight_density = 0.05, ejection_delay = 0.5;
+    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000, min_hop = 0, flight_density = 0.05, ejection_delay = 0.5, angle_scatter = 0.4;
     int bins = 40, bootstrap = 100;
     std::uint64_t seed = 1;
     bool summary = false;
@@ -38,6 +38,7 @@ void run(const CalibrateArgs& a) {
         so.length = a.length;
         so.flight_density = a.flight_density;
         so.ejection_delay = a.ejection_delay;
+        so.angle_scatter = a.angle_scatter;
         so.seed = a.seed;
         log = calibrate::synthesize(laws, so);
         source = "synthetic events from " + a.synthetic;
@@ -107,6 +108,7 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     c->add_option("--impacts", args->impacts, "synthetic: number of impacts")->capture_default_str();
     c->add_option("--length", args->length, "synthetic: domain length (d)")->capture_default_str();
     c->add_option("--ejection-delay", args->ejection_delay, "synthetic: ejecta leave within this time after the impact (sqrt(d/g))")->capture_default_str();
+    c->add_option("--angle-scatter", args->angle_scatter, "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")->capture_default_str();
     c->add_option("--flight-density", args->flight_density, "synthetic: grains in flight per d (overlapping linking windows grow with it)")->capture_default_str();
     c->add_option("--events-out", args->events_out, "synthetic or lammps: also write the event log here");
     c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();

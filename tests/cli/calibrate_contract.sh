@@ -7,8 +7,20 @@ expect_exit 2 'cannot open the event log' -- "$bin" calibrate --events "$tmp/non
 printf '# length: 100\ngrain,t,x,z,vx,vz,direction\n1,0.5,3,0.7,1,1,2\n' > "$tmp/bad.csv"
 expect_exit 2 'bad.csv:3: .*direction \+1 or -1' -- "$bin" calibrate --events "$tmp/bad.csv"
 expect_exit 2 'allowed are most-energetic, most-recent' -- "$bin" calibrate --synthetic "$src/params/earth.toml" --attribution newest
-"$bin" calibrate --synthetic "$src/params/earth.toml" --impacts 50000 --bootstrap 10 --events-out "$tmp/events.csv" \
-  --out "$tmp/earth-syn.toml" >/dev/null 2>&1
+json=$("$bin" calibrate --synthetic "$src/params/earth.toml" --impacts 50000 --bootstrap 20 --events-out "$tmp/events.csv" \
+  --out "$tmp/earth-syn.toml" --summary 2>/dev/null)
+# what the synthetic events determine without a linking rule: P0 and cot theta within 3
+# bootstrap errors of params/earth.toml (mu 750, alpha 0, gamma_theta 0.24, cot_theta_1d 0.95), <n_up> = 1
+expect_exit 0 'ok' -- /usr/bin/python3 -c "
+import json,sys; j=json.loads(sys.argv[1])
+for key, want in (('mu', 750), ('alpha', 0.0), ('gamma_theta', 0.24), ('cot_theta_1d', 0.95)):
+    assert abs(j[key] - want) <= 3 * j[key + '_stderr'], (key, j[key], j[key + '_stderr'])
+assert abs(j['mean_replacement'] - 1) < 0.02 and j['impacts'] == 50000, j
+print('ok')" "$json"
+expect_exit 0 'ok' -- /usr/bin/python3 -c "
+import sys, tomllib; t = tomllib.load(open(sys.argv[1], 'rb'))
+assert set(t) >= {'transport', 'table', 'provenance'} and len(t['table']['l']) == len(t['table']['P0']) > 10, t.keys()
+print('ok')" "$tmp/earth-syn.toml"
 expect_exit 0 'lambda_max' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --laws table --summary
 expect_exit 0 'lambda_max' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --summary
 expect_exit 0 'mean_replacement' -- "$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --summary

@@ -18,7 +18,11 @@ expect_exit 0 'ok' -- "$py" -c "
 import json,sys
 j=json.loads(sys.argv[1])
 for k in ['mean_hop','lambda_max','sigma_max','c_at_lambda_max','lambda_marginal','eps_theta']: assert k in j, k
-assert 100 < j['lambda_max'] < 400 and j['c_at_lambda_max'] < 0 and j['lambda_marginal'] < j['lambda_max']
+# against the independent evaluation (tests/reference/dispersion_reference.py, maximised by
+# scipy): lambda_max 240.6936 d (Table M1: 241 d), sigma_max 1.0200282e-3 phi0/d, c -0.330650 phi0
+assert abs(j['lambda_max'] - 240.6936) < 0.01, j
+assert abs(j['sigma_max'] / 1.0200282e-3 - 1) < 1e-6 and abs(j['c_at_lambda_max'] + 0.330650) < 1e-5, j
+assert j['lambda_marginal'] < j['lambda_max']
 print('ok')" "$json"
 a=$("$bin" dispersion --params "$src/params/earth.toml" --summary --dem-factor)
 b=$("$bin" dispersion --params "$src/params/earth.toml" --summary)

@@ -1,4 +1,4 @@
-// Calibration analysis on synthetic crossing events from known laws (issue 6, item 4).
+// Calibration analysis on synthetic crossing events from known laws.
 #include "ripples/calibrate/fit.hpp"
 #include "ripples/calibrate/synthetic.hpp"
 #include "ripples/error.hpp"
@@ -25,17 +25,18 @@ TEST(Calibrate, RecoversHopLengthAndImpactAngleLaws) {
     fo.bootstrap = 30;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const PowerLawTransport& in = *laws.power_law_params();
-    // P0 by maximum likelihood and cot theta from impact velocities: within 4 bootstrap errors.
-    EXPECT_NEAR(c.fit.mu, in.mu, 4 * c.stderr_.mu);
-    EXPECT_NEAR(c.fit.alpha, in.alpha, 4 * c.stderr_.alpha + 1e-3);
-    EXPECT_NEAR(c.fit.gamma_theta, in.gamma_theta, 1e-3);
-    EXPECT_NEAR(c.fit.cot_theta_1d, in.cot_theta_1d, 1e-3);
+    // P0 by maximum likelihood, and cot theta from impact velocities that scatter about the law
+    // (log-normal, 40 %): within 3 bootstrap errors, which must resolve 3 % of cot theta at 1 d.
+    EXPECT_NEAR(c.fit.mu, in.mu, 3 * c.stderr_.mu);
+    EXPECT_NEAR(c.fit.alpha, in.alpha, 3 * c.stderr_.alpha);
+    EXPECT_GT(c.stderr_.gamma_theta, 1e-4) << "velocities without scatter: the recovery would be trivial";
+    EXPECT_NEAR(c.fit.gamma_theta, in.gamma_theta, 3 * c.stderr_.gamma_theta);
+    EXPECT_NEAR(c.fit.cot_theta_1d, in.cot_theta_1d, 3 * c.stderr_.cot_theta_1d);
+    EXPECT_LT(3 * c.stderr_.cot_theta_1d, 0.03 * in.cot_theta_1d);
     // Steady state: <n_up> = 1 (Methods eq. <n> = 1), up to ejecta lost outside the window.
     EXPECT_NEAR(c.mean_replacement, 1.0, 0.02);
-    // n_up(l) and eps(l) depend on the linking rule and are not yet recovered within their
-    // bootstrap errors (open work, issue 6): only their sign is checked here.
-    EXPECT_GT(c.fit.gamma_n, 0);
-    EXPECT_GT(c.fit.gamma_eps, 0);
+    // n_up(l) and eps(l) depend on the linking rule at this flight density; their recovery is
+    // tested where the linking is unambiguous (RecoversEveryExponentWithinBootstrapErrors).
     EXPECT_GT(c.table.l.size(), 10u);
     EXPECT_EQ(c.table.l.size(), c.table.count.size());
 }
@@ -108,7 +109,7 @@ TEST(CalibrateLammps, MalformedDumpNamesTheLine) {
     std::remove(path.c_str());
 }
 
-// Issue 6, item 4: with ejecta leaving right after their impact (within 0.01 sqrt(d/g), as in a
+// With ejecta leaving right after their impact (within 0.01 sqrt(d/g), as in a
 // DEM), a linking window wide enough for the lag tail (dx = 80 d) and the most-recent rule, the
 // pipeline recovers every input exponent within 3 bootstrap standard errors.
 TEST(Calibrate, RecoversEveryExponentWithinBootstrapErrors) {

@@ -1,63 +1,85 @@
 #!/usr/bin/env bash
-# Issue 3, item 4: sigma and c from the automaton (default effort: antithetic pairs in rounds of 8 until
-# sigma_err <= 5 % of the analytic sigma_max, at most 64) against
-# `ripples dispersion --lag exponential`, Earth, Venus and Mars, 150 <= lambda <= 1000 d.
-# PASS: |d sigma| <= 0.15 sigma_max, |d c| <= 0.05 phi0 and sigma_err <= 0.05 sigma_max.
-# Outputs (committed): agreement.csv, agreement.txt, agreement.png.  Rerun: bash validation/splash_agreement/run.sh
+# sigma and c from the automaton with its defaults (antithetic pairs in rounds of 8 until sigma_err
+# <= 5 % of the analytic sigma_max, at most 64 members) against `ripples dispersion --lag
+# exponential`: Earth, Venus and Mars from 150 d (shorter than Mars' <l>) to 3000 d.
+# PASS: |d sigma| <= 3 sigma_err + 0.01 sigma_max and |d c| <= 3 c_err + 0.002 phi0 (the theory is
+# exact, so the automaton's standard error is the combined one; the allowances are small enough
+# that a 3 % bias in c shows at every point with |c| >= 0.1 phi0), and sigma_err <= 0.05 sigma_max.
+# Outputs (committed): agreement.csv, agreement.txt, agreement.png and cache/ (the --summary JSON
+# of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes.
+# Rerun: bash validation/splash_agreement/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
-out=$here/agreement.csv
-{
-  echo "# ripples $("$bin" --version) splash vs dispersion --lag exponential; default effort (--target-error 0.05), seed 1, default resolution, 2 threads"
-  echo "# units: lambda in d; sigma in phi0/d; c in phi0"
-  echo "planet,lambda,sigma,sigma_err,c,c_err,sigma_theory,c_theory,sigma_max_theory,seconds,members"
-} > "$out.tmp"
+cache=$here/cache
+mkdir -p "$cache"
 for planet in earth venus mars; do
-  smax=$("$bin" dispersion --params "$root/params/$planet.toml" --lag exponential --summary | "$py" -c "import json,sys; print(json.load(sys.stdin)['sigma_max'])")
-  for lambda in 150 200 300 500 1000; do
+  for lambda in 150 200 300 500 1000 3000; do
+    file=$cache/$planet-$lambda.json
+    [[ -s $file ]] && continue
     start=$(date +%s.%N)
-    j=$("$bin" splash --params "$root/params/$planet.toml" --lambda $lambda --seed 1 --summary 2>/dev/null)
+    "$bin" splash --params "$root/params/$planet.toml" --lambda $lambda --seed 1 --summary 2>/dev/null > "$file.tmp"
     secs=$(echo "$(date +%s.%N) - $start" | bc)
-    "$py" -c "import json,sys; j=json.loads(sys.argv[1]); print(','.join(str(x) for x in ['$planet',$lambda,j['sigma'],j['sigma_err'],j['c'],j['c_err'],j['sigma_theory'],j['c_theory'],$smax,'%.1f'%$secs,j['members']]))" "$j" >> "$out.tmp"
-    tail -1 "$out.tmp"
+    "$py" -c "import json,sys; j=json.load(open(sys.argv[1])); j['seconds']=float(sys.argv[2]); print(json.dumps(j))" "$file.tmp" "$secs" > "$file"
+    rm -f "$file.tmp"
+    echo "measured $planet $lambda d in $secs s" >&2
   done
 done
-mv "$out.tmp" "$out"
-"$py" - "$here" <<'PY' | tee "$here/agreement.txt"
-import os, sys
+
+"$py" - "$here" "$root" "$bin" <<'PY' | tee "$here/agreement.txt"
+import json, os, subprocess, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-here = sys.argv[1]
-rows = [l.strip().split(",") for l in open(os.path.join(here, "agreement.csv")) if not l.startswith("#")][1:]
-print(f"{'planet':7} {'lambda':>6} {'sigma':>10} {'+-':>9} {'err/smax':>8} {'theory':>10} {'|ds|/smax':>9} {'c':>8} {'+-':>7} {'theory':>8} {'|dc|':>6} {'members':>7} {'s':>5}  result")
+here, root, binary = sys.argv[1:4]
+version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
+planets = ("earth", "venus", "mars")
+smax = {p: json.loads(subprocess.run([binary, "dispersion", "--params", f"{root}/params/{p}.toml", "--lag", "exponential",
+                                      "--summary"], capture_output=True, text=True).stdout)["sigma_max"] for p in planets}
+rows = [(name.split("-")[0], json.load(open(os.path.join(here, "cache", name))))
+        for name in os.listdir(os.path.join(here, "cache")) if name.endswith(".json")]
+rows.sort(key=lambda r: (planets.index(r[0]), r[1]["lambda"]))
+with open(os.path.join(here, "agreement.csv.tmp"), "w") as f:
+    f.write(f"# ripples {version} splash (defaults, seed 1) vs dispersion --lag exponential\n")
+    f.write("# units: lambda in d; sigma in phi0/d; c in phi0; seconds of wall time on 2 threads\n")
+    f.write("planet,lambda,sigma,sigma_err,c,c_err,sigma_theory,c_theory,sigma_max_theory,members,seconds\n")
+    for p, j in rows:
+        f.write(f"{p},{j['lambda']:g},{j['sigma']:.6e},{j['sigma_err']:.3e},{j['c']:.6f},{j['c_err']:.6f},"
+                f"{j['sigma_theory']:.6e},{j['c_theory']:.6f},{smax[p]:.6e},{j['members']},{j['seconds']:.1f}\n")
+os.replace(os.path.join(here, "agreement.csv.tmp"), os.path.join(here, "agreement.csv"))
+
+print(f"{'planet':6} {'lambda':>6} {'sigma':>10} {'+-':>8} {'theory':>10} {'z_sigma':>7}   {'c':>8} {'+-':>7} {'theory':>8} {'z_c':>6} {'members':>7} {'s':>5}  result")
 fails = 0
-for r in rows:
-    p, lam = r[0], float(r[1])
-    s, se, c, ce, st, ct, smax, secs, members = map(float, r[2:])
-    ok = abs(s - st) <= 0.15 * smax and abs(c - ct) <= 0.05 and se <= 0.05 * smax * (1 + 1e-9)
+for p, j in rows:
+    ds, dc = j["sigma"] - j["sigma_theory"], j["c"] - j["c_theory"]
+    ok = (abs(ds) <= 3 * j["sigma_err"] + 0.01 * smax[p] and abs(dc) <= 3 * j["c_err"] + 0.002
+          and j["sigma_err"] <= 0.05 * smax[p] * (1 + 1e-9))
     fails += not ok
-    print(f"{p:7} {lam:6.0f} {s:10.3e} {se:9.1e} {se/smax:8.3f} {st:10.3e} {abs(s-st)/smax:9.3f} {c:+8.4f} {ce:7.4f} {ct:+8.4f} {abs(c-ct):6.3f} {members:7.0f} {secs:5.0f}  {'PASS' if ok else 'FAIL'}")
-print("PASS: |d sigma| <= 0.15 sigma_max, |d c| <= 0.05 phi0 and sigma_err <= 0.05 sigma_max")
-print(f"{len(rows) - fails} passed, {fails} failed; seconds: median {sorted(float(r[9]) for r in rows)[len(rows)//2]:.0f}, max {max(float(r[9]) for r in rows):.0f}")
+    print(f"{p:6} {j['lambda']:6.0f} {j['sigma']:10.3e} {j['sigma_err']:8.1e} {j['sigma_theory']:10.3e} {ds / j['sigma_err']:+7.2f}   "
+          f"{j['c']:+8.4f} {j['c_err']:7.4f} {j['c_theory']:+8.4f} {dc / j['c_err']:+6.2f} {j['members']:7d} {j['seconds']:5.0f}  {'PASS' if ok else 'FAIL'}")
+print("PASS: |d sigma| <= 3 sigma_err + 0.01 sigma_max, |d c| <= 3 c_err + 0.002 phi0, sigma_err <= 0.05 sigma_max; z = difference / standard error")
+secs = sorted(j["seconds"] for _, j in rows)
+print(f"{len(rows) - fails} passed, {fails} failed; seconds: median {secs[len(secs) // 2]:.0f}, max {secs[-1]:.0f}")
+
 fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
 colours = {"earth": "tab:blue", "venus": "goldenrod", "mars": "tab:red"}
-for p in colours:
-    r = [x for x in rows if x[0] == p]
-    lam = np.array([float(x[1]) for x in r])
-    v = np.array([[float(y) for y in x[2:9]] for x in r])
-    a.errorbar(lam, v[:, 0] / v[0, 6], yerr=v[:, 1] / v[0, 6], fmt="o", color=colours[p], label=f"{p} splash", capsize=2)
-    a.plot(lam, v[:, 4] / v[0, 6], "-", color=colours[p], label=f"{p} theory")
-    b.errorbar(lam, v[:, 2], yerr=v[:, 3], fmt="o", color=colours[p], capsize=2)
-    b.plot(lam, v[:, 5], "-", color=colours[p])
+for p in planets:
+    r = [j for q, j in rows if q == p]
+    lam = np.array([j["lambda"] for j in r])
+    a.errorbar(lam, [j["sigma"] / smax[p] for j in r], yerr=[j["sigma_err"] / smax[p] for j in r], fmt="o", color=colours[p],
+               label=f"{p} splash", capsize=2)
+    a.plot(lam, [j["sigma_theory"] / smax[p] for j in r], "-", color=colours[p], label=f"{p} theory")
+    b.errorbar(lam, [j["c"] for j in r], yerr=[j["c_err"] for j in r], fmt="o", color=colours[p], capsize=2)
+    b.plot(lam, [j["c_theory"] for j in r], "-", color=colours[p])
 a.set_ylabel(r"$\sigma/\sigma_{max}$"); b.set_ylabel(r"$c/\varphi_0$")
 for ax in (a, b):
     ax.set_xscale("log"); ax.set_xlabel(r"$\lambda/d$"); ax.grid(alpha=0.3)
 a.legend(fontsize=7)
-fig.suptitle("splash automaton (points, default effort) vs dispersion --lag exponential (lines)", fontsize=10)
+fig.suptitle("splash automaton (points, defaults) vs dispersion --lag exponential (lines)", fontsize=10)
 fig.tight_layout(); fig.savefig(os.path.join(here, "agreement.png"), dpi=130)
+if fails:
+    sys.exit(1)
 PY

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Issue 3, item 5: ripples emerging from a flat bed. Earth's emergent wavelength within 30 % of
-# the analytic lambda_max (exponential lag); Venus' pattern moves upwind.
-# Outputs (committed): emergence.txt, {earth,venus}/spacetime.png, spectrum.csv, summary.json
+# Ripples emerging from a flat bed (automaton defaults, seed 1): the emergent wavelengths of Earth
+# and Venus within 30 % of the analytic lambda_max (exponential lag), Venus' pattern moving upwind,
+# Earth's drift with the sign of the theory's c at the emergent wavelength.
+# Outputs (committed): emergence.txt, {earth,venus}/spacetime.png, spectrum.csv, summary.json,
+# theory_at_emergent.csv
 # (the NetCDF files are left out of git for size; the command recreates them).
 # Rerun: bash validation/splash_emergence/run.sh
 set -euo pipefail
@@ -14,20 +16,39 @@ for planet in earth venus; do
   "$bin" splash --params "$root/params/$planet.toml" --flat --seed 1 --out "$here/$planet" --summary > "$here/$planet/summary.json.tmp" 2>/dev/null
   mv "$here/$planet/summary.json.tmp" "$here/$planet/summary.json"
 done
-"$py" - "$here" <<'PY' | tee "$here/emergence.txt"
+for planet in earth venus; do
+  lam=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['lambda_emergent'])" "$here/$planet/summary.json")
+  "$bin" dispersion --params "$root/params/$planet.toml" --lag exponential --lambda "$lam" --out "$here/$planet/theory_at_emergent.csv"
+done
+"$py" - "$here" "$root" <<'PY' | tee "$here/emergence.txt"
 import json, os, sys
-here = sys.argv[1]
+here, root = sys.argv[1:3]
+sys.path.insert(0, os.path.join(root, "scripts"))
+import ripples_csv
 e = json.load(open(os.path.join(here, "earth", "summary.json")))
 v = json.load(open(os.path.join(here, "venus", "summary.json")))
+ce = float(ripples_csv.read_csv(os.path.join(here, "earth", "theory_at_emergent.csv"))["c"])
+cv = float(ripples_csv.read_csv(os.path.join(here, "venus", "theory_at_emergent.csv"))["c"])
+# Checks (PASS/FAIL), then figures without an error estimate (info): one flat-bed run has no
+# standard error of its emergent speed, so only its sign is checked against the theory.
 checks = [
     ("Earth: lambda_emergent within 30% of lambda_max", f"{e['lambda_emergent']:.0f} d vs {e['lambda_max_theory']:.0f} d",
      abs(e["lambda_emergent"] / e["lambda_max_theory"] - 1) <= 0.3),
-    ("Venus: the emergent pattern moves upwind", f"c_emergent = {v['c_emergent']:+.4f} phi0 (theory at lambda_max {v['c_at_lambda_max_theory']:+.4f})",
-     v["c_emergent"] < 0),
-    ("Venus: lambda_emergent (for information)", f"{v['lambda_emergent']:.0f} d vs {v['lambda_max_theory']:.0f} d", True),
-    ("Earth: c_emergent (for information)", f"{e['c_emergent']:+.4f} phi0 vs {e['c_at_lambda_max_theory']:+.4f}", True),
+    ("Venus: lambda_emergent within 30% of lambda_max", f"{v['lambda_emergent']:.0f} d vs {v['lambda_max_theory']:.0f} d",
+     abs(v["lambda_emergent"] / v["lambda_max_theory"] - 1) <= 0.3),
+    ("Venus: the emergent pattern moves upwind", f"c_emergent = {v['c_emergent']:+.4f} phi0", v["c_emergent"] < 0),
+    ("Earth: c_emergent has the sign of c(lambda_emergent)", f"{e['c_emergent']:+.4f} phi0 vs theory {ce:+.4f}",
+     e["c_emergent"] * ce > 0),
+]
+info = [
+    ("Earth: c_emergent against c(lambda_emergent)", f"{e['c_emergent']:+.4f} vs {ce:+.4f} phi0 (c(lambda_max) = {e['c_at_lambda_max_theory']:+.4f})"),
+    ("Venus: c_emergent against c(lambda_emergent)", f"{v['c_emergent']:+.4f} vs {cv:+.4f} phi0 (c(lambda_max) = {v['c_at_lambda_max_theory']:+.4f})"),
 ]
 for text, value, ok in checks:
-    print(f"{'PASS' if ok else 'FAIL'}  {text:50} {value}")
-print(f"{sum(c[2] for c in checks)} passed, {sum(not c[2] for c in checks)} failed")
+    print(f"{'PASS' if ok else 'FAIL'}  {text:52} {value}")
+for text, value in info:
+    print(f"info  {text:52} {value}")
+fails = sum(not c[2] for c in checks)
+print(f"{len(checks) - fails} passed, {fails} failed")
+sys.exit(1 if fails else 0)
 PY

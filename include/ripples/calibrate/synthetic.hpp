@@ -1,6 +1,7 @@
 // Synthetic crossing events from known laws, to test the calibration: grains hop on a flat
-// bed in continuous time with ballistic flights (launch angle = impact angle theta(l), so the
-// flight time is sqrt(2 l tan theta) in sqrt(d/g)); each impact sends N ~ Poisson(f n_up(l))
+// bed in continuous time with ballistic flights (launch angle = impact angle, so the flight time
+// is sqrt(2 l tan theta) in sqrt(d/g)); each hop's cot theta scatters about the law cot theta(l)
+// by a log-normal factor of mean 1 (angle_scatter = its log standard deviation); each impact sends N ~ Poisson(f n_up(l))
 // grains (the first a rebound of the impactor with probability `rebound`) up at eps ~
 // lag distribution, within `ejection_delay` of the impact; f regulates the number in flight.
 #pragma once
@@ -16,6 +17,7 @@ struct SyntheticOptions {
     double flight_density = 0.05;    // grains in flight per d
     double rebound = 0.6;            // probability that the first of the N is the impactor itself
     double ejection_delay = 0.5;     // ejecta leave uniformly within this time after the impact, sqrt(d/g)
+    double angle_scatter = 0.4;      // log standard deviation of a hop's cot theta about cot theta(l)
     std::uint64_t seed = 1;
 };
 
