@@ -138,7 +138,7 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
     if (o.vertical != "auto" && o.vertical != "y" && o.vertical != "z")
         throw InputError("--vertical", "--vertical " + o.vertical + ": allowed are auto, y, z");
     for (const auto& [key, v] : {std::pair{"--lammps-dt", o.timestep}, {"--lammps-time-unit", o.time_unit}, {"--diameter", o.diameter}})
-        if (!(v > 0 && std::isfinite(v))) throw InputError(key, std::string(key) + " = " + io::format_number(v) + ": must be > 0");
+        if (!(v > 0 && std::isfinite(v))) throw InputError(key, std::string(key) + " = " + io::show_number(v) + ": must be > 0");
     DumpReader reader(path, o);
     EventLog log;
     log.source = path;
@@ -148,7 +148,7 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
     dem::Surface s_prev = surface_of(prev, o.surface_bin);
     const double h = o.crossing_height, L = prev.length;
     while (reader.next(cur)) {
-        if (!(cur.t > prev.t)) throw InputError("--events", path + ": timesteps must increase (" + io::format_number(cur.t) + " after " + io::format_number(prev.t) + ")");
+        if (!(cur.t > prev.t)) throw InputError("--events", path + ": timesteps must increase (" + io::show_number(cur.t) + " after " + io::show_number(prev.t) + ")");
         const dem::Surface s_cur = surface_of(cur, o.surface_bin);
         std::size_t a = 0, b = 0;
         while (a < prev.id.size() && b < cur.id.size()) {  // merge on the sorted ids

@@ -9,6 +9,7 @@
 #include "ripples/io/output.hpp"
 #include "ripples/io/params.hpp"
 
+#include <cmath>
 #include <iostream>
 
 namespace ripples::cli {
@@ -29,6 +30,22 @@ void run(const CalibrateArgs& a) {
         throw InputError("--events", "give exactly one of --events FILE and --synthetic PARAMS");
     if (a.format != "ripples" && a.format != "lammps")
         throw InputError("--format", "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
+    auto require = [](const char* key, double v, bool ok, const char* allowed) {
+        if (!ok) throw InputError(key, std::string(key) + " " + io::show_number(v) + ": must be " + allowed);
+    };
+    require("--bins", a.bins, a.bins >= 4 && a.bins <= 10000, "in [4, 10000]");
+    require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000, "in [0, 100000] (0 = no errors)");
+    require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
+    require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
+    require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
+    if (!a.synthetic.empty()) {
+        require("--impacts", a.impacts, a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts), "a whole number in [1000, 1e9]");
+        require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
+        require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100, "in (0, 100] grains per d");
+        require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3, "in [0, 1e3] sqrt(d/g)");
+        // Per impact about 2 crossings of 56 B, plus the linked impacts and bootstrap copies.
+        io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
+    }
     calibrate::EventLog log;
     std::string source;
     if (!a.synthetic.empty()) {
@@ -117,7 +134,7 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
     c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d), e.g. 0.1 for DEM runs (plane-crossing jitter)")->capture_default_str();
     c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
-    c->add_option("--seed", args->seed, "seed (bootstrap, synthetic events)")->capture_default_str();
+    add_seed_option(c, args->seed, "seed (bootstrap, synthetic events)");
     c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
     c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors");
     c->callback([args] { run(*args); });

@@ -54,7 +54,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")->capture_default_str();
     cmd->add_option("--wavelength", c.bed.wavelength, "sinusoidal initial bed: wavelength (d, a divisor of L; 0 = flat)")->capture_default_str();
     cmd->add_option("--amplitude", c.bed.amplitude, "sinusoidal initial bed: amplitude (d)")->capture_default_str();
-    cmd->add_option("--seed", c.bed.seed, "seed of the bed's sizes and roughness")->capture_default_str();
+    add_seed_option(cmd, c.bed.seed, "seed of the bed's sizes and roughness");
     cmd->add_option("--shields", a->shields, "override [planet] shields (Theta)");
     cmd->add_option("--stiffness", c.contact.stiffness, "k_n (rho_p d^2 g); 0 = automatic: overlap <= --max-overlap at 6 u*")->capture_default_str();
     cmd->add_option("--max-overlap", c.max_overlap, "target largest overlap for the automatic stiffness (d)")->capture_default_str();
@@ -85,6 +85,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--stress-planes", a->planes, "heights above the mean surface for the stress balance (d)")->capture_default_str();
     cmd->add_option("--threads", c.threads, "threads of the force loop (results do not depend on it)")->capture_default_str();
     cmd->add_option("--checkpoint-interval", o.checkpoint_seconds, "wall-clock seconds between checkpoints")->capture_default_str();
+    cmd->add_flag("--force", o.force, "discard a checkpoint in --out left by another command (otherwise refused)");
     cmd->add_option("--stop-after", o.stop_after_steps, "testing: stop after this many steps as if killed")->group("");
     cmd->add_flag("--summary", a->summary,
                   "JSON on stdout: grains, steps, particle_steps_per_second (loop only), max_overlap (d), moving_grains_per_area (1/d^2), "

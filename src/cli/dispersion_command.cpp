@@ -37,11 +37,11 @@ std::vector<double> wavelengths(const DispersionArgs& a) {
     if (!a.lambdas.empty()) {
         for (double l : a.lambdas)
             if (!(l > 0) || !std::isfinite(l))
-                throw InputError("--lambda", "--lambda " + io::format_number(l) + ": wavelengths must be finite and > 0 (in d)");
+                throw InputError("--lambda", "--lambda " + io::show_number(l) + ": wavelengths must be finite and > 0 (in d)");
         return a.lambdas;
     }
     if (!(a.lambda_min > 0) || !std::isfinite(a.lambda_max) || !(a.lambda_max > a.lambda_min))
-        throw InputError("--lambda-min", "--lambda-min " + io::format_number(a.lambda_min) + " --lambda-max " +
+        throw InputError("--lambda-min", "--lambda-min " + io::show_number(a.lambda_min) + " --lambda-max " +
                                              io::format_number(a.lambda_max) + ": need 0 < lambda-min < lambda-max (in d)");
     if (a.points < 2 || a.points > 10000000)
         throw InputError("--points", "--points " + std::to_string(a.points) + ": need 2 <= points <= 1e7");

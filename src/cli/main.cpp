@@ -7,6 +7,8 @@
 #include "ripples/math/gsl_setup.hpp"
 
 #include <exception>
+#include <new>
+#include <string>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -20,6 +22,18 @@ int main(int argc, char** argv) {
     ripples::cli::add_splash_command(app);
     ripples::cli::add_calibrate_command(app, argc, argv);
     ripples::cli::add_dem_command(app, argc, argv);
+    if (argc > 1 && argv[1][0] != '-') {  // name an unknown subcommand instead of CLI11's "a subcommand is required"
+        bool found = false;
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+            found = found || sub->get_name() == argv[1];
+        }
+        if (!found) {
+            std::cerr << "ripples: error: unknown subcommand '" << argv[1] << "'; allowed: " << names << "\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -29,6 +43,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const ripples::InputError& e) {
         std::cerr << "ripples: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "ripples: error: out of memory: the request needs more memory than this process may use\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "ripples: internal error: " << e.what() << "\n";

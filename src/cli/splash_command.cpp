@@ -34,7 +34,7 @@ struct SplashArgs {
     double events = 4e7;
     std::uint64_t seed = 1;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    bool flat = false, frozen = false, summary = false, plot = true, antithetic = true;
+    bool flat = false, frozen = false, summary = false, plot = true, antithetic = true, force = false;
 };
 
 std::string describe(const SplashArgs& a, const splash::Settings& s) {
@@ -85,10 +85,17 @@ void run(const SplashArgs& a) {
     const io::Params params = io::load_params(a.params);
     const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
     if (a.lambda < 0 || !std::isfinite(a.lambda))
-        throw InputError("--lambda", "--lambda " + io::format_number(a.lambda) + ": lambda must be a finite wavelength > 0 (d)");
+        throw InputError("--lambda", "--lambda " + io::show_number(a.lambda) + ": lambda must be a finite wavelength > 0 (d)");
     const int modes = (a.lambda > 0) + a.flat;
     if (modes != 1) throw InputError("--lambda", "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
     if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
+    if (!(a.length >= 0 && a.length <= 1e12))
+        throw InputError("--length", "--length " + io::show_number(a.length) + ": must be > 0 d (0 = the mode's default)");
+    if (!(a.events >= 1000 && a.events <= 1e13))
+        throw InputError("--events", "--events " + io::show_number(a.events) + ": must lie in [1000, 1e13]");
+    if (a.frozen && !(a.lambda >= 4 * a.dx))
+        throw InputError("--lambda", "--lambda " + io::show_number(a.lambda) + ": the mode must span at least 4 lattice cells (--dx " +
+                                         io::show_number(a.dx) + ")");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads must lie in [1, 1024]");
     splash::check_bed_refresh(a.bed_refresh);  // before any member starts
 
@@ -110,7 +117,8 @@ void run(const SplashArgs& a) {
            << "|antithetic=" << a.antithetic << "|snapshots=" << a.snapshots
            << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope << "|refresh=" << a.bed_refresh;
     const std::string fingerprint = io::fnv1a_hex(config.str());
-    if (!a.out.empty()) std::filesystem::create_directories(a.out);
+    io::OutputLock lock;
+    if (!a.out.empty()) lock = io::prepare_output_directory(a.out);
     const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
     const auto rel = splash::matching_theory(laws);
 
@@ -119,7 +127,6 @@ void run(const SplashArgs& a) {
 
     if (a.frozen) {
         s.length = a.length > 0 ? a.length : 1000;
-        if (!(a.events >= 1000)) throw InputError("--events", "--events must be >= 1000");
         const auto f = splash::measure_flux_modulation(laws, s, a.lambda, a.slope, static_cast<std::uint64_t>(a.events));
         const auto m = rel.at_wavelength(a.lambda);
         j.add("lambda", a.lambda)
@@ -143,6 +150,7 @@ void run(const SplashArgs& a) {
         o.threads = a.threads;
         o.checkpoint = checkpoint;
         o.fingerprint = fingerprint;
+        o.force = a.force;
         o.progress = true;
         const splash::GrowthResult r = splash::measure_growth(laws, o);
         const auto m = rel.at_wavelength(a.lambda);
@@ -176,6 +184,7 @@ void run(const SplashArgs& a) {
         o.snapshots = a.snapshots;
         o.checkpoint = checkpoint;
         o.fingerprint = fingerprint;
+        o.force = a.force;
         o.progress = true;
         o.stop_after = a.stop_after;
         splash::EmergenceResult r = splash::run_emergence(laws, o);
@@ -231,9 +240,10 @@ void add_splash_command(CLI::App& app) {
     c->add_option("--stop-after", args->stop_after, "testing: checkpoint and exit as if killed after N snapshots")->group("");
     c->add_option("--snapshots", args->snapshots, "snapshots of Z for --flat")->capture_default_str();
     c->add_option("--events", args->events, "impacts for --frozen")->capture_default_str();
-    c->add_option("--seed", args->seed, "random seed; same seed, same result, whatever --threads")->capture_default_str();
+    add_seed_option(c, args->seed, "random seed; same seed, same result, whatever --threads");
     c->add_option("--threads", args->threads, "threads for ensemble members")->capture_default_str();
     c->add_option("--out", args->out, "output directory: growth.csv (--lambda), fluxes.csv (--frozen), spacetime.nc, spectrum.csv, spacetime.png (--flat); optional with --summary");
+    c->add_flag("--force", args->force, "discard a checkpoint left by another command (otherwise refused)");
     c->add_option("--checkpoint", args->checkpoint, "checkpoint file (default DIR/splash.checkpoint with --out)");
     c->add_flag("!--no-plot", args->plot, "skip the PNG");
     c->add_flag("--summary", args->summary,

@@ -28,7 +28,7 @@ namespace {
 struct SweepArgs {
     std::string params, engine = "analytic", out, laws = "power-law", lag = "first-order", model = "full";
     std::vector<std::string> vary;
-    bool summary = false, plot = true;
+    bool summary = false, plot = true, force = false;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double lambda_min = 2, lambda_max = 1e5, quantum = 0.0025;
     int members = 8;
@@ -66,8 +66,9 @@ void run(const SweepArgs& a) {
     dispersion::SearchRange range;
     range.lambda_min = a.lambda_min;
     range.lambda_max = a.lambda_max;
-    if (!(range.lambda_min > 0) || !(range.lambda_max > range.lambda_min))
-        throw InputError("--lambda-min", "--lambda-min/--lambda-max: need 0 < min < max (in d)");
+    if (!(range.lambda_min > 0) || !(range.lambda_max > range.lambda_min) || !(range.lambda_max <= 1e8))
+        throw InputError("--lambda-min", "--lambda-min " + io::show_number(a.lambda_min) + ", --lambda-max " +
+                                             io::show_number(a.lambda_max) + ": need 0 < min < max <= 1e8 (in d)");
     sweep::SplashSweep sp;
     sp.members = a.members;
     sp.settings.resolution.quantum = a.quantum;
@@ -75,12 +76,16 @@ void run(const SweepArgs& a) {
     if (a.members < 2) throw InputError("--members", "--members must be >= 2");
     const sweep::EngineSpec engine = a.engine == "analytic" ? sweep::analytic_engine(form, opt, range) : sweep::splash_engine(form, sp);
 
-    std::filesystem::create_directories(a.out);
+    const Distribution& dist = distribution();
+    // Rank 0 owns the directory (and its lock); the other ranks of the same run write their own
+    // checkpoints beside it.
+    io::OutputLock lock;
+    if (dist.rank == 0) lock = io::prepare_output_directory(a.out);
+    else std::filesystem::create_directories(a.out);
     std::ostringstream config;
     config << read_text_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed << "|laws=" << a.laws << "|lag=" << a.lag
            << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
     for (const auto& v : a.vary) config << "|vary=" << v;
-    const Distribution& dist = distribution();
     sweep::RunOptions ro;
     ro.threads = a.threads;
     ro.rank = dist.rank;
@@ -88,6 +93,7 @@ void run(const SweepArgs& a) {
     ro.checkpoint = a.out + "/sweep.checkpoint" + (dist.size > 1 ? ".rank" + std::to_string(dist.rank) : std::string());
     ro.fingerprint = io::fnv1a_hex(config.str());
     ro.stop_after = a.stop_after;
+    ro.force = a.force;
     ro.progress = dist.rank == 0;
     sweep::Rows rows = sweep::run(grid, base, engine.columns.size(), engine.evaluate, ro);
     if (dist.size > 1) {
@@ -180,8 +186,9 @@ void add_sweep_command(CLI::App& app) {
     c->add_option("--lambda-max", args->lambda_max, "largest wavelength searched (d)")->capture_default_str();
     c->add_option("--members", args->members, "splash engine: ensemble members per wavelength")->capture_default_str();
     c->add_option("--quantum", args->quantum, "splash engine: grain quantum (d)")->capture_default_str();
-    c->add_option("--seed", args->seed, "splash engine: random seed")->capture_default_str();
+    add_seed_option(c, args->seed, "splash engine: random seed");
     c->add_flag("!--no-plot", args->plot, "skip the PNGs");
+    c->add_flag("--force", args->force, "discard a checkpoint in --out left by another command (otherwise refused)");
     c->add_flag("--summary", args->summary,
                 "JSON on stdout: points, and for 1-D sweeps that move <l> mean_hop_critical (d, where c(lambda_max) "
                 "changes sign) with fits of c = A[(<l>/<l>_c)^gamma - 1]");

@@ -31,7 +31,7 @@ void Grains::add(double x0, double z0, double r, Motion m) {
 
 void BedSpec::validate() const {
     auto fail = [](const std::string& key, double v, const char* allowed) {
-        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+        throw InputError(key, key + " = " + io::show_number(v) + ": must be " + allowed);
     };
     if (!(length >= 20 && length <= 1e6)) fail("length", length, "in [20, 1e6] d");
     if (!(depth >= 2 && depth <= 200)) fail("bed-depth", depth, "in [2, 200] d");

@@ -15,11 +15,11 @@ double Conditions::shear_velocity() const { return std::sqrt(shields * (density_
 
 void Conditions::validate() const {
     auto check = [](const char* key, double v, bool ok, const char* allowed) {
-        if (!ok) throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " + io::format_number(v) + ": must be " + allowed);
+        if (!ok) throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " + io::show_number(v) + ": must be " + allowed);
     };
     check("density_ratio", density_ratio, std::isfinite(density_ratio) && density_ratio > 1.0, "> 1 (rho_p/rho_f)");
     check("galileo", galileo, std::isfinite(galileo) && galileo > 0, "> 0");
-    check("shields", shields, std::isfinite(shields) && shields >= 0 && shields < 10, "in [0, 10)");
+    check("shields", shields, std::isfinite(shields) && shields > 0 && shields < 10, "in (0, 10) (no wind: --no-wind)");
 }
 
 Conditions conditions_from_params(const io::Params& p) {
@@ -32,7 +32,12 @@ Conditions conditions_from_params(const io::Params& p) {
     c.density_ratio = need("density_ratio", p.planet->density_ratio);
     c.galileo = need("galileo", p.planet->galileo);
     c.shields = need("shields", p.planet->shields);
-    c.validate();
+    try {
+        c.validate();
+    } catch (const InputError& e) {
+        const auto it = p.locations.find(e.key());
+        throw InputError(e.key(), (it != p.locations.end() ? it->second : p.source) + ": " + e.what());
+    }
     return c;
 }
 
@@ -80,7 +85,7 @@ double ContactLaw::contact_time(double reduced_mass) const {
 
 void ContactLaw::validate() const {
     auto fail = [](const std::string& key, double v, const char* allowed) {
-        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+        throw InputError(key, key + " = " + io::show_number(v) + ": must be " + allowed);
     };
     if (!(std::isfinite(stiffness) && stiffness >= 0)) fail("stiffness", stiffness, ">= 0 (0 = automatic)");
     if (!(restitution >= lowest_restitution() && restitution <= 1))

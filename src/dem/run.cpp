@@ -71,12 +71,10 @@ void save_checkpoint(const std::string& path, const std::string& print, const Re
     io::write_checkpoint(path, "RIPPLES-DEM3", print, w.bytes());
 }
 
-// The tag names the layout (2: with the contact stress, 3: with the weight above the planes); a file of another layout or command is
-// not resumed but started afresh.
-bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim) {
-    bool foreign = false;
-    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM3", print, &foreign);
-    if (foreign) std::fprintf(stderr, "dem: %s belongs to another command; starting afresh\n", path.c_str());
+// The tag names the layout (2: with the contact stress, 3: with the weight above the planes); a
+// file of another layout or command is refused unless --force.
+bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim, bool force) {
+    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM3", print, force);
     if (!payload) return false;
     io::BinaryReader in(*payload, path);
     record_fields(in, r);
@@ -109,7 +107,7 @@ io::Header make_header(const RunOptions& o, const Simulation& sim, const std::st
 void RunOptions::validate() const {
     config.validate();
     auto fail = [](const std::string& key, double v, const char* allowed) {
-        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+        throw InputError(key, key + " = " + io::show_number(v) + ": must be " + allowed);
     };
     if (!(time > 0 && time <= 1e7)) fail("time", time, "in (0, 1e7] sqrt(d/g)");
     if (!(settle_time >= 0 && settle_time <= 1e4)) fail("settle-time", settle_time, "in [0, 1e4] sqrt(d/g)");
@@ -117,17 +115,25 @@ void RunOptions::validate() const {
     if (!(snapshot_interval > 0)) fail("snapshot-interval", snapshot_interval, "> 0 sqrt(d/g)");
     if (!(checkpoint_seconds > 0)) fail("checkpoint-interval", checkpoint_seconds, "> 0 s");
     if (out.empty()) throw InputError("out", "--out DIR is required");
+    const double steps = (settle_time + time) / config.step_length();
+    if (!(steps <= 1e12))
+        throw InputError("dt", "--time " + io::show_number(time) + " at dt = " + io::show_number(config.step_length()) +
+                                   " sqrt(d/g) is " + io::show_number(steps) + " steps: at most 1e12 (raise dt or the stiffness, or shorten --time)");
+    // About 2 KiB per grain (state, Verlet lists, per-block layout), 1.15 grains per d^2 of bed.
+    const double grains = 1.15 * config.bed.length * (config.bed.depth + 2.0);
+    io::require_memory("length", 2048.0 * grains, "a bed of " + io::show_number(config.bed.length) + " d x " +
+                                                       io::show_number(config.bed.depth) + " d (" + io::show_number(std::round(grains)) + " grains)");
 }
 
 RunSummary run_dem(const RunOptions& o) {
     o.validate();
-    std::filesystem::create_directories(o.out);
+    const io::OutputLock lock = io::prepare_output_directory(o.out);
     const std::string print = fingerprint(describe(o));
     const std::string checkpoint = o.out + "/checkpoint.bin";
     Simulation sim(o.config);
     Record rec;
     RunSummary summary;
-    summary.resumed = load_checkpoint(checkpoint, print, rec, sim);
+    summary.resumed = load_checkpoint(checkpoint, print, rec, sim, o.force);
     if (summary.resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.time());
     if (!rec.settled) {
         sim.set_wind(false);
@@ -135,11 +141,23 @@ RunSummary run_dem(const RunOptions& o) {
         const auto settle_steps = static_cast<std::uint64_t>(std::ceil(o.settle_time / sim.dt()));
         const auto chunk = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.5 / sim.dt()));
         if (o.progress) std::fprintf(stderr, "dem: %zu grains settling (at most %.1f sqrt(d/g))\n", sim.grains().size(), o.settle_time);
-        for (std::uint64_t done = 0; done < settle_steps;) {
+        // Checkpointed like the transport (wall clock, and --stop-after for tests); the settling steps
+        // are the simulation's first, so a resumed run continues from sim.steps().
+        auto last = std::chrono::steady_clock::now();
+        const std::uint64_t resumed_at = sim.steps();
+        for (std::uint64_t done = sim.steps(); done < settle_steps;) {
             const std::uint64_t n = std::min(chunk, settle_steps - done);
             sim.run(n);
             done += n;
             if (o.config.sleep.enabled && static_cast<double>(sim.awake()) <= 0.01 * static_cast<double>(sim.grains().size())) break;
+            if (std::chrono::steady_clock::now() - last > std::chrono::duration<double>(o.checkpoint_seconds)) {
+                save_checkpoint(checkpoint, print, rec, sim);
+                last = std::chrono::steady_clock::now();
+            }
+            if (o.stop_after_steps && done - resumed_at >= o.stop_after_steps) {
+                save_checkpoint(checkpoint, print, rec, sim);
+                std::_Exit(3);
+            }
         }
         if (o.progress) std::fprintf(stderr, "dem: settled at t = %.2f sqrt(d/g), %zu grains awake\n", sim.time(), sim.awake());
         sim.crossings().clear();
@@ -149,6 +167,7 @@ RunSummary run_dem(const RunOptions& o) {
         rec.plane_start.assign(o.config.stress_planes.size(), 0.0);
         rec.contact_start.assign(o.config.stress_planes.size(), 0.0);
         rec.weight_above.assign(o.config.stress_planes.size(), 0.0);
+        save_checkpoint(checkpoint, print, rec, sim);  // the end of a phase
     }
     const double dt = sim.dt(), L = o.config.bed.length;
     const auto total = static_cast<std::uint64_t>(std::ceil(o.time / dt));

@@ -56,8 +56,8 @@ void SimulationConfig::validate() const {
     conditions.validate();
     contact.validate();
     bed.validate();
-    auto fail = [](const std::string& key, double v, const char* allowed) {
-        throw InputError(key, key + " = " + io::format_number(v) + ": must be " + allowed);
+    auto fail = [](const std::string& key, double v, const std::string& allowed) {
+        throw InputError(key, key + " = " + io::show_number(v) + ": must be " + allowed);
     };
     if (!(max_overlap > 0 && max_overlap <= 0.2)) fail("max-overlap", max_overlap, "in (0, 0.2] d");
     if (!(time_step >= 0 && time_step < 0.1)) fail("dt", time_step, "in [0, 0.1) sqrt(d/g) (0 = automatic)");
@@ -81,12 +81,29 @@ void SimulationConfig::validate() const {
         if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4)) fail("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
         if (p > 0 && !(stress_planes[p] > stress_planes[p - 1])) fail("stress-planes", stress_planes[p], "increasing");
     }
+    if (!(wind_height <= 1e4)) fail("wind-height", wind_height, "at most 1e4 d");
+    // Derived quantities: the stiffness, the time step and the grains' drag response must be finite
+    // and the explicit integration stable, whatever combination of inputs produced them.
+    const double k = stiffness(), dt = step_length();
+    if (!(std::isfinite(k) && k > 0 && k <= 1e12))
+        fail("stiffness", k, "a finite stiffness in (0, 1e12] rho_p d^2 g (from --stiffness, or the automatic rule from u*)");
+    if (!(dt > 1e-9 && dt <= 0.1))
+        fail("dt", dt, "in (1e-9, 0.1] sqrt(d/g): the contact time is set by the stiffness (k_n = " + io::show_number(k) + ")");
+    // Drag relaxation time of the smallest grain at rest, (rho_p/rho_f) D^2 / (18 nu): the drag is
+    // explicit in the grains' step, stable while it is longer than two steps.
+    const double small = 1.0 - bed.polydispersity;
+    const double relaxation = conditions.density_ratio * small * small / (18.0 * conditions.viscosity());
+    if (wind && !(relaxation > 2 * dt))
+        throw InputError("planet.galileo", "planet.galileo = " + io::show_number(conditions.galileo) +
+                                                ": the Stokes drag relaxation time " + io::show_number(relaxation) +
+                                                " sqrt(d/g) is shorter than two time steps (" + io::show_number(2 * dt) +
+                                                "); raise galileo or density_ratio");
     if (time_step > 0) {
         ContactLaw law = contact;
         law.stiffness = stiffness();
         const double m = std::numbers::pi / 6.0 * std::pow(1.0 - bed.polydispersity, 3);
         if (time_step > law.contact_time(0.5 * m) / 8.0)
-            throw InputError("dt", "dt = " + io::format_number(time_step) + ": must be at most 1/8 of the contact time (" +
+            throw InputError("dt", "dt = " + io::show_number(time_step) + ": must be at most 1/8 of the contact time (" +
                                        io::format_number(law.contact_time(0.5 * m)) + " sqrt(d/g))");
     }
 }

@@ -18,13 +18,9 @@ void text(int nc, int var, const char* name, const std::string& value, const std
     ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()), path, "attribute");
 }
 
-}  // namespace
-
-void write_spacetime(const std::string& path, const SpaceTime& d) {
-    if (d.z.size() != d.x.size() * d.t.size()) throw InputError(path + ": space-time array has the wrong size");
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-    int nc, dim_t, dim_x, var_t, var_x, var_z;
-    ok(nc_create(tmp.c_str(), NC_CLOBBER | NC_NETCDF4, &nc), path, "create");
+// Definitions and data of an open file; errors name the final path.
+void define_and_write(int nc, const std::string& path, const SpaceTime& d) {
+    int dim_t, dim_x, var_t, var_x, var_z;
     ok(nc_def_dim(nc, "time", d.t.size(), &dim_t), path, "dimension");
     ok(nc_def_dim(nc, "x", d.x.size(), &dim_x), path, "dimension");
     ok(nc_def_var(nc, "time", NC_DOUBLE, 1, &dim_t, &var_t), path, "variable");
@@ -47,8 +43,35 @@ void write_spacetime(const std::string& path, const SpaceTime& d) {
     ok(nc_put_var_double(nc, var_t, d.t.data()), path, "write");
     ok(nc_put_var_double(nc, var_x, d.x.data()), path, "write");
     ok(nc_put_var_float(nc, var_z, d.z.data()), path, "write");
+}
+
+void write_file(const std::string& tmp, const std::string& path, const SpaceTime& d) {
+    int nc = -1;
+    ok(nc_create(tmp.c_str(), NC_CLOBBER | NC_NETCDF4, &nc), path, "create");
+    try {
+        define_and_write(nc, path, d);
+    } catch (...) {
+        nc_abort(nc);
+        throw;
+    }
     ok(nc_close(nc), path, "close");
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot rename the NetCDF file into place");
+}
+
+}  // namespace
+
+void write_spacetime(const std::string& path, const SpaceTime& d) {
+    if (d.z.size() != d.x.size() * d.t.size()) throw InputError(path + ": space-time array has the wrong size");
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    try {
+        write_file(tmp, path, d);
+    } catch (...) {
+        std::remove(tmp.c_str());  // a failed write leaves nothing behind
+        throw;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw InputError(path + ": cannot rename the NetCDF file into place");
+    }
 }
 
 SpaceTime read_spacetime(const std::string& path) {

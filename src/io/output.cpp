@@ -3,14 +3,20 @@
 #include "ripples/error.hpp"
 #include "ripples/version.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace ripples::io {
 
@@ -34,7 +40,12 @@ void write_atomically(const std::string& path, const std::string& content) {
         if (!out) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
         out << content;
         out.flush();
-        if (!out) throw InputError(path + ": write failed (" + std::strerror(errno) + ")");
+        if (!out) {
+            const std::string why = std::strerror(errno);
+            out.close();
+            std::remove(tmp.c_str());  // a failed write (a full disk) leaves nothing behind
+            throw InputError(path + ": write failed (" + why + ")");
+        }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const std::string why = std::strerror(errno);
@@ -48,6 +59,68 @@ std::string format_number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.10g", v);
     return buf;
+}
+
+std::string show_number(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+void require_memory(const std::string& key, double bytes, const std::string& what) {
+    const double machine = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+    if (std::isfinite(bytes) && bytes <= 0.8 * machine) return;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s needs about %.3g GiB of memory; this machine has %.3g GiB", what.c_str(),
+                  bytes / 1073741824.0, machine / 1073741824.0);
+    throw InputError(key, buf);
+}
+
+OutputLock& OutputLock::operator=(OutputLock&& o) noexcept {
+    std::swap(fd_, o.fd_);
+    return *this;
+}
+
+OutputLock::~OutputLock() {
+    if (fd_ >= 0) close(fd_);  // closing releases the flock
+}
+
+OutputLock prepare_output_directory(const std::string& path) {
+    if (path.empty()) throw InputError("--out", "--out: the output directory must not be empty");
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))
+        throw InputError("--out", "--out " + path + ": exists and is not a directory");
+    std::filesystem::create_directories(path, ec);
+    if (ec) throw InputError("--out", "--out " + path + ": cannot create the directory: " + ec.message());
+    if (access(path.c_str(), W_OK | X_OK) != 0)
+        throw InputError("--out", "--out " + path + ": cannot write in the directory: " + std::strerror(errno));
+    const std::string file = path + "/.ripples.lock";
+    const int fd = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw InputError("--out", "--out " + path + ": cannot create " + file + ": " + std::strerror(errno));
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        char holder[32] = {};
+        const ssize_t n = pread(fd, holder, sizeof holder - 1, 0);
+        close(fd);
+        throw InputError("--out", "--out " + path + ": another ripples run (PID " + std::string(holder, n > 0 ? static_cast<std::size_t>(n) : 0) +
+                                      ") is writing there; wait for it or choose another directory");
+    }
+    // Temp files "NAME.tmp.PID" of writes killed midway: their process is gone.
+    for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
+        const std::string name = entry.path().filename().string();
+        const std::size_t at = name.rfind(".tmp.");
+        if (at == std::string::npos) continue;
+        const std::string digits = name.substr(at + 5);
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long owner = std::strtol(digits.c_str(), nullptr, 10);
+        if (owner != getpid() && kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+    }
+    const std::string pid = std::to_string(getpid());
+    if (ftruncate(fd, 0) != 0 || pwrite(fd, pid.data(), pid.size(), 0) < 0) {
+        // the lock holds without the PID; only the message of a refused second run is poorer
+    }
+    return OutputLock(fd);
 }
 
 std::string json_string(const std::string& s) {

@@ -1,4 +1,5 @@
 #include "ripples/io/params.hpp"
+#include "ripples/io/output.hpp"
 
 #include "ripples/error.hpp"
 
@@ -39,17 +40,24 @@ struct Reader {
         return *node.as_table();
     }
 
+    // The value as written in TOML, for messages.
+    static std::string shown(const toml::node& node) {
+        std::ostringstream s;
+        node.visit([&](const auto& v) { s << v; });
+        return s.str();
+    }
+
     double number(const toml::node& node, const std::string& key) const {
         out.locations[key] = where(source, node);
-        if (!node.is_number()) fail(node, key + " must be a number");
+        if (!node.is_number()) fail(node, key + " = " + shown(node) + ": must be a number");
         const double v = node.value<double>().value();
-        if (!std::isfinite(v)) fail(node, key + " = " + std::to_string(v) + ": must be finite");
+        if (!std::isfinite(v)) fail(node, key + " = " + show_number(v) + ": must be finite");
         return v;
     }
 
     std::string text(const toml::node& node, const std::string& key) const {
         out.locations[key] = where(source, node);
-        if (!node.is_string()) fail(node, key + " must be a string");
+        if (!node.is_string()) fail(node, key + " = " + shown(node) + ": must be a string");
         return node.value<std::string>().value();
     }
 
@@ -59,7 +67,7 @@ struct Reader {
         std::vector<double> v;
         std::size_t i = 0;
         for (const auto& e : *node.as_array()) {
-            if (!e.is_number()) fail(e, key + "[" + std::to_string(i) + "] must be a number");
+            if (!e.is_number()) fail(e, key + "[" + std::to_string(i) + "] = " + shown(e) + ": must be a number");
             v.push_back(e.value<double>().value());
             ++i;
         }
@@ -127,7 +135,7 @@ void read_all(const Reader& r, const toml::table& root) {
         for (const auto& [key, dst] : fields)
             if (const toml::node* v = t.get(key)) {
                 *dst = r.number(*v, std::string("planet.") + key);
-                if (!(**dst > 0)) r.fail(*v, std::string("planet.") + key + " = " + std::to_string(**dst) + ": must be > 0");
+                if (!(**dst > 0)) r.fail(*v, std::string("planet.") + key + " = " + show_number(**dst) + ": must be > 0");
             }
         r.out.planet = p;
     }
@@ -248,6 +256,10 @@ double* number_slot(Params& p, const std::string& key, bool create) {
 void Params::set_number(const std::string& key, double value) {
     double* slot = number_slot(*this, key, true);
     if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
+    if (!std::isfinite(value)) throw InputError(key, key + " = " + show_number(value) + ": must be finite");
+    // The rules of the file itself ([planet] and [fit] values > 0; [transport] when the laws are built).
+    if ((key.rfind("planet.", 0) == 0 || key == "fit.sigma_dem_over_pred") && !(value > 0))
+        throw InputError(key, key + " = " + show_number(value) + ": must be > 0");
     *slot = value;
 }
 

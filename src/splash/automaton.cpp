@@ -1,6 +1,7 @@
 #include "ripples/splash/automaton.hpp"
 
 #include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -41,6 +42,11 @@ Automaton::Automaton(std::shared_ptr<const LawTables> tables, const Settings& s)
         throw InputError("--length", "--length: the domain must be at least 4 cells long (d)");
     if (!(s.flight_density > 0)) throw InputError("--flight-density", "--flight-density must be > 0 (grains per d)");
     if (r.window < 1) throw InputError("--window", "--window must be >= 1 cell");
+    const double cells = s.length / r.dx;
+    if (!(cells <= 1e9)) throw InputError("--length", "--length / --dx = " + io::show_number(cells) + " cells: at most 1e9");
+    // Per cell: grain count and refreshed height (16 B); per grain in flight: its place in the queue.
+    io::require_memory("--length", 16.0 * cells + 16.0 * s.flight_density * s.length,
+                       "a lattice of " + io::show_number(cells) + " cells");
     cells_ = static_cast<int>(std::lround(s.length / r.dx));
     dx_ = s.length / cells_;
     inv_dx_ = 1.0 / dx_;

@@ -31,8 +31,8 @@ void save_checkpoint(const std::string& path, const std::string& fingerprint, co
     io::write_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint, payload);
 }
 
-bool load_checkpoint(const std::string& path, const std::string& fingerprint, EmergenceResult& r, Automaton& a) {
-    const auto payload = io::read_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint);
+bool load_checkpoint(const std::string& path, const std::string& fingerprint, EmergenceResult& r, Automaton& a, bool force) {
+    const auto payload = io::read_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint, force);
     if (!payload) return false;
     io::BinaryReader in(*payload, path);
     in.array(r.spacetime.t);
@@ -104,9 +104,14 @@ EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions&
     r.spacetime.x.resize(nx);
     for (std::size_t i = 0; i < nx; ++i) r.spacetime.x[i] = (i + 0.5) * a.dx();
     const double per_event = o.settings.resolution.quantum * a.dx() / a.length();
+    if (!(r.duration / per_event <= 1e14))
+        throw InputError("--duration", "--duration " + io::show_number(r.duration) + " d/phi0 is " +
+                                           io::show_number(r.duration / per_event) + " landings: at most 1e14");
+    io::require_memory("--snapshots", 8.0 * static_cast<double>(nx) * (o.snapshots + 1.0),
+                       "a space-time of " + std::to_string(nx) + " cells x " + std::to_string(o.snapshots + 1) + " snapshots");
     const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(r.duration / o.snapshots / per_event)));
 
-    bool resumed = !o.checkpoint.empty() && load_checkpoint(o.checkpoint, o.fingerprint, r, a);
+    bool resumed = !o.checkpoint.empty() && load_checkpoint(o.checkpoint, o.fingerprint, r, a, o.force);
     if (resumed && o.progress) std::fprintf(stderr, "splash: resumed at snapshot %zu of %d\n", r.spacetime.t.size(), o.snapshots);
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t e0 = a.events();

@@ -2,7 +2,9 @@
 
 #include "ripples/splash/theory.hpp"
 #include "ripples/error.hpp"
+#include "ripples/parallel.hpp"
 #include "ripples/io/journal.hpp"
+#include "ripples/io/output.hpp"
 
 #include <gsl/gsl_fit.h>
 
@@ -122,12 +124,17 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
         }
     }
     r.duration = o.duration > 0 ? o.duration : 1.0 / sigma_max;
+    // Landings per member: each advances the time by q dx / L.
+    const double events = 2.0 * r.duration * r.length / (o.settings.resolution.quantum * o.settings.resolution.dx);
+    if (o.settings.resolution.quantum > 0 && o.settings.resolution.dx > 0 && !(events <= 1e14))
+        throw InputError("--duration", "--duration " + io::show_number(r.duration) + " d/phi0 is " + io::show_number(events) +
+                                           " landings per member: at most 1e14 (shorten it or coarsen --quantum)");
     r.amplitude = o.slope * o.lambda / (2 * M_PI);
     r.target = o.target_error * sigma_max;
     r.members.resize(o.max_members);
     std::vector<char> done(o.max_members, 0);
 
-    io::Journal journal(o.checkpoint, o.fingerprint);
+    io::Journal journal(o.checkpoint, o.fingerprint, o.force);
     for (const auto& [i, text] : journal.completed())
         if (i < r.members.size()) {
             MemberGrowth& m = r.members[i];
@@ -174,10 +181,7 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
                 }
             }
         };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
+        run_on_threads(o.threads, worker);
         if (failure) std::rethrow_exception(failure);
     };
 

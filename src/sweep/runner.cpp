@@ -1,6 +1,7 @@
 #include "ripples/sweep/runner.hpp"
 
 #include "ripples/error.hpp"
+#include "ripples/parallel.hpp"
 #include "ripples/io/journal.hpp"
 #include "ripples/io/output.hpp"
 
@@ -68,7 +69,7 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
     }
 
     std::size_t resumed = 0;
-    io::Journal journal(options.checkpoint, options.fingerprint);
+    io::Journal journal(options.checkpoint, options.fingerprint, options.force);
     for (const auto& [i, text] : journal.completed())
         if (i < n && !done[i]) {
             rows.text[i] = text;
@@ -119,10 +120,7 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
             }
         }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::max(1, options.threads); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    run_on_threads(options.threads, worker);
     if (failure) std::rethrow_exception(failure);
 
     parse_values(rows);

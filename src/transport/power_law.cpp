@@ -70,14 +70,14 @@ private:
             {"transport.gamma_eps", p_.gamma_eps}, {"transport.eps_1d", p_.eps_1d},
             {"transport.gamma_theta", p_.gamma_theta}, {"transport.cot_theta_1d", p_.cot_theta_1d}};
         for (const auto& e : all) require(std::isfinite(e.v), e.key, e.v, "must be a finite number");
-        require(p_.mu > 0, "transport.mu", p_.mu, "the hop-length cut-off must be > 0 (in d)");
+        require(p_.mu > 0 && p_.mu <= 1e7, "transport.mu", p_.mu, "the hop-length cut-off must be > 0 and at most 1e7 d");
         require(p_.l_min >= 0, "transport.l_min", p_.l_min, "the shortest hop must be >= 0 (in d)");
         require(p_.l_min < p_.mu * 700, "transport.l_min", p_.l_min, "must be far below 700 mu (no hops left)");
         require(p_.alpha > 0 || p_.l_min > 0, "transport.l_min", p_.l_min,
                 "must be > 0 when alpha <= 0 (alpha = " + fmt(p_.alpha) +
                     "): P0 ~ l^(alpha-1) is not normalisable at l -> 0; the paper uses l_min = 0.1");
-        require(p_.eps_1d >= 0, "transport.eps_1d", p_.eps_1d, "the mean lag must be >= 0 (in d, downwind)");
-        require(p_.cot_theta_1d > 0, "transport.cot_theta_1d", p_.cot_theta_1d, "must be > 0");
+        require(p_.eps_1d >= 0 && p_.eps_1d <= 1e4, "transport.eps_1d", p_.eps_1d, "the mean lag at 1 d must lie in [0, 1e4] d (downwind)");
+        require(p_.cot_theta_1d > 0 && p_.cot_theta_1d <= 1e4, "transport.cot_theta_1d", p_.cot_theta_1d, "must be > 0 and at most 1e4");
         for (const auto& e : all)
             if (e.key != std::string("transport.mu") && e.key != std::string("transport.l_min") &&
                 e.key != std::string("transport.eps_1d") && e.key != std::string("transport.cot_theta_1d"))

@@ -1,5 +1,6 @@
 # ripples dem: bad input exits 2 naming the key; outputs carry headers; --summary JSON; a run
-# killed after a checkpoint and rerun gives the same events and surface as an uninterrupted one.
+# killed after a checkpoint (while settling or in transport) and rerun gives the same events and
+# surface as an uninterrupted one.
 bin=$1; src=$2
 source "$src/tests/cli/lib.bash"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -39,7 +40,13 @@ w = [float(r[5]) for r in rows]
 assert len(w) == 6 and w[0] > 0 and all(a >= b >= 0 for a, b in zip(w, w[1:])), w   # fewer grains above higher planes
 print('load ok')" "$tmp/full/stress.csv"
 
-"$bin" "${args[@]}" --out "$tmp/cut" --stop-after 20000 >/dev/null 2>&1; rc=$?
+# killed while settling (the first ~29000 steps): the rerun resumes there and settles the rest
+"$bin" "${args[@]}" --out "$tmp/settling" --stop-after 10000 >/dev/null 2>&1; rc=$?
+[[ $rc -eq 3 && -s $tmp/settling/checkpoint.bin ]] && echo "ok: stopped while settling" || { echo "FAIL: settle stop rc=$rc"; fails=$((fails+1)); }
+expect_exit 0 'resumed at t = 1\.00' -- "$bin" "${args[@]}" --out "$tmp/settling"
+expect_exit 0 '' -- cmp <(grep -v '^#' "$tmp/full/events.csv") <(grep -v '^#' "$tmp/settling/events.csv")
+# killed in transport
+"$bin" "${args[@]}" --out "$tmp/cut" --stop-after 40000 >/dev/null 2>&1; rc=$?
 [[ $rc -eq 3 && -s $tmp/cut/checkpoint.bin ]] && echo "ok: stopped with a checkpoint" || { echo "FAIL: stop-after rc=$rc"; fails=$((fails+1)); }
 expect_exit 0 'resumed at t' -- "$bin" "${args[@]}" --out "$tmp/cut"
 expect_exit 0 '' -- cmp <(grep -v '^#' "$tmp/full/events.csv") <(grep -v '^#' "$tmp/cut/events.csv")

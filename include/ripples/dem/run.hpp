@@ -31,6 +31,7 @@ struct RunOptions {
     std::string command;             // the command line, for headers and the fingerprint
     std::string params_source;
     bool progress = true;
+    bool force = false;              // discard another command's checkpoint in `out`
     std::uint64_t stop_after_steps = 0;  // testing: stop (as if killed) after this many steps
     void validate() const;
 };

@@ -1,7 +1,8 @@
 // Checkpoint payloads: scalars and vectors of trivially copyable values appended to a byte
 // buffer and read back in the same order, each vector prefixed by its length; and the
-// checkpoint file around a payload: a line "<tag> <fingerprint>" (the command that made it),
-// then the bytes, written atomically. A file of another command is not resumed.
+// checkpoint file around a payload: a line "<tag> <fingerprint> v2 <size> <checksum>" (the
+// command that made it, the payload's length and FNV-1a), then the bytes, written atomically. A
+// file of another command is not resumed; a file whose bytes do not match is refused (InputError).
 #pragma once
 
 #include "ripples/error.hpp"
@@ -70,9 +71,12 @@ private:
 };
 
 void write_checkpoint(const std::string& path, const std::string& tag, const std::string& fingerprint, const std::vector<char>& payload);
-// The payload, or nothing if there is no such file or it belongs to another command
-// (`foreign` then tells which).
+// The payload, or nothing if there is no such file. A file of another command (or layout) is
+// refused with InputError unless `discard_foreign`: another run's work is never lost silently.
 std::optional<std::vector<char>> read_checkpoint(const std::string& path, const std::string& tag, const std::string& fingerprint,
-                                                 bool* foreign = nullptr);
+                                                 bool discard_foreign = false);
+
+// The InputError for another command's progress file at `path` (first line `head`).
+[[noreturn]] void refuse_foreign(const std::string& path, const std::string& head);
 
 }  // namespace ripples::io

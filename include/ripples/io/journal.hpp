@@ -15,8 +15,9 @@ class Journal {
 public:
     Journal() = default;
     // Loads what a previous run of the same command finished, rewrites the file cleanly and
-    // opens it for appending. An empty path disables journaling.
-    Journal(const std::string& path, const std::string& fingerprint);
+    // opens it for appending. An empty path disables journaling. Another command's journal is
+    // refused (InputError) unless `discard_foreign`.
+    Journal(const std::string& path, const std::string& fingerprint, bool discard_foreign = false);
     const std::map<std::size_t, std::string>& completed() const { return completed_; }
     void append(std::size_t index, const std::string& text);  // thread-safe, flushed
     void remove();                                            // when the run is complete

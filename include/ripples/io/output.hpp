@@ -45,5 +45,31 @@ private:
 std::string json_array(const std::vector<std::string>& items);
 std::string json_string(const std::string& s);
 std::string format_number(double v);  // shortest round-trip-ish, "null" for non-finite
+std::string show_number(double v);    // for messages: %.10g, and nan, inf, -inf as such
+
+// Refuse, before any allocation, a request whose estimated memory exceeds 80 % of this
+// machine's physical memory: InputError(key) saying how much it needs and what the machine has.
+void require_memory(const std::string& key, double bytes, const std::string& what);
+
+// An exclusive lock on an output directory (the file .ripples.lock in it, holding the PID of the
+// run), released when the object goes. A second run on the same directory is refused.
+class OutputLock {
+public:
+    OutputLock() = default;
+    explicit OutputLock(int fd) : fd_(fd) {}
+    OutputLock(OutputLock&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+    OutputLock& operator=(OutputLock&& o) noexcept;
+    OutputLock(const OutputLock&) = delete;
+    OutputLock& operator=(const OutputLock&) = delete;
+    ~OutputLock();
+
+private:
+    int fd_ = -1;
+};
+
+// The output directory of a run: created if missing, locked for this run. InputError("--out")
+// naming the path and the reason when it is empty, a file, cannot be created or written, or is
+// being written by another run (named by its PID).
+[[nodiscard]] OutputLock prepare_output_directory(const std::string& path);
 
 }  // namespace ripples::io

@@ -19,6 +19,7 @@ struct EmergenceOptions {
     double late_fraction = 0.25;  // the spectrum averages the last quarter of the snapshots
     std::string checkpoint;       // state file for resume ("" = none)
     std::string fingerprint;
+    bool force = false;           // discard another command's checkpoint
     int checkpoint_every = 10;    // snapshots between checkpoints
     bool progress = false;
     int stop_after = 0;           // testing: checkpoint and exit (status 3, as if killed) after this snapshot

@@ -35,6 +35,7 @@ struct GrowthOptions {
     int threads = 1;
     std::string checkpoint;     // journal of finished members ("" = none)
     std::string fingerprint;
+    bool force = false;         // discard another command's journal
     bool progress = false;
 };
 

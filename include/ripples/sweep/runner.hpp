@@ -19,7 +19,8 @@ using Engine = std::function<std::vector<double>(const io::Params& point, std::s
 struct RunOptions {
     int threads = 1;
     std::string checkpoint;      // path of the checkpoint file
-    std::string fingerprint;     // identifies the command; a checkpoint of another command is not reused
+    std::string fingerprint;     // identifies the command; a checkpoint of another command is refused
+    bool force = false;          // ... unless this is set: then it is discarded
     bool progress = true;        // done/total, rate, ETA on stderr
     std::size_t stop_after = 0;  // testing: die (as if killed) after this many new points
     // Restrict to points with index % ranks == rank (MPI); rows of other points stay empty.
