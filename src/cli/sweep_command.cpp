@@ -55,6 +55,8 @@ void run(const SweepArgs& a) {
         base.get_number(axes.back().key);  // unknown key -> InputError
     }
     const sweep::Grid grid(axes);
+    // Per point: its row text, the parsed values and the journal line (about 1 KiB in all).
+    io::require_memory("--vary", 1024.0 * static_cast<double>(grid.size()), "a sweep of " + std::to_string(grid.size()) + " points");
     if (a.engine != "analytic" && a.engine != "splash")
         throw InputError("--engine", "--engine " + a.engine + ": allowed are analytic, splash");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads " + std::to_string(a.threads) + ": need 1..1024");

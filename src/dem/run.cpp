@@ -115,6 +115,8 @@ void RunOptions::validate() const {
     if (!(snapshot_interval > 0)) fail("snapshot-interval", snapshot_interval, "> 0 sqrt(d/g)");
     if (!(checkpoint_seconds > 0)) fail("checkpoint-interval", checkpoint_seconds, "> 0 s");
     if (out.empty()) throw InputError("out", "--out DIR is required");
+    if (!(time >= 100 * config.step_length()))
+        fail("time", time, ("at least 100 time steps (" + io::show_number(100 * config.step_length()) + " sqrt(d/g))").c_str());
     const double steps = (settle_time + time) / config.step_length();
     if (!(steps <= 1e12))
         throw InputError("dt", "--time " + io::show_number(time) + " at dt = " + io::show_number(config.step_length()) +

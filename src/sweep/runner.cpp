@@ -53,6 +53,7 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
     for (std::size_t i = 0; i < n; ++i) mine += (i % options.ranks == static_cast<std::size_t>(options.rank));
 
     // Every point is validated before any work, so bad input fails fast with exit status 2.
+    if (options.progress && n > 100000) std::fprintf(stderr, "sweep: checking the params of %zu points\n", n);
     for (std::size_t i = 0; i < n; ++i) {
         if (i % options.ranks != static_cast<std::size_t>(options.rank)) continue;
         try {

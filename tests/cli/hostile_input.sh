@@ -11,9 +11,12 @@ expect_exit 2 'dt = 1e-20: must be in \(1e-9, 0.1\]' -- "$bin" dem --params "$EA
 expect_exit 2 'stiffness = 1e\+300: must be a finite stiffness' -- "$bin" dem --params "$EA" --out o/k --length 20 --bed-depth 2 --stiffness 1e300
 expect_exit 2 'dt = .*contact time is set by the stiffness' -- "$bin" dem --params "$EA" --out o/k2 --length 20 --bed-depth 2 --stiffness 1e-6
 sed 's/^density_ratio = .*/density_ratio = 1e300/' "$EA" > dense.toml
-expect_exit 2 'stiffness = .*finite stiffness' -- "$bin" dem --params dense.toml --out o/dense --length 20 --bed-depth 2
+expect_exit 2 'dense.toml:[0-9]+:[0-9]+: planet.density_ratio = 1e\+300: must be > 1 and at most 1e8' -- "$bin" dem --params dense.toml --out o/dense --length 20 --bed-depth 2
 sed 's/^galileo = .*/galileo = 1e-300/' "$EA" > viscous.toml
 expect_exit 2 'planet.galileo = 1e-300: the Stokes drag relaxation time' -- "$bin" dem --params viscous.toml --out o/visc --length 20 --bed-depth 2
+sed 's/^galileo = .*/galileo = 1e300/' "$EA" > thin.toml
+expect_exit 2 'thin.toml:[0-9]+:[0-9]+: planet.galileo = 1e\+300: must be > 0 and at most 1e5' -- "$bin" dem --params thin.toml --out o/thin --length 20 --bed-depth 2
+expect_exit 2 'time = [0-9.e-]+: must be at least 100 time steps' -- "$bin" dem --params "$EA" --out o/short --length 20 --bed-depth 2 --time 1e-320
 sed 's/^shields = .*/shields = 0/' "$EA" > calm.toml
 expect_exit 2 'calm.toml:[0-9]+:[0-9]+: planet.shields = 0: must be > 0' -- "$bin" dem --params calm.toml --out o/calm
 expect_exit 2 'shields = 0: must be in \(0, 10\)' -- "$bin" dem --params "$EA" --out o/calm2 --shields 0
@@ -54,6 +57,8 @@ expect_exit 2 'needs about [0-9.]+ GiB of memory; this machine has' -- "$bin" de
 expect_exit 2 'landings per member: at most 1e14' -- "$bin" splash --params "$EA" --lambda 1e9 --summary
 expect_exit 2 'length 1e\+13: must be > 0 d' -- "$bin" splash --params "$EA" --lambda 200 --length 1e13 --summary
 expect_exit 2 'cells: at most 1e9' -- "$bin" splash --params "$EA" --frozen --lambda 200 --dx 1e-9 --events 1000 --summary
+
+expect_exit 2 'a sweep of 100000000 points needs about' -- "$bin" sweep --params "$EX" --vary transport.mu=20:2000:10000 --vary transport.gamma_n=0.1:0.7:10000 --out o/huge
 
 # Output directories that cannot be used
 touch afile
