@@ -276,14 +276,18 @@ RunSummary run_dem(const RunOptions& o) {
     const MomentumBudget& b = sim.budget();
     summary.momentum_imbalance = b.top > 0 ? std::abs(sim.momentum_imbalance()) / b.top : 0.0;
 
-    // Outputs.
+    // Outputs: written into a staging folder, then moved into --out together, so that the folder
+    // never holds files of two runs (a kill between the moves is mended by rerunning: the
+    // checkpoint is complete and the outputs are written again).
+    const std::string stage = o.out + "/.staging";
+    std::filesystem::create_directories(stage);
     const double rho_us2 = o.config.conditions.top_stress();
     const WindColumn& wind = sim.wind();
     {
         calibrate::EventLog log;
         log.length = L;
         log.crossings = rec.events;
-        calibrate::write_event_log(o.out + "/events.csv", log,
+        calibrate::write_event_log(stage + "/events.csv", log,
                                    make_header(o, sim, "crossings of the plane " + io::format_number(o.config.crossing_height) +
                                                            " d above the surface coarse-grained over " + io::format_number(o.config.surface_bin) + " d").render());
     }
@@ -299,7 +303,7 @@ RunSummary run_dem(const RunOptions& o) {
                  {"units_note", "x and z in d, t in sqrt(d/g)"}, {"seed", std::to_string(o.config.bed.seed)}, {"command", o.command},
                  {"params", o.params_source}})
             st.attributes[k] = v;
-        if (!st.t.empty()) io::write_spacetime(o.out + "/surface.nc", st);
+        if (!st.t.empty()) io::write_spacetime(stage + "/surface.nc", st);
     }
     std::ostringstream wcsv, scsv;
     io::Header wh = make_header(o, sim, "time-averaged wind over " + io::format_number(rec.samples) + " samples from t = " + io::format_number(rec.average_start));
@@ -308,7 +312,7 @@ RunSummary run_dem(const RunOptions& o) {
     for (std::size_t k = 0; k < rec.u.size(); ++k)
         wcsv << io::format_number((k + 0.5) * wind.dz()) << ',' << io::format_number(rec.u[k] / samples) << ','
              << io::format_number(rec.tau[k] / samples) << ',' << io::format_number(rec.phi[k] / samples) << '\n';
-    io::write_atomically(o.out + "/wind.csv", wcsv.str());
+    io::write_atomically(stage + "/wind.csv", wcsv.str());
     io::Header sh = make_header(o, sim, "stress balance over the averaging window");
     sh.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (x-momentum carried down per area and time: m vx of grains crossing, "
                       "down minus up, plus x-forces of contacts straddling the plane), tau_contact (that contact part), "
@@ -332,8 +336,11 @@ RunSummary run_dem(const RunOptions& o) {
              << io::format_number(tc) << ',' << io::format_number(ratio) << ',' << io::format_number(weight) << ','
              << (weight > 0 ? io::format_number(tg / weight) : std::string("nan")) << '\n';
     }
-    io::write_atomically(o.out + "/stress.csv", scsv.str());
-    io::write_atomically(o.out + "/summary.json", summary.json(o).str() + "\n");
+    io::write_atomically(stage + "/stress.csv", scsv.str());
+    io::write_atomically(stage + "/summary.json", summary.json(o).str() + "\n");
+    for (const auto& entry : std::filesystem::directory_iterator(stage))
+        std::filesystem::rename(entry.path(), o.out + "/" + entry.path().filename().string());
+    std::filesystem::remove(stage);
     return summary;
 }
 

@@ -28,6 +28,7 @@ for k in ['grains','steps','particle_steps_per_second','max_overlap','moving_gra
     assert k in j and j[k] == j[k], k
 assert j['max_overlap'] < 0.05 and j['momentum_imbalance'] < 1e-9, j
 print('ok')" "$json"
+[[ ! -e $tmp/full/.staging && -s $tmp/full/summary.json ]] && echo "ok: outputs moved into place together" || { echo "FAIL: staging left behind"; fails=$((fails+1)); }
 for f in events.csv wind.csv stress.csv; do
   expect_exit 0 'units: lengths in d' -- head -4 "$tmp/full/$f"
 done
