@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Convergence of the automaton to the linear theory (exponential lag), one knob at a time, at the
 # points where a bias would show first: Mars at lambda = 150 d (shorter than <l>), Earth at 250 d
-# (next to lambda_max) and Venus at 1000 d (small sigma). Each knob is varied around the defaults
-# with every other setting at its default:
+# (next to lambda_max) and, for the quantum, Venus at 1000 d (small sigma). Each knob is varied
+# around the defaults with every other setting at its default:
 #   quantum (grain quantum q, d), dx (lattice spacing, d), slope (initial k A), bed_refresh
 #   (events between refreshes of the bed seen by landings), flight_density (grains in flight per
 #   d), repose_slope (angle-of-repose relaxation; 0 = off).
@@ -28,17 +28,25 @@ declare -A values=(
 )
 knobs=${KNOBS:-"quantum dx slope bed-refresh flight-density repose-slope"}  # KNOBS=... measures a subset
 
+declare -A defaults=([quantum]=0.0025 [dx]=1 [slope]=0.02 [bed-refresh]=64 [flight-density]=1 [repose-slope]=0.6)
+
 point() {  # planet lambda knob value
   local file="$cache/$1-$2-$3-$4.json"
   [[ -s $file ]] && return
+  if [[ $3 != quantum && $4 == "${defaults[$3]}" && -s $cache/$1-$2-quantum-${defaults[quantum]}.json ]]; then
+    cp "$cache/$1-$2-quantum-${defaults[quantum]}.json" "$file"  # the defaults: the same run
+    return
+  fi
   "$bin" splash --params "$root/params/$1.toml" --lambda "$2" --seed 1 --"$3" "$4" --summary 2>/dev/null > "$file.tmp"
   mv "$file.tmp" "$file"
   echo "measured $1 $2 --$3 $4" >&2
 }
 
+# The grain quantum at all three points, the other knobs at the two short wavelengths.
 for spec in "mars 150" "earth 250" "venus 1000"; do
   set -- $spec
   for knob in $knobs; do
+    [[ $knob != quantum && $1 == venus ]] && continue
     for v in ${values[$knob]}; do point "$1" "$2" "$knob" "$v"; done
   done
 done
