@@ -39,6 +39,7 @@ add_library(ripples
   dem/simulation.cpp
   dem/simulation_state.cpp
   dem/run.cpp
+  dem/impact.cpp
   dem/lammps_data.cpp
 )
 target_include_directories(ripples
@@ -75,6 +76,7 @@ add_executable(ripples_cli
   cli/splash_command.cpp
   cli/calibrate_command.cpp
   cli/dem_command.cpp
+  cli/impact_command.cpp
   cli/cli_util.cpp
 )
 target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

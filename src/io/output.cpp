@@ -87,6 +87,22 @@ OutputLock::~OutputLock() {
     if (fd_ >= 0) close(fd_);  // closing releases the flock
 }
 
+namespace {
+// Temp files "NAME.tmp.PID" of writes killed midway, whose process is gone.
+void remove_stale_temp_files(const std::string& path) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
+        const std::string name = entry.path().filename().string();
+        const std::size_t at = name.rfind(".tmp.");
+        if (at == std::string::npos) continue;
+        const std::string digits = name.substr(at + 5);
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long owner = std::strtol(digits.c_str(), nullptr, 10);
+        if (owner != getpid() && kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+    }
+}
+}  // namespace
+
 OutputLock prepare_output_directory(const std::string& path) {
     if (path.empty()) throw InputError("--out", "--out: the output directory must not be empty");
     std::error_code ec;
@@ -106,20 +122,10 @@ OutputLock prepare_output_directory(const std::string& path) {
         throw InputError("--out", "--out " + path + ": another ripples run (PID " + std::string(holder, n > 0 ? static_cast<std::size_t>(n) : 0) +
                                       ") is writing there; wait for it or choose another directory");
     }
-    // Temp files "NAME.tmp.PID" of writes killed midway: their process is gone.
-    for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
-        const std::string name = entry.path().filename().string();
-        const std::size_t at = name.rfind(".tmp.");
-        if (at == std::string::npos) continue;
-        const std::string digits = name.substr(at + 5);
-        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-        const long owner = std::strtol(digits.c_str(), nullptr, 10);
-        if (owner != getpid() && kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
-    }
+    remove_stale_temp_files(path);
     const std::string pid = std::to_string(getpid());
-    if (ftruncate(fd, 0) != 0 || pwrite(fd, pid.data(), pid.size(), 0) < 0) {
-        // the lock holds without the PID; only the message of a refused second run is poorer
-    }
+    // Without the PID the lock still holds; only a refused second run's message is poorer.
+    [[maybe_unused]] const bool recorded = ftruncate(fd, 0) == 0 && pwrite(fd, pid.data(), pid.size(), 0) >= 0;
     return OutputLock(fd);
 }
 

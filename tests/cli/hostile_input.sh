@@ -43,7 +43,7 @@ expect_exit 2 'bootstrap -1: must be in \[0, 100000\]' -- "$bin" calibrate --syn
 expect_exit 2 'seed -1: must be a whole number' -- "$bin" splash --params "$EA" --lambda 200 --seed -1 --summary
 expect_exit 2 'seed 18446744073709551616: must be a whole number' -- "$bin" dem --params "$EA" --out o/seed --seed 18446744073709551616
 expect_exit 2 'seed 9223372036854775808: must be a whole number' -- "$bin" calibrate --synthetic "$EA" --seed 9223372036854775808
-expect_exit 2 'unknown subcommand .bogus.; allowed: dispersion, sweep, splash, calibrate, dem' -- "$bin" bogus
+expect_exit 2 'unknown subcommand .bogus.; allowed: dispersion, sweep, splash, calibrate, dem, impact' -- "$bin" bogus
 
 # A splash job that would write nothing anywhere
 expect_exit 2 'nothing would be written' -- "$bin" splash --params "$EA" --frozen --lambda 250

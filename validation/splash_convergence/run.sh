@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Convergence of the automaton to the linear theory (exponential lag), one knob at a time, at the
 # points where a bias would show first: Mars at lambda = 150 d (shorter than <l>), Earth at 250 d
-# (next to lambda_max) and, for the quantum, Venus at 1000 d (small sigma). Each knob is varied
-# around the defaults with every other setting at its default:
+# (next to lambda_max) and Venus at 1000 d (small sigma) for the grain quantum, Mars 150 d for the
+# other knobs. Each knob is varied around the defaults with every other setting at its default:
 #   quantum (grain quantum q, d), dx (lattice spacing, d), slope (initial k A), bed_refresh
 #   (events between refreshes of the bed seen by landings), flight_density (grains in flight per
 #   d), repose_slope (angle-of-repose relaxation; 0 = off).
@@ -42,11 +42,11 @@ point() {  # planet lambda knob value
   echo "measured $1 $2 --$3 $4" >&2
 }
 
-# The grain quantum at all three points, the other knobs at the two short wavelengths.
+# The grain quantum at all three points, the other knobs at Mars 150 d, where the bias showed.
 for spec in "mars 150" "earth 250" "venus 1000"; do
   set -- $spec
   for knob in $knobs; do
-    [[ $knob != quantum && $1 == venus ]] && continue
+    [[ $knob != quantum && $1 != mars ]] && continue
     for v in ${values[$knob]}; do point "$1" "$2" "$knob" "$v"; done
   done
 done

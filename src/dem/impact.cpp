@@ -1,0 +1,178 @@
+#include "ripples/dem/impact.hpp"
+
+#include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
+#include "ripples/parallel.hpp"
+#include "ripples/splash/rng.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+
+namespace ripples::dem {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+Estimate estimate(const std::vector<double>& values) {
+    Estimate e;
+    e.count = static_cast<int>(values.size());
+    if (values.empty()) return e;
+    for (double v : values) e.mean += v / static_cast<double>(values.size());
+    double ss = 0;
+    for (double v : values) ss += (v - e.mean) * (v - e.mean);
+    if (values.size() > 1) e.err = std::sqrt(ss / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
+    return e;
+}
+
+// One shot on a copy of the settled bed (the projectile is the last grain), followed against the
+// flat plane z = plane: the projectile's first crossing down, its next crossing up (the rebound),
+// and each bed grain's first crossing up (ejecta; looked for every few steps, at speeds where a
+// grain moves far less than a diameter in between).
+ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, double x_aim, const ImpactOptions& o) {
+    const double L = c.bed.length, theta = o.angle * kDegree;
+    Grains g = bed;
+    const double start = plane + 1.5;
+    double x0 = std::fmod(x_aim - (start - plane + 1.0) / std::tan(theta), L);  // aimed 1 d below the plane at x_aim
+    if (x0 < 0) x0 += L;
+    g.add(x0, start, 0.5, Motion::awake);
+    const std::size_t me = g.size() - 1;
+    g.vx[me] = o.speed * std::cos(theta);
+    g.vz[me] = -o.speed * std::sin(theta);
+    Simulation sim(c, g);
+    const double approach = 3.0 / (o.speed * std::sin(theta));
+    const auto steps = static_cast<std::uint64_t>(std::ceil((approach + o.follow_time) / sim.dt()));
+    constexpr std::uint64_t kScanEvery = 8;
+
+    ImpactShot s;
+    s.x = x_aim;
+    const Grains& now = sim.grains();
+    auto speed = [&](std::size_t i) { return std::hypot(now.vx[i], now.vz[i]); };
+    std::vector<char> out(g.size(), 0);
+    bool in = false;
+    double speed_sum = 0;
+    for (std::uint64_t step = 0; step < steps; ++step) {
+        const double before = now.z[me];
+        sim.step();
+        if (!in && before > plane && now.z[me] <= plane) {
+            in = true;
+            s.v_in = speed(me);
+            s.angle_in = std::atan2(-now.vz[me], now.vx[me]) / kDegree;
+            s.energy_in = 0.5 * now.mass[me] * s.v_in * s.v_in;
+        } else if (in && !s.rebound && before <= plane && now.z[me] > plane) {
+            s.rebound = true;
+            s.v_out = speed(me);
+            s.angle_out = std::atan2(now.vz[me], now.vx[me]) / kDegree;
+            s.energy_out += 0.5 * now.mass[me] * s.v_out * s.v_out;
+        }
+        if (!in || step % kScanEvery != 0) continue;
+        for (std::size_t i = 0; i < me; ++i) {
+            if (out[i] || now.z[i] <= plane || now.vz[i] <= 0) continue;
+            out[i] = 1;
+            const double v = speed(i);
+            ++s.ejecta;
+            speed_sum += v;
+            s.energy_out += 0.5 * now.mass[i] * v * v;
+        }
+    }
+    if (!in) throw std::runtime_error("impact: the projectile never reached the plane above the bed");
+    if (s.ejecta > 0) s.ejecta_speed = speed_sum / s.ejecta;
+    return s;
+}
+
+}  // namespace
+
+void ImpactOptions::validate() const {
+    auto fail = [](const std::string& key, double v, const char* allowed) {
+        throw InputError(key, key + " = " + io::show_number(v) + ": must be " + allowed);
+    };
+    if (!(speed > 0 && speed <= 200)) fail("speed", speed, "in (0, 200] sqrt(g d)");
+    if (!(angle > 1 && angle <= 90)) fail("angle", angle, "in (1, 90] degrees below the horizontal");
+    if (!(shots >= 2 && shots <= 1000000)) fail("shots", shots, "in [2, 1e6]");
+    if (!(settle_time >= 0 && settle_time <= 1e3)) fail("settle-time", settle_time, "in [0, 1e3] sqrt(d/g)");
+    if (!(follow_time > 0 && follow_time <= 100)) fail("follow-time", follow_time, "in (0, 100] sqrt(d/g)");
+    if (!(threads >= 1 && threads <= 256)) fail("threads", threads, "in [1, 256]");
+    config.validate();
+}
+
+ImpactResult run_impacts(const ImpactOptions& options) {
+    options.validate();
+    SimulationConfig c = options.config;
+    c.wind = false;
+    c.launch_spacing = 0;
+    c.sleep.enabled = false;  // every grain integrated: the splash of the full bed
+    c.stress_planes.clear();
+    c.threads = 1;            // shots run in parallel instead
+    c.bed.seed = options.seed;
+
+    Simulation settle(c);
+    settle.run(static_cast<std::uint64_t>(std::ceil(options.settle_time / settle.dt())));
+    settle.update_surface();
+    Grains bed = settle.grains();
+    for (std::size_t i = 0; i < bed.size(); ++i) bed.image[i] = 0;
+    // The plane 1 d above the highest grain centre of the settled bed: a grain crossing it upwards
+    // has been lifted out of the bed, and the impactor crosses it in free flight on the way in
+    // whatever it hits. (The calibration's plane, 0.7 d above the coarse-grained surface, lies
+    // less than 1 d above the top grains' centres: an impactor bouncing off a top grain need not
+    // cross it.)
+    const auto columns = static_cast<std::size_t>(c.bed.length / 2.0);
+    std::vector<double> highest(columns, 0.0);
+    for (std::size_t i = 0; i < bed.size(); ++i) {
+        double& h = highest[std::min(columns - 1, static_cast<std::size_t>(bed.x[i] / 2.0))];
+        h = std::max(h, bed.z[i]);
+    }
+    const double top = *std::max_element(highest.begin(), highest.end());
+
+    ImpactResult r;
+    r.bed_grains = bed.size();
+    r.dt = settle.dt();
+    r.stiffness = c.stiffness();
+    r.surface = settle.surface().mean();
+    r.top = top;
+    r.shots.resize(static_cast<std::size_t>(options.shots));
+    const splash::Stream stream(options.seed, 0x1A);
+    std::atomic<int> next{0}, done{0};
+    std::mutex lock;
+    std::exception_ptr failure;
+    run_on_threads(options.threads, [&] {
+        for (int i; (i = next.fetch_add(1)) < options.shots;) {
+            try {
+                const double x = c.bed.length * splash::to_unit(stream.block(static_cast<std::uint64_t>(i), 0)[0]);
+                r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, top + 1.0, x, options);
+                const int finished = ++done;
+                if (finished % 10 == 0 || finished == options.shots) std::fprintf(stderr, "impact: %d/%d shots\n", finished, options.shots);
+            } catch (...) {
+                std::lock_guard<std::mutex> g(lock);
+                if (!failure) failure = std::current_exception();
+                next = options.shots;
+            }
+        }
+    });
+    if (failure) std::rethrow_exception(failure);
+
+    std::vector<double> rebound, restitution, angle, ejecta, ejecta_speed, v_in;
+    for (const ImpactShot& s : r.shots) {
+        rebound.push_back(s.rebound ? 1.0 : 0.0);
+        v_in.push_back(s.v_in);
+        ejecta.push_back(s.ejecta);
+        if (s.rebound) {
+            restitution.push_back(s.v_out / s.v_in);
+            angle.push_back(s.angle_out);
+        }
+        if (s.ejecta > 0) ejecta_speed.push_back(s.ejecta_speed);
+    }
+    r.impact_speed = estimate(v_in);
+    r.rebound_probability = estimate(rebound);
+    r.restitution = estimate(restitution);
+    r.rebound_angle = estimate(angle);
+    r.ejecta_mean = estimate(ejecta);
+    r.ejecta_speed_mean = estimate(ejecta_speed);
+    return r;
+}
+
+}  // namespace ripples::dem
