@@ -17,8 +17,8 @@ void Conditions::validate() const {
     auto check = [](const char* key, double v, bool ok, const char* allowed) {
         if (!ok) throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " + io::show_number(v) + ": must be " + allowed);
     };
-    check("density_ratio", density_ratio, density_ratio > 1.0 && density_ratio <= 1e8, "> 1 and at most 1e8 (rho_p/rho_f)");
-    check("galileo", galileo, galileo > 0 && galileo <= 1e5, "> 0 and at most 1e5");
+    check("density_ratio", density_ratio, density_ratio > 1.0 && density_ratio <= 1e15, "> 1 and at most 1e15 (rho_p/rho_f)");
+    check("galileo", galileo, galileo > 0 && galileo <= 1e7, "> 0 and at most 1e7");
     check("shields", shields, std::isfinite(shields) && shields > 0 && shields < 10, "in (0, 10) (no wind: --no-wind)");
 }
 

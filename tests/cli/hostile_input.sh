@@ -11,11 +11,11 @@ expect_exit 2 'dt = 1e-20: must be in \(1e-9, 0.1\]' -- "$bin" dem --params "$EA
 expect_exit 2 'stiffness = 1e\+300: must be a finite stiffness' -- "$bin" dem --params "$EA" --out o/k --length 20 --bed-depth 2 --stiffness 1e300
 expect_exit 2 'dt = .*contact time is set by the stiffness' -- "$bin" dem --params "$EA" --out o/k2 --length 20 --bed-depth 2 --stiffness 1e-6
 sed 's/^density_ratio = .*/density_ratio = 1e300/' "$EA" > dense.toml
-expect_exit 2 'dense.toml:[0-9]+:[0-9]+: planet.density_ratio = 1e\+300: must be > 1 and at most 1e8' -- "$bin" dem --params dense.toml --out o/dense --length 20 --bed-depth 2
+expect_exit 2 'dense.toml:[0-9]+:[0-9]+: planet.density_ratio = 1e\+300: must be > 1 and at most 1e15' -- "$bin" dem --params dense.toml --out o/dense --length 20 --bed-depth 2
 sed 's/^galileo = .*/galileo = 1e-300/' "$EA" > viscous.toml
 expect_exit 2 'planet.galileo = 1e-300: the Stokes drag relaxation time' -- "$bin" dem --params viscous.toml --out o/visc --length 20 --bed-depth 2
 sed 's/^galileo = .*/galileo = 1e300/' "$EA" > thin.toml
-expect_exit 2 'thin.toml:[0-9]+:[0-9]+: planet.galileo = 1e\+300: must be > 0 and at most 1e5' -- "$bin" dem --params thin.toml --out o/thin --length 20 --bed-depth 2
+expect_exit 2 'thin.toml:[0-9]+:[0-9]+: planet.galileo = 1e\+300: must be > 0 and at most 1e7' -- "$bin" dem --params thin.toml --out o/thin --length 20 --bed-depth 2
 expect_exit 2 'time = [0-9.e-]+: must be at least 100 time steps' -- "$bin" dem --params "$EA" --out o/short --length 20 --bed-depth 2 --time 1e-320
 sed 's/^shields = .*/shields = 0/' "$EA" > calm.toml
 expect_exit 2 'calm.toml:[0-9]+:[0-9]+: planet.shields = 0: must be > 0' -- "$bin" dem --params calm.toml --out o/calm

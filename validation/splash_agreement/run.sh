@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sigma and c from the automaton with its defaults (antithetic pairs in rounds of 8 until sigma_err
 # <= 5 % of the analytic sigma_max, at most 64 members) against `ripples dispersion --lag
-# exponential`: Earth, Venus and Mars from 150 d (shorter than Mars' <l>) to 3000 d.
+# exponential`: Earth, Venus and Mars from 150 d (shorter than Mars' <l>) to 1000 d, and Earth at
+# 3000 d.
 # PASS: |d sigma| <= 3 sigma_err + 0.01 sigma_max and |d c| <= 3 c_err + 0.002 phi0 (the theory is
 # exact, so the automaton's standard error is the combined one; the allowances are small enough
 # that a 3 % bias in c shows at every point with |c| >= 0.1 phi0), and sigma_err <= 0.05 sigma_max.
@@ -16,7 +17,9 @@ py=${RIPPLES_PYTHON:-/usr/bin/python3}
 cache=$here/cache
 mkdir -p "$cache"
 for planet in earth venus mars; do
-  for lambda in 150 200 300 500 1000 3000; do
+  lambdas="150 200 300 500 1000"
+  [[ $planet == earth ]] && lambdas+=" 3000"  # beyond 2000 d: one planet (each such point costs ~8 min)
+  for lambda in $lambdas; do
     file=$cache/$planet-$lambda.json
     [[ -s $file ]] && continue
     start=$(date +%s.%N)
