@@ -1,6 +1,7 @@
 #include "ripples/splash/law_tables.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ripples::splash {
@@ -29,7 +30,14 @@ LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid) : quant
         }
         prev = w;
     }
-    for (double& c : cdf) c /= cdf.back();
+    // The complementary CDF summed from the top, for the tail quantiles: 1 - cdf would lose its
+    // digits there.
+    std::vector<double> ccdf(n, 0.0);
+    for (int i = n - 2; i >= 0; --i)
+        ccdf[i] = ccdf[i + 1] + 0.5 * step * (laws.hop_length_pdf(l[i]) * l[i] + laws.hop_length_pdf(l[i + 1]) * l[i + 1]);
+    const double total = cdf.back();
+    for (double& c : ccdf) c /= total;
+    for (double& c : cdf) c /= total;
 
     hops_.resize(quantiles_ + 1);
     for (int j = 0; j <= quantiles_; ++j) {
@@ -46,6 +54,25 @@ LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid) : quant
             q = std::exp(std::log(l[i - 1]) + f * (std::log(l[i]) - std::log(l[i - 1])));
         }
         hops_[j] = {q, laws.cot_impact_angle(std::max(q, lo))};
+    }
+
+    // Tail: l where ccdf = e^-v, linear in ln ccdf between grid points (an exponential tail is).
+    tail_v0_ = std::log(64.0);
+    const double v_end = 33.0 * std::log(2.0);
+    tail_inv_dv_ = (kTailNodes - 1) / (v_end - tail_v0_);
+    tail_.resize(kTailNodes);
+    std::size_t i = n - 1;
+    for (int j = kTailNodes - 1; j >= 0; --j) {  // v falls, ccdf rises: walk the grid down once
+        const double target = std::exp(-(tail_v0_ + j / tail_inv_dv_));
+        while (i > 0 && ccdf[i - 1] <= target) --i;
+        double q = l[i];
+        if (i > 0 && ccdf[i] < target && ccdf[i] > 0) {
+            const double f = std::log(target / ccdf[i]) / std::log(ccdf[i - 1] / ccdf[i]);
+            q = l[i] + f * (l[i - 1] - l[i]);
+        } else if (i > 0 && ccdf[i] <= 0) {
+            q = l[i - 1] + (l[i] - l[i - 1]) * (ccdf[i - 1] - target) / ccdf[i - 1];
+        }
+        tail_[j] = {q, laws.cot_impact_angle(std::max(q, lo))};
     }
 
     const double glo = from_zero ? lo : std::max(lo, 1e-6);

@@ -338,3 +338,27 @@ TEST(SplashRelaxation, AvalanchesCapTheSlopeAndConserveGrains) {
     for (int i = 0; i < a.cells(); ++i) EXPECT_LE(std::abs(h[i] - h[(i + 1) % a.cells()]), 0.6 * a.dx() + 1e-9) << i;
     EXPECT_GT(a.avalanche_moves(), 0u);
 }
+
+// The hop sampler against the law's moments, over a stratified sweep of u: the tail beyond the
+// last body quantile is where a sampler goes wrong (interpolated linearly in u up to 45 mu, it
+// put Earth's <l> +1 % and <l^2> +37 % off).
+TEST(SplashLawTables, SampledHopMomentsMatchTheLaw) {
+    for (const char* name : {"earth.toml", "mars.toml", "venus.toml"}) {
+        const TransportLaws laws = planet(name);
+        const LawTables tables(laws);
+        const std::size_t n = std::size_t(1) << 22;
+        double m1 = 0, m2 = 0, cot = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Hop h = tables.sample_hop((static_cast<double>(i) + 0.5) / static_cast<double>(n));
+            m1 += h.length / static_cast<double>(n);
+            m2 += h.length * h.length / static_cast<double>(n);
+            cot += h.cot_theta / static_cast<double>(n);
+        }
+        const double l1 = test::average(laws, [](double l) { return l; });
+        const double l2 = test::average(laws, [](double l) { return l * l; });
+        const double c1 = test::average(laws, [&](double l) { return laws.cot_impact_angle(l); });
+        EXPECT_NEAR(m1 / l1, 1.0, 1e-3) << name;
+        EXPECT_NEAR(m2 / l2, 1.0, 5e-3) << name;
+        EXPECT_NEAR(cot / c1, 1.0, 1e-3) << name;
+    }
+}

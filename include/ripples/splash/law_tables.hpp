@@ -20,15 +20,19 @@ class LawTables {
 public:
     explicit LawTables(const TransportLaws& laws, int quantiles = 1 << 14, int grid = 4096);
 
-    // l0 ~ P0 from one uniform u in (0,1): linear interpolation between quantiles.
+    // l0 ~ P0 from one uniform u in (0,1): linear interpolation between quantiles, uniform in u
+    // below u = 1 - 1/64 and in v = -ln(1 - u) above, where the exponential tail makes l nearly
+    // linear in v (interpolating the tail in u would put its hops ~10 mu too far).
     Hop sample_hop(double u) const {
+        if (u >= kTailStart) {
+            double x = (-std::log1p(-u) - tail_v0_) * tail_inv_dv_;
+            if (x > kTailNodes - 1.000001) x = kTailNodes - 1.000001;
+            const int j = static_cast<int>(x);
+            return interpolate(tail_[j], tail_[j + 1], x - j);
+        }
         const double x = u * quantiles_;
-        int j = static_cast<int>(x);
-        if (j >= quantiles_) j = quantiles_ - 1;
-        const double f = x - j;
-        const Hop& a = hops_[j];
-        const Hop& b = hops_[j + 1];
-        return {a.length + f * (b.length - a.length), a.cot_theta + f * (b.cot_theta - a.cot_theta)};
+        const int j = static_cast<int>(x);
+        return interpolate(hops_[j], hops_[j + 1], x - j);
     }
     // n_up(l) and eps(l) of the actual hop, linear in ln l between grid points, held at the ends.
     // The grid is uniform in pseudo_log2(l), a piecewise-linear log2 read off the bits of l
@@ -60,8 +64,15 @@ public:
     LagShape lag_shape() const { return lag_; }
 
 private:
+    static constexpr double kTailStart = 1.0 - 1.0 / 64;  // a multiple of 1/quantiles_
+    static constexpr int kTailNodes = 4096;
+    static Hop interpolate(const Hop& a, const Hop& b, double f) {
+        return {a.length + f * (b.length - a.length), a.cot_theta + f * (b.cot_theta - a.cot_theta)};
+    }
     int quantiles_, grid_;
-    std::vector<Hop> hops_;  // quantiles_ + 1 entries
+    std::vector<Hop> hops_;  // quantiles_ + 1 entries, used below kTailStart
+    std::vector<Hop> tail_;  // kTailNodes entries, uniform in v = -ln(1 - u) from ln 64 to ln 2^33 (the largest u of 32 bits)
+    double tail_v0_ = 0, tail_inv_dv_ = 0;
     struct Ejection {
         double n_up, eps;
     };
