@@ -43,7 +43,8 @@ point() {  # planet lambda knob value
 }
 
 # The grain quantum at all three points, the other knobs at Mars 150 d, where the bias showed.
-for spec in "mars 150" "earth 250" "venus 1000"; do
+# PLOT_ONLY=1: tables and figure from the points in cache/, measuring none.
+[[ -n ${PLOT_ONLY:-} ]] || for spec in "mars 150" "earth 250" "venus 1000"; do
   set -- $spec
   for knob in $knobs; do
     [[ $knob != quantum && $1 != mars ]] && continue
@@ -85,7 +86,8 @@ with open(os.path.join(here, "convergence.txt"), "w") as f:
 print(open(os.path.join(here, "convergence.txt")).read(), end="")
 
 colours = {"mars": "tab:red", "earth": "tab:blue", "venus": "goldenrod"}
-fig, axes = plt.subplots(2, len(knobs), figsize=(3.2 * len(knobs), 6.4), sharey="row")
+knobs = [k for k in knobs if any(row[2] == k for row in rows)]  # the knobs measured so far
+fig, axes = plt.subplots(2, len(knobs), figsize=(3.2 * len(knobs) + 1, 6.4), sharey="row", squeeze=False)
 for col, knob in enumerate(knobs):
     for p in colours:
         r = sorted((v, j) for pp, lam, k, v, j in rows if pp == p and k == knob)
