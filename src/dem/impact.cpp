@@ -23,7 +23,8 @@ Estimate estimate(const std::vector<double>& values) {
     Estimate e;
     e.count = static_cast<int>(values.size());
     if (values.empty()) return e;
-    for (double v : values) e.mean += v / static_cast<double>(values.size());
+    for (double v : values) e.mean += v;
+    e.mean /= static_cast<double>(values.size());
     double ss = 0;
     for (double v : values) ss += (v - e.mean) * (v - e.mean);
     if (values.size() > 1) e.err = std::sqrt(ss / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
