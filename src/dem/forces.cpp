@@ -6,9 +6,8 @@
 // Both passes are written twice, the same bits: the portable loops here (one grain's contacts in
 // contact_kernel.hpp) and, where the CPU has AVX-512, step_kernel_avx512.cpp over blocks of eight
 // grain ids (the few tests that need the surface Z(x) finish here).
-// (Evaluating each contact once and scattering the partner's share in a fixed-order serial
-// pass was tried: +5 % on one core, but the pass cost the second thread most of its gain;
-// packing a partner's x, z, v, r w, r in one cache line made no measurable difference.)
+// Each contact is evaluated from both sides so that no pass has to scatter into a partner's
+// sums (bench/RESULTS.md has the figures of the alternatives).
 #include "contact_kernel.hpp"
 #include "step_kernel.hpp"
 #include "ripples/dem/contact_law.hpp"

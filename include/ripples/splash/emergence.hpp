@@ -1,4 +1,4 @@
-// Ripples emerging from a flat bed (issue 3, item 5): the automaton runs from Z = 0, with its
+// Ripples emerging from a flat bed: the automaton runs from Z = 0, with its
 // own shot noise as the only seed, and the emergent wavelength and speed are read off the
 // spectrum (FFTW) of the late snapshots: the power-weighted peak of |Z^_n|^2 and the phase
 // velocity -d arg Z^_n / (k_n dt) of the modes around it.

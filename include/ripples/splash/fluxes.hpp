@@ -1,4 +1,4 @@
-// Flux modulations on a frozen sinusoidal bed (issue 3, item 3): with Z = A cos(kx) held
+// Flux modulations on a frozen sinusoidal bed: with Z = A cos(kx) held
 // fixed, the impact and ejection fluxes settle into their modulated equilibrium and
 //   F_down = phi_down^/(phi0 k Z^),  F_up = phi_up^/(phi0 k Z^)   (SI eq. def of F mod rates)
 // are measured from the events, with standard errors from batch means. The sharpest test

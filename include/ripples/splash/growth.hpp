@@ -1,4 +1,4 @@
-// Growth rate and speed of one bed mode from the automaton (issue 3, item 4): start from
+// Growth rate and speed of one bed mode from the automaton: start from
 // Z = A cos(kx) with slope kA small, follow Z^(t) (Methods: Z^(t) ~ e^{(sigma - ikc) t}), fit
 // sigma to ln|Z^| and c to -arg Z^ / k over the linear regime, for an ensemble of members with
 // independent random streams; sigma_err and c_err are standard errors over the members.
