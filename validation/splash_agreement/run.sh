@@ -7,7 +7,8 @@
 # exact, so the automaton's standard error is the combined one; the allowances are small enough
 # that a 3 % bias in c shows at every point with |c| >= 0.1 phi0), and sigma_err <= 0.05 sigma_max.
 # Outputs (committed): agreement.csv, agreement.txt, agreement.png and cache/ (the --summary JSON
-# of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes.
+# of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes;
+# PLOT_ONLY=1 tabulates what cache/ holds.
 # Rerun: bash validation/splash_agreement/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,7 +17,8 @@ bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 cache=$here/cache
 mkdir -p "$cache"
-for planet in earth venus mars; do
+# PLOT_ONLY=1: the table and figure from the points in cache/, measuring none.
+[[ -n ${PLOT_ONLY:-} ]] || for planet in earth venus mars; do
   lambdas="150 200 300 500 1000"
   [[ $planet == earth ]] && lambdas+=" 3000"  # beyond 2000 d: one planet (each such point costs ~8 min)
   for lambda in $lambdas; do
