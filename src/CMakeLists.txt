@@ -36,6 +36,7 @@ add_library(ripples
   dem/wind.cpp
   dem/surface.cpp
   dem/forces.cpp
+  dem/slab.cpp
   dem/simulation.cpp
   dem/simulation_state.cpp
   dem/run.cpp

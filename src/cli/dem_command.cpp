@@ -17,7 +17,7 @@ struct DemArgs {
     dem::RunOptions run;
     std::optional<double> shields;
     bool sleep = false, no_wind = false, summary = false;
-    std::string mixing_length = "local";
+    std::string mixing_length = "local", geometry = "plane";
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
 
@@ -29,6 +29,7 @@ void run(DemArgs& a) {
     o.config.sleep.enabled = a.sleep;
     o.config.wind = !a.no_wind;
     o.config.wind_closure.form = dem::mixing_length_from_string(a.mixing_length);
+    o.config.bed.geometry = dem::parse_geometry(a.geometry);
     o.config.stress_planes = a.planes;
     o.params_source = a.params;
     const dem::RunSummary s = dem::run_dem(o);
@@ -44,13 +45,18 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     dem::SimulationConfig& c = o.config;
     CLI::App* cmd = app.add_subcommand(
         "dem",
-        "Discrete element model of wind-blown grains with two-way wind coupling (quasi-2D, periodic in x). Units: lengths in "
+        "Discrete element model of wind-blown grains with two-way wind coupling (periodic in x; grains in the x-z plane, or in the quasi-3-D slab 1 d wide of --geometry slab). Units: lengths in "
         "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's [planet] "
         "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), surface.nc, wind.csv, "
         "stress.csv, summary.json and checkpoint.bin in --out; rerunning the same command resumes.");
     cmd->add_option("--params", a->params, "params TOML with a [planet] table")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out", o.out, "output directory")->required();
     cmd->add_option("--length", c.bed.length, "periodic length L (d)")->capture_default_str();
+    cmd->add_option("--geometry", a->geometry,
+                    "plane: sphere centres in the x-z plane, spin about y only; slab: quasi-3-D, periodic in y over 1 d, 3-D translation "
+                    "and rotation (the paper's DEM; every grain integrated, the portable kernel)")
+        ->check(CLI::IsMember({"plane", "slab"}))
+        ->capture_default_str();
     cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")->capture_default_str();
     cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
     cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")->capture_default_str();

@@ -15,7 +15,7 @@ namespace ripples::cli {
 namespace {
 
 struct ImpactArgs {
-    std::string params, out, command;
+    std::string params, out, command, geometry = "plane";
     dem::ImpactOptions impact;
     bool summary = false;
 };
@@ -56,6 +56,7 @@ void run(ImpactArgs& a) {
     if (a.out.empty() && !a.summary) throw InputError("--out", "nothing would be written: give --out DIR, --summary, or both");
     const io::Params p = io::load_params(a.params);
     a.impact.config.conditions = dem::conditions_from_params(p);
+    a.impact.config.bed.geometry = dem::parse_geometry(a.geometry);
     io::OutputLock lock;
     if (!a.out.empty()) lock = io::prepare_output_directory(a.out);
     const dem::ImpactResult r = dem::run_impacts(a.impact);
@@ -99,6 +100,9 @@ void add_impact_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--settle-time", o.settle_time, "settling of the bed before the shots (sqrt(d/g))")->capture_default_str();
     cmd->add_option("--length", c.bed.length, "periodic bed length (d)")->capture_default_str();
     cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
+    cmd->add_option("--geometry", a->geometry, "plane or slab (quasi-3-D, periodic in y over 1 d; the impactor's y is random), as ripples dem")
+        ->check(CLI::IsMember({"plane", "slab"}))
+        ->capture_default_str();
     cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();
     cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
     cmd->add_option("--stiffness", c.contact.stiffness, "k_n (rho_p d^2 g); 0 = automatic (as ripples dem)")->capture_default_str();

@@ -1,6 +1,7 @@
 // The contact loop of the force kernel (forces.cpp) for one grain: the forces of the touching
 // entries of its neighbour list (contact_law.hpp), summed in list order, and what the run records
-// of them (fixed and resting partners' share, wake bits, stress planes). Two builds, the same bits:
+// of them (fixed and resting partners' share, wake bits, stress planes); contacts_slab for the
+// quasi-3-D slab (portable only). Plane contacts have two builds, the same bits:
 // contacts_portable here, and grain_contacts in step_kernel_avx512.cpp, which evaluates eight
 // list entries at once with the scalar operations in their order and sums them in list order.
 // Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
@@ -48,11 +49,10 @@ struct Grain {
 };
 
 // One touching contact, entry n of the list (partner j): the sums in the scalar loop's order.
-[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, const Grain& me, ContactSums& s, double* carried, int n, int j, double Fx,
-                                               double Fz, double ft, double fn, double delta) {
-    s.fx += Fx;
-    s.fz += Fz;
-    s.torque -= me.ri * ft;
+// What the run records of a touching contact besides its force: the count, the deepest overlap,
+// the fixed and resting partners' share of F_x, wake bits and the stress planes.
+[[gnu::always_inline]] inline void record_partner(const ContactInputs& in, const Grain& me, ContactSums& s, double* carried, int n, int j,
+                                                  double Fx, double fn, double delta) {
     ++s.contacts;
     if (delta > s.overlap) s.overlap = delta;
     const Motion mj = in.motion[j];
@@ -68,6 +68,14 @@ struct Grain {
             else if (zj < in.plane_z[p] && me.zi >= in.plane_z[p] && mj != Motion::awake) carried[p] -= Fx;
         }
     }
+}
+
+[[gnu::always_inline]] inline void add_contact(const ContactInputs& in, const Grain& me, ContactSums& s, double* carried, int n, int j, double Fx,
+                                               double Fz, double ft, double fn, double delta) {
+    s.fx += Fx;
+    s.fz += Fz;
+    s.torque -= me.ri * ft;
+    record_partner(in, me, s, carried, n, j, Fx, fn, delta);
 }
 
 [[gnu::always_inline]] inline void contacts_portable(const ContactInputs& in, const int* list, const double* list_gamma, int count,
@@ -90,6 +98,56 @@ struct Grain {
         add_contact(in, me, s, g.carried, n, j, f.fx, f.fz, f.torque_arm_force, f.normal, delta);
     }
     g.sums = s;
+}
+
+// The slab (contact_force_slab): the cross-wind coordinates and spins, and one grain's extra sums.
+struct SlabInputs {
+    const double *y, *vy, *spin_x, *spin_z;
+};
+struct SlabGrain {
+    double yi = 0, vyi = 0, wi[3] = {0, 0, 0};  // wi right-handed: (spin_x, -spin, spin_z)
+    double fy = 0, torque_x = 0, torque_z = 0;   // sums; the y torque goes to ContactSums::torque as -tau_y
+};
+
+// One grain's contacts in the slab. Each list entry j is a partner grain; it touches i through
+// its nearest periodic image in y and, where r_i + r_j exceeds the rest of the period, through
+// the next image as well (both are evaluated, nearest first). A grain never touches its own images.
+[[gnu::always_inline]] inline void contacts_slab(const ContactInputs& in, const SlabInputs& sin, const int* list, const double* list_gamma,
+                                                 int count, GrainContacts& g, SlabGrain& sg) {
+    const Grain me{g.zi, g.ri, g.wake_force, g.fast, g.near_planes};
+    const double L = in.length, half = in.half_length, k = in.stiffness, mu = in.friction, W = kSlabWidth;
+    ContactSums s = g.sums;
+    double fy = sg.fy, tx = sg.torque_x, tz = sg.torque_z;
+    for (int n = 0; n < count; ++n) {
+        const int j = list[n];
+        double dx = g.xi - in.x[j];
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        double dy = sg.yi - sin.y[j];  // both in [0, W)
+        if (dy > 0.5 * W) dy -= W;
+        else if (dy < -0.5 * W) dy += W;
+        const double dz = g.zi - in.z[j], rs = g.ri + in.radius[j];
+        const double vr[3] = {g.vxi - in.vx[j], sg.vyi - sin.vy[j], g.vzi - in.vz[j]};
+        const double wj[3] = {sin.spin_x[j], -in.spin[j], sin.spin_z[j]};
+        for (int image = 0; image < 2; ++image, dy -= std::copysign(W, dy)) {
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 >= rs * rs || d2 == 0.0) continue;
+            const double dist = std::sqrt(d2), delta = rs - dist;
+            const double nv[3] = {dx / dist, dy / dist, dz / dist};
+            const SlabPairForce f = contact_force_slab(nv, delta, vr, g.ri, sg.wi, in.radius[j], wj, k, list_gamma[n], mu);
+            s.fx += f.f[0];
+            fy += f.f[1];
+            s.fz += f.f[2];
+            s.torque -= f.torque[1];
+            tx += f.torque[0];
+            tz += f.torque[2];
+            record_partner(in, me, s, g.carried, n, j, f.f[0], f.normal, delta);
+        }
+    }
+    g.sums = s;
+    sg.fy = fy;
+    sg.torque_x = tx;
+    sg.torque_z = tz;
 }
 
 }  // namespace

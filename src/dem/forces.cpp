@@ -95,7 +95,7 @@ void Simulation::lay_out_lists() {
 
 void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
-    const double xi = g_.x[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
+    const double xi = g_.x[si], yi = g_.y[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
     int* out = &neighbours_[si * kListCapacity];
     double* out_gamma = &list_gamma_[si * kListCapacity];
@@ -111,7 +111,13 @@ void Simulation::build_list(int i) {
             else if (dx < -half) dx += L;
             // (r_i + r_j) + skin: the same sum from either side, so two lists made at once are symmetric.
             const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + skin_;
-            if (dx * dx + dz * dz >= r * r) continue;
+            double dy = 0;  // the slab: the nearest image in y (contacts_slab also tries the next)
+            if (slab_) {
+                dy = yi - g_.y[sj];  // both in [0, kSlabWidth)
+                if (dy > 0.5 * kSlabWidth) dy -= kSlabWidth;
+                else if (dy < -0.5 * kSlabWidth) dy += kSlabWidth;
+            }
+            if (dx * dx + dz * dz + dy * dy >= r * r) continue;
             if (count == kListCapacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
             // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
             const double meff = g_.motion[sj] == Motion::fixed ? mi : mi * g_.mass[sj] / (mi + g_.mass[sj]);
@@ -121,6 +127,7 @@ void Simulation::build_list(int i) {
     }
     list_count_[si] = count;
     ref_x_[si] = xi;
+    ref_y_[si] = yi;
     ref_z_[si] = zi;
 }
 
@@ -138,6 +145,10 @@ void Simulation::rebuild_lists() {
 
 void Simulation::compute_forces() {
     if (lists_stale_) rebuild_lists();
+    if (slab_) {
+        compute_forces_slab();
+        return;
+    }
     const double k = stiffness_, mu = config_.contact.friction;
     const double gr = config_.conditions.reduced_gravity();
     const double dt = dt_, L = config_.bed.length, half = 0.5 * L;
@@ -254,7 +265,8 @@ void Simulation::integrate() {
     const auto n_awake = static_cast<long>(awake_.size());
     double moved = 0;
     long bad = -1;
-    if (kernel::avx512_enabled()) {
+    const bool slab = slab_;
+    if (kernel::avx512_enabled() && !slab) {
         if (blocks_stale_) remake_blocks();
         kernel::IntegratePass p{};
         p.x = g_.x.data(); p.z = g_.z.data(); p.vx = g_.vx.data(); p.vz = g_.vz.data(); p.spin = g_.spin.data();
@@ -330,7 +342,22 @@ void Simulation::integrate() {
         double dx = x - ref_x_[i];
         if (dx > half) dx -= L;
         else if (dx < -half) dx += L;
-        const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz;
+        double dy = 0;
+        if (slab) {  // the cross-wind motion and the spins about x and z (sphere: one moment of inertia)
+            if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
+            const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
+            g_.vy[i] = vy;
+            g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
+            g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
+            double y = g_.y[i] + vy * dt;
+            y -= kSlabWidth * std::floor(y / kSlabWidth);
+            if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
+            g_.y[i] = y;
+            if (!(std::abs(vy) < 0.25 * L / dt)) bad = static_cast<long>(i);
+            dy = y - ref_y_[i];
+            dy -= kSlabWidth * std::round(dy / kSlabWidth);
+        }
+        const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
         if (d2 > moved) moved = d2;
         // Flags for the serial pass, which records in grain order: crossed the plane h above the
         // local surface (1; 8: upwards), near a stress plane (2), falling asleep (4). The tests run

@@ -35,13 +35,13 @@ Estimate estimate(const std::vector<double>& values) {
 // flat plane z = plane: the projectile's first crossing down, its next crossing up (the rebound),
 // and each bed grain's first crossing up (ejecta; looked for every few steps, at speeds where a
 // grain moves far less than a diameter in between).
-ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, double x_aim, const ImpactOptions& o) {
+ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, double x_aim, double y_aim, const ImpactOptions& o) {
     const double L = c.bed.length, theta = o.angle * kDegree;
     Grains g = bed;
     const double start = plane + 1.5;
     double x0 = std::fmod(x_aim - (start - plane + 1.0) / std::tan(theta), L);  // aimed 1 d below the plane at x_aim
     if (x0 < 0) x0 += L;
-    g.add(x0, start, 0.5, Motion::awake);
+    g.add(x0, start, 0.5, Motion::awake, c.bed.geometry == Geometry::slab ? y_aim : 0.0);
     const std::size_t me = g.size() - 1;
     g.vx[me] = o.speed * std::cos(theta);
     g.vz[me] = -o.speed * std::sin(theta);
@@ -117,7 +117,7 @@ ImpactResult run_impacts(const ImpactOptions& options) {
     // otherwise rise above the plane and meet the projectile in flight.
     for (std::size_t i = 0; i < bed.size(); ++i) {
         bed.image[i] = 0;
-        bed.vx[i] = bed.vz[i] = bed.spin[i] = 0;
+        bed.vx[i] = bed.vz[i] = bed.spin[i] = bed.vy[i] = bed.spin_x[i] = bed.spin_z[i] = 0;
     }
     // The plane just out of the bed's reach: the highest grain centre of the settled bed plus the
     // impactor's radius and the largest grain's (1.1 d with the default polydispersity). A grain
@@ -149,8 +149,9 @@ ImpactResult run_impacts(const ImpactOptions& options) {
     run_on_threads(options.threads, [&] {
         for (int i; (i = next.fetch_add(1)) < options.shots;) {
             try {
-                const double x = c.bed.length * splash::to_unit(stream.block(static_cast<std::uint64_t>(i), 0)[0]);
-                r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, plane, x, options);
+                const auto aim = stream.block(static_cast<std::uint64_t>(i), 0);
+                const double x = c.bed.length * splash::to_unit(aim[0]), y = kSlabWidth * splash::to_unit(aim[1]);
+                r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, plane, x, y, options);
                 const int finished = ++done;
                 if (finished % 10 == 0 || finished == options.shots) std::fprintf(stderr, "impact: %d/%d shots\n", finished, options.shots);
             } catch (...) {

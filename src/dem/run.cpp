@@ -33,6 +33,7 @@ std::string describe(const RunOptions& o) {
       << o.settle_time << " avg " << o.average_after << " snap " << o.snapshot_interval;
     for (double p : c.stress_planes) s << " plane " << p;
     if (c.sleep.sleep_depth > 0) s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
+    if (c.bed.geometry != Geometry::plane) s << " geometry " << to_string(c.bed.geometry);
     if (c.wind_closure.form != MixingLength::local)
         s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " " << c.wind_closure.origin_depth;
     return s.str();
@@ -69,13 +70,13 @@ void save_checkpoint(const std::string& path, const std::string& print, const Re
     io::BinaryWriter w;
     record_fields(w, r);
     w.array(sim.save());
-    io::write_checkpoint(path, "RIPPLES-DEM4", print, w.bytes());
+    io::write_checkpoint(path, "RIPPLES-DEM5", print, w.bytes());
 }
 
-// The tag names the layout (2: with the contact stress, 3: with the weight above the planes); a
+// The tag names the layout (2: with the contact stress, 3: with the weight above the planes, 5: with the slab's cross-wind state); a
 // file of another layout or command is refused unless --force.
 bool load_checkpoint(const std::string& path, const std::string& print, Record& r, Simulation& sim, bool force) {
-    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM4", print, force);
+    const auto payload = io::read_checkpoint(path, "RIPPLES-DEM5", print, force);
     if (!payload) return false;
     io::BinaryReader in(*payload, path);
     record_fields(in, r);
@@ -93,7 +94,7 @@ io::Header make_header(const RunOptions& o, const Simulation& sim, const std::st
         .add("params", o.params_source)
         .add("conditions", "rho_p/rho_f = " + io::format_number(c.conditions.density_ratio) + ", Ga = " + io::format_number(c.conditions.galileo) +
                                ", Theta = " + io::format_number(c.conditions.shields))
-        .add("bed", "L = " + io::format_number(c.bed.length) + " d, depth " + io::format_number(c.bed.depth) + " d, diameters uniform in [" +
+        .add("bed", std::string(c.bed.geometry == Geometry::slab ? "slab (periodic in y over 1 d)" : "plane (x-z)") + ", L = " + io::format_number(c.bed.length) + " d, depth " + io::format_number(c.bed.depth) + " d, diameters uniform in [" +
                         io::format_number(1 - c.bed.polydispersity) + ", " + io::format_number(1 + c.bed.polydispersity) + "] d" +
                         (c.bed.wavelength > 0 ? ", sinusoid lambda = " + io::format_number(c.bed.wavelength) + " d, A = " + io::format_number(c.bed.amplitude) + " d" : ""))
         .add("contacts", "k_n = " + io::format_number(sim.config().stiffness()) + " rho_p d^2 g, e_n = " + io::format_number(c.contact.restitution) +
@@ -370,6 +371,7 @@ io::JsonObject RunSummary::json(const RunOptions& o) const {
         .add("resumed", resumed)
         .add("finished", finished)
         .add("shields", o.config.conditions.shields)
+        .add("geometry", to_string(o.config.bed.geometry))
         .add("out", o.out);
     return j;
 }

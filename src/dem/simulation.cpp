@@ -73,6 +73,8 @@ void SimulationConfig::validate() const {
     if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) io::reject("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
     if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3)) io::reject("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
     if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3)) io::reject("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
+    if (bed.geometry == Geometry::slab && sleep.enabled)
+        throw InputError("sleep", "--sleep is for the plane geometry: in the slab every grain is integrated");
     if (stress_planes.size() > kMaxStressPlanes) io::reject("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
     for (std::size_t p = 0; p < stress_planes.size(); ++p) {
         if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4)) io::reject("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
@@ -113,6 +115,7 @@ Simulation::Simulation(const SimulationConfig& config, Grains grains) : config_(
 }
 
 void Simulation::initialise() {
+    slab_ = config_.bed.geometry == Geometry::slab;
     stiffness_ = config_.stiffness();
     dt_ = config_.step_length();
     ContactLaw law = config_.contact;
@@ -146,7 +149,8 @@ void Simulation::initialise() {
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_}) v->assign(n, 0.0);
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_})
+        v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);
@@ -326,7 +330,9 @@ void Simulation::update_wind() {
         double beta = 0;
         const double u = wind_.at(zc);
         if (!resting) {
-            beta = drag_coefficient(rho_f, nu, 2.0 * r, std::hypot(u - g_.vx[i], g_.vz[i]));
+            const double speed = slab_ ? std::sqrt((u - g_.vx[i]) * (u - g_.vx[i]) + g_.vy[i] * g_.vy[i] + g_.vz[i] * g_.vz[i])
+                                       : std::hypot(u - g_.vx[i], g_.vz[i]);
+            beta = drag_coefficient(rho_f, nu, 2.0 * r, speed);
         } else {
             beta = drag_coefficient(rho_f, nu, 2.0 * r, std::abs(u));
             if (g_.motion[i] == Motion::asleep && config_.sleep.enabled && beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)

@@ -9,7 +9,7 @@
 namespace ripples::dem {
 namespace {
 
-constexpr std::uint64_t state_magic = 0x52495050444D3032ull;  // "RIPPDM02" (with the contact stress)
+constexpr std::uint64_t state_magic = 0x52495050444D3033ull;  // "RIPPDM03" (with the slab's y, spins)
 
 // The surface is stored as its bin heights.
 void surface(io::BinaryWriter& w, const Surface& s) { w.array(s.heights()); }
@@ -24,6 +24,7 @@ void surface(io::BinaryReader& r, Surface& s) {
 struct SimulationAccess {
     template <class IO, class S> static void visit(IO& io, S& s) {
     io.array(s.g_.x); io.array(s.g_.z); io.array(s.g_.vx); io.array(s.g_.vz); io.array(s.g_.spin);
+    io.array(s.g_.y); io.array(s.g_.vy); io.array(s.g_.spin_x); io.array(s.g_.spin_z); io.array(s.ref_y_);
     io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
     io.array(s.wind_.velocity()); surface(io, s.surface_);
@@ -50,7 +51,7 @@ void Simulation::restore(const std::vector<char>& state) {
     const std::size_t n = g_.size();
     if (cells_.links().size() != n || g_.z.size() != n) throw InputError("dem checkpoint: inconsistent grain arrays");
     if (neighbours_.size() != n * kListCapacity || drag_sum_.size() != n || plane_contact_.size() != n * config_.stress_planes.size()) throw InputError("dem checkpoint: inconsistent work arrays");
-    for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_}) v->assign(n, 0.0);
+    for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_, &fy_, &torque_x_, &torque_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
     wake_mask_.assign(n, 0);

@@ -5,7 +5,9 @@
 # wind has spun up: 63 lift-offs in 400 sqrt(d/g), none in the second half).
 # Each variant changes one thing from the defaults: the wind column's height (100 / 300 / 800 d),
 # the mixing-length closure (local damping, the default; van Driest from 1 d inside the bed), the
-# normal restitution (0.9 / 0.8 / 0.7) and the bed depth (8 / 12 d). For each it prints the moving
+# normal restitution (0.9 / 0.8 / 0.7), the bed depth (8 / 12 d) and the geometry (the x-z plane,
+# the default; the quasi-3-D slab 1 d wide); then the slab with van Driest's closure and e_n 0.7
+# with van Driest's closure. For each it prints the moving
 # grains per d^2, u(z) at 2, 5, 9, 20 and 50 d above the mean surface against the authors' DEM
 # profile (authors_profile.csv), the fluid stress at 2 d, the mass flux, <l> and the single-grain
 # impact statistics (`ripples impact` at 20 sqrt(g d), 12 deg, same contacts).
@@ -15,7 +17,7 @@
 # progress.log}, table.txt, table.csv, profiles.png. A killed run resumes (ripples dem resumes from its
 # checkpoint; finished variants are skipped). VARIANTS="base van-driest" runs a subset; PLOT_ONLY=1
 # tabulates what runs/ holds.
-# Rerun: bash validation/dem_model/run.sh     (about 12 min per variant on one core)
+# Rerun: bash validation/dem_model/run.sh     (about 12 min per plane variant and 70 min per slab variant on one core)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -31,8 +33,11 @@ declare -A args=(
   [restitution-0.8]="--restitution 0.8"
   [restitution-0.7]="--restitution 0.7"
   [depth-12]="--bed-depth 12"
+  [slab]="--geometry slab"
+  [slab-van-driest]="--geometry slab --mixing-length van-driest"
+  [restitution-0.7-van-driest]="--restitution 0.7 --mixing-length van-driest"
 )
-order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12"
+order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12 slab slab-van-driest restitution-0.7-van-driest"
 variants=${VARIANTS:-$order}
 
 [[ -n ${PLOT_ONLY:-} ]] || for v in $variants; do
@@ -49,13 +54,19 @@ variants=${VARIANTS:-$order}
     "$bin" calibrate --events "$out/events.csv" --min-hop 0.1 --bootstrap 20 --summary > "$out/calibration.json.tmp"
     mv "$out/calibration.json.tmp" "$out/calibration.json"
   fi
-  # The impacts depend on the contacts only: variants with the default contacts share the base's.
-  if [[ ! -s $out/impact.json && $v != base && ${args[$v]} != --restitution* && -s $here/runs/base/impact.json ]]; then
-    cp "$here/runs/base/impact.json" "$out/impact.json"
+  # The impacts depend on the contacts and the geometry only: the other variants share those of
+  # the variant with the same contacts and geometry (base, slab or restitution-0.7).
+  contact=$(grep -oE -- '--(restitution|geometry) [^ ]+' <<< "${args[$v]}" | tr '\n' ' ' || true)
+  case "$contact" in
+    "") same=base ;;
+    "--geometry slab ") same=slab ;;
+    "--restitution 0.7 ") same=restitution-0.7 ;;
+    *) same=$v ;;
+  esac
+  if [[ ! -s $out/impact.json && $v != "$same" && -s $here/runs/$same/impact.json ]]; then
+    cp "$here/runs/$same/impact.json" "$out/impact.json"
   fi
   if [[ ! -s $out/impact.json ]]; then
-    contact=""
-    [[ ${args[$v]} == --restitution* ]] && contact=${args[$v]}
     # shellcheck disable=SC2086
     if "$bin" impact --params "$root/params/earth.toml" --speed 20 --angle 12 --shots 100 --seed 1 --threads "$threads" $contact \
       --summary > "$out/impact.json.tmp" 2> "$out/impact.err"; then

@@ -1,7 +1,10 @@
 // Initial beds: a fixed rough bottom layer under `depth` loose layers of grains with
 // diameters uniform in [1 - polydispersity, 1 + polydispersity] d, optionally with a
 // sinusoidal top (wavelength, amplitude) for growth-rate runs. Grains are placed on a
-// staggered lattice without overlaps; the simulation then lets them settle.
+// staggered lattice without overlaps; the simulation then lets them settle. In the slab each
+// lattice site gets a random y, and the lattice is filled higher by the ratio of a settled slab's
+// grains per d^2 (random packing, volume fraction kSlabPacking) to the lattice's, so that the
+// settled bed is about `depth` thick in both geometries.
 #pragma once
 
 #include "ripples/dem/grains.hpp"
@@ -17,11 +20,13 @@ struct BedSpec {
     double wavelength = 0;       // sinusoidal top: wavelength (d); 0 = flat
     double amplitude = 0;        // and amplitude (d)
     std::uint64_t seed = 1;
+    Geometry geometry = Geometry::plane;
     void validate() const;
 };
 
 // Grains come out ordered by columns of kBedColumn (d) along x, bottom to top within each.
 inline constexpr double kBedColumn = 4.0;
+inline constexpr double kSlabPacking = 0.58;
 Grains make_bed(const BedSpec& spec);
 
 // Height of the lattice bed's top at x before settling (for the surface's first estimate).

@@ -48,6 +48,37 @@ inline PairForce contact_force(double nx, double nz, double delta, double vrx, d
     return {fn * nx - ft * nz, fn * nz + ft * nx, ft, fn};
 }
 
+// The same law between spheres in 3-D (the slab). n = (x_i - x_j)/|x_i - x_j| (3-vector), v_r =
+// v_i - v_j, w_i, w_j the spins (right-handed); the contact points slip at
+// v_s = v_r - (r_i w_i + r_j w_j) x n, with tangential part v_t = v_s - (v_s . n) n.
+// Normal: max(0, k delta - gamma v_r . n) n; tangential: -min(gamma |v_t|, mu F_n) v_t/|v_t|; the
+// torque on i is (-r_i n) x F_t. With n, v_r in the x-z plane and the spins about y it is
+// contact_force (whose spin is minus the right-handed y component) term for term.
+struct SlabPairForce {
+    double f[3], torque[3];  // on i
+    double normal;           // F_n
+};
+inline SlabPairForce contact_force_slab(const double n[3], double delta, const double vr[3], double ri, const double wi[3], double rj,
+                                        const double wj[3], double k, double gamma, double mu) {
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    const double spring_dashpot = k * delta - gamma * vn;
+    const double fn = spring_dashpot > 0 ? spring_dashpot : 0.0;
+    const double a[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
+    const double axn[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
+    const double vt[3] = {vr[0] - vn * n[0] - axn[0], vr[1] - vn * n[1] - axn[1], vr[2] - vn * n[2] - axn[2]};
+    const double slip = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    const double viscous = gamma * slip, coulomb = mu * fn;
+    const double scale = slip > 0 ? -(viscous < coulomb ? viscous : coulomb) / slip : 0.0;
+    const double ft[3] = {scale * vt[0], scale * vt[1], scale * vt[2]};
+    SlabPairForce out;
+    for (int c = 0; c < 3; ++c) out.f[c] = fn * n[c] + ft[c];
+    out.torque[0] = -ri * (n[1] * ft[2] - n[2] * ft[1]);
+    out.torque[1] = -ri * (n[2] * ft[0] - n[0] * ft[2]);
+    out.torque[2] = -ri * (n[0] * ft[1] - n[1] * ft[0]);
+    out.normal = fn;
+    return out;
+}
+
 // Default reference impact speed for that choice: 6 u* (the fastest impacts of rarefied
 // saltation near threshold; the run reports the largest overlap actually reached).
 double reference_impact_speed(const Conditions& c);

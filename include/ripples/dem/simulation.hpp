@@ -153,6 +153,7 @@ private:
     friend struct SimulationAccess;
     void initialise();
     void compute_forces();
+    void compute_forces_slab();  // slab.cpp
     void integrate();
     void bookkeeping();
     void rebuild_awake();
@@ -184,7 +185,9 @@ private:
     bool entries_stale_ = true;
     double skin_ = 0.3;  // Verlet skin, d
     double max_radius_ = 0.5;
+    bool slab_ = false;  // config_.bed.geometry == Geometry::slab
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
+    std::vector<double> fy_, torque_x_, torque_z_, ref_y_;  // the slab's cross-wind force, torques about x and z, list reference y
     std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
