@@ -18,6 +18,10 @@
 //                             resting grains only deeper than 3 d (sleep = 2), and with them
 //                             not woken by contacts (sleep = 3), or deeper than 2 d (sleep = 4);
 //                             portable as above
+//   SlabTransport/threads     the same transport in the quasi-3-D slab (--geometry slab: every
+//                             grain integrated, portable loops); compare per particle-step with
+//                             Transport/threads/0/portable:1 of the same run (more grains per d
+//                             of bed: about 9 against 7)
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
 
@@ -174,6 +178,30 @@ void Transport(benchmark::State& state) {
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
 BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})->Args({1, 0, 1})->Args({1, 4, 0})->Args({2, 4, 0})->ArgNames({"threads", "sleep", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+
+void SlabTransport(benchmark::State& state) {
+    static std::vector<char> spun_up;
+    SimulationConfig c = earth(300);
+    c.bed.geometry = Geometry::slab;
+    c.sleep.enabled = false;
+    c.launch_spacing = 20;
+    c.wind_start = 1.0;
+    if (spun_up.empty()) {
+        Simulation sim(c);
+        sim.run(static_cast<std::uint64_t>(20.0 / sim.dt()));
+        sim.begin_transport();
+        sim.run(static_cast<std::uint64_t>(50.0 / sim.dt()));
+        spun_up = sim.save();
+    }
+    c.threads = static_cast<int>(state.range(0));
+    Simulation sim(c);
+    sim.restore(spun_up);
+    const int steps = 2000;
+    for (auto _ : state) sim.run(steps);
+    state.counters["particle_steps_per_second"] =
+        benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(SlabTransport)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 }  // namespace
 

@@ -114,6 +114,31 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
 
 }  // namespace
 
+double integrated_autocorrelation_time(const std::vector<double>& t, double duration, double bin) {
+    const auto n = static_cast<std::size_t>(std::max(1.0, std::floor(duration / bin)));
+    if (n < 8) return 0.5 * bin;
+    std::vector<double> counts(n, 0.0);
+    for (double s : t)
+        if (s >= 0 && s <= duration) counts[std::min(n - 1, static_cast<std::size_t>(s / bin))] += 1;
+    double mean = 0;
+    for (double x : counts) mean += x / static_cast<double>(n);
+    double var = 0;
+    for (double& x : counts) {
+        x -= mean;
+        var += x * x;
+    }
+    if (!(var > 0)) return 0.5 * bin;
+    double sum = 0.5;
+    for (std::size_t lag = 1; lag < n / 4; ++lag) {
+        double c = 0;
+        for (std::size_t i = 0; i + lag < n; ++i) c += counts[i] * counts[i + lag];
+        const double rho = c / var;
+        if (rho < 0) break;
+        sum += rho;
+    }
+    return sum * bin;
+}
+
 Calibration calibrate(const Measurement& m, const FitOptions& o) {
     if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
     if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
@@ -154,16 +179,39 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
         c.table.count.push_back(hop[b]);
     }
 
-    // Bootstrap: resample impacts with replacement, refit, standard deviation of each field.
+    // Block bootstrap: the record cut into blocks of block_time, as many blocks drawn with
+    // replacement, refit, standard deviation of each field.
+    double t0 = 1e300, t1 = -1e300;
+    std::vector<double> times;
+    times.reserve(all.size());
+    for (const Impact* i : all) {
+        t0 = std::min(t0, i->t);
+        t1 = std::max(t1, i->t);
+    }
+    for (const Impact* i : all) times.push_back(i->t - t0);
+    const double duration = std::max(t1 - t0, 1e-9);
+    c.rate_correlation_time = integrated_autocorrelation_time(times, duration, duration / 4096);
+    if (!(o.block_time >= 0)) throw InputError("--block-time", "--block-time must be >= 0 sqrt(d/g) (0 = automatic)");
+    c.block_time = o.block_time > 0 ? o.block_time : std::min(4.0 * c.rate_correlation_time, duration / 20);
+    c.block_time = std::max(c.block_time, duration / 1e6);
+    const auto n_blocks = static_cast<std::size_t>(std::ceil(duration / c.block_time * (1 - 1e-12)));
+    std::vector<std::vector<const Impact*>> blocks(std::max<std::size_t>(n_blocks, 1));
+    for (std::size_t j = 0; j < all.size(); ++j)
+        blocks[std::min(blocks.size() - 1, static_cast<std::size_t>(times[j] / c.block_time))].push_back(all[j]);
+    c.blocks = blocks.size();
     const splash::Stream stream(o.seed, 0xCA11u);
     std::vector<PowerLawTransport> fits;
-    std::vector<const Impact*> resampled(all.size());
+    std::vector<const Impact*> resampled;
     for (int r = 0; r < o.bootstrap; ++r) {
-        for (std::size_t j = 0; j < all.size(); j += 4) {
-            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (all.size() / 4 + 1) + j / 4, 0);
-            for (std::size_t q = 0; q < 4 && j + q < all.size(); ++q)
-                resampled[j + q] = all[static_cast<std::size_t>(splash::to_unit(b[q]) * all.size()) % all.size()];
+        resampled.clear();
+        for (std::size_t j = 0; j < blocks.size(); j += 4) {
+            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (blocks.size() / 4 + 1) + j / 4, 0);
+            for (std::size_t q = 0; q < 4 && j + q < blocks.size(); ++q) {
+                const auto& pick = blocks[static_cast<std::size_t>(splash::to_unit(b[q]) * blocks.size()) % blocks.size()];
+                resampled.insert(resampled.end(), pick.begin(), pick.end());
+            }
         }
+        if (resampled.size() < 100) continue;
         PowerLawTransport f;
         try {
             fit_once(resampled, l_min, o, f, nullptr);

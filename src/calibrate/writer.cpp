@@ -37,6 +37,8 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
     std::ostringstream t;
     t << "# Transport laws calibrated by `ripples calibrate` from " << source << "\n"
       << "# Lengths in d; [table] holds the measured functions (count = hops per bin).\n"
+      << "# Standard errors (*_stderr): block bootstrap over " << c.blocks << " blocks of " << number(c.block_time)
+      << " sqrt(d/g) (impact rate correlation time " << number(c.rate_correlation_time) << ").\n"
       << (c.omitted_bins ? "# " + std::to_string(c.omitted_bins) + " bin(s) with mean cot theta <= 0 (" + std::to_string(c.omitted_hops) +
                                " hops) are left out of [table]; the fits use every hop.\n"
                          : std::string())

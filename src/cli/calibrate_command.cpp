@@ -18,7 +18,7 @@ namespace {
 struct CalibrateArgs {
     std::string events, format = "ripples", out, synthetic, events_out, attribution = "most-energetic";
     double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000, min_hop = 0, flight_density = 0.05, ejection_delay = 0.5, angle_scatter = 0.4,
-           burst_amplitude = 0, burst_time = 20;
+           burst_amplitude = 0, burst_time = 20, block_time = 0;
     int bins = 40, bootstrap = 100;
     std::uint64_t seed = 1;
     bool summary = false;
@@ -38,6 +38,7 @@ void run(const CalibrateArgs& a) {
     require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000, "in [0, 100000] (0 = no errors)");
     require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
     require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
+    require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time), ">= 0 sqrt(d/g) (0 = automatic)");
     require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
     if (!a.synthetic.empty()) {
         require("--impacts", a.impacts, a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts), "a whole number in [1000, 1e9]");
@@ -87,6 +88,7 @@ void run(const CalibrateArgs& a) {
     fo.bootstrap = a.bootstrap;
     fo.min_hop = a.min_hop;
     fo.seed = a.seed;
+    fo.block_time = a.block_time;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const std::string toml = calibrate::params_toml(c, source, a.command);
     io::parse_params(toml, a.out.empty() ? "calibration" : a.out);  // what we write must load
@@ -102,7 +104,9 @@ void run(const CalibrateArgs& a) {
             .add("gamma_eps", c.fit.gamma_eps).add("gamma_eps_stderr", c.stderr_.gamma_eps)
             .add("eps_1d", c.fit.eps_1d).add("eps_1d_stderr", c.stderr_.eps_1d)
             .add("gamma_theta", c.fit.gamma_theta).add("gamma_theta_stderr", c.stderr_.gamma_theta)
-            .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d);
+            .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
+            .add("bootstrap_block_time", c.block_time).add("bootstrap_blocks", static_cast<long long>(c.blocks))
+            .add("rate_correlation_time", c.rate_correlation_time);
         std::cout << j.str() << "\n";
     }
 }
@@ -138,11 +142,15 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
     c->add_option("--attribution", args->attribution, "lift-offs to the most-energetic (paper) or most-recent impactor in the window, or declustered: shared among the impacts in the window with the probabilities of a fitted branching model (no rule)")->capture_default_str();
     c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
+    c->add_option("--block-time", args->block_time,
+                  "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport comes in bursts; 0 = 4 integrated "
+                  "autocorrelation times of the impact rate, at most a twentieth of the record")
+        ->capture_default_str();
     c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d), e.g. 0.1 for DEM runs (plane-crossing jitter)")->capture_default_str();
     c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
     add_seed_option(c, args->seed, "seed (bootstrap, synthetic events)");
     c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
-    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors");
+    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
     c->callback([args] { run(*args); });
 }
 

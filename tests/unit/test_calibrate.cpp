@@ -224,3 +224,52 @@ TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
     EXPECT_NEAR(mean(e1), in.eps_1d, 3 * se(e1) + 0.05) << "se " << se(e1);
     EXPECT_GT(rule_gn[0], in.gamma_n + 0.06);  // the paper's rule on the same events
 }
+
+// Events in clusters of K = 50 spread uniformly over w = 10 sqrt(d/g), clusters at Poisson times
+// (rate r = 1/20): in bins of b = 0.5 the counts' autocorrelation is a triangle of width w and
+// height C / (lambda b + C), C = r K (K - 1) b^2 / w, lambda = r K (the bin's Poisson noise is
+// uncorrelated), so tau = b/2 + (w/2) C / (lambda b + C) = 3.8; a plain Poisson process has b/2.
+TEST(Calibrate, IntegratedAutocorrelationTimeOfBurstyEvents) {
+    std::uint64_t state = 99;
+    auto uniform = [&]() {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    const double duration = 40000;
+    std::vector<double> clustered, poisson;
+    for (double t = 0; t < duration;) {
+        t -= 20.0 * std::log(uniform());
+        for (int k = 0; k < 50; ++k) clustered.push_back(t + 10.0 * uniform());
+    }
+    for (std::size_t k = 0; k < clustered.size(); ++k) poisson.push_back(duration * uniform());
+    const double tau = calibrate::integrated_autocorrelation_time(clustered, duration, 0.5);
+    const double C = 0.05 * 50 * 49 * 0.25 / 10, expected = 0.25 + 5.0 * C / (2.5 * 0.5 + C);
+    EXPECT_NEAR(tau, expected, 0.1 * expected);
+    EXPECT_LT(calibrate::integrated_autocorrelation_time(poisson, duration, 0.5), 0.5);
+}
+
+// Transport in bursts (the DEM's Fano factor): the block bootstrap's errors of the hop-length law
+// are several times those of resampling single impacts, and the default block spans several
+// correlation times.
+TEST(Calibrate, BlockBootstrapWidensErrorsOfBurstyTransport) {
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    calibrate::SyntheticOptions so;
+    so.impacts = 40000;
+    so.length = 20000;
+    so.flight_density = 0.089;
+    so.ejection_delay = 1.0;
+    so.burst_amplitude = 0.45;
+    so.burst_time = 8;
+    const calibrate::Measurement m = calibrate::measure(calibrate::synthesize(laws, so), calibrate::LinkWindow{});
+    calibrate::FitOptions fo;
+    fo.bootstrap = 40;
+    const calibrate::Calibration blocks = calibrate::calibrate(m, fo);
+    fo.block_time = 1e-4;  // about one impact per block: the independent resampling
+    const calibrate::Calibration single = calibrate::calibrate(m, fo);
+    EXPECT_GT(blocks.rate_correlation_time, 1.0);
+    EXPECT_GE(blocks.blocks, 20u);
+    EXPECT_TRUE(blocks.block_time >= 4.0 * blocks.rate_correlation_time * (1 - 1e-9) || blocks.blocks <= 21)
+        << "block " << blocks.block_time << ", correlation time " << blocks.rate_correlation_time << ", " << blocks.blocks << " blocks";
+    EXPECT_GT(blocks.stderr_.alpha, 2.0 * single.stderr_.alpha);
+    EXPECT_GT(blocks.stderr_.mu, 2.0 * single.stderr_.mu);
+}

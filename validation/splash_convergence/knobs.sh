@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# One knob of the automaton at a time, from its defaults, at one point of validation/splash_agreement:
+#   bash knobs.sh PLANET LAMBDA        (e.g. mars 150, the point furthest from the theory)
+# Knobs: initial slope k A (0.01, 0.04; a finite-amplitude bias grows as (k A)^2), lattice spacing
+# (0.25 d), flight density (64 grains per d), grain quantum (0.001 d), bed refresh (1: strictly
+# sequential landings). Each point: 8 antithetic members (seed 7, one round) against
+# `ripples dispersion --lag exponential`.
+# Outputs (committed): knobs/<planet>-<lambda>/<knob>.json (the --summary of each) and
+# knobs/<planet>-<lambda>.txt. Finished points are skipped: a killed run resumes. PLOT_ONLY=1
+# tabulates what is there. THREADS (default 2) sets the automaton's threads.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+py=${RIPPLES_PYTHON:-/usr/bin/python3}
+planet=${1:?usage: knobs.sh PLANET LAMBDA}
+lambda=${2:?usage: knobs.sh PLANET LAMBDA}
+[[ -f $root/params/$planet.toml ]] || { echo "knobs.sh: no params/$planet.toml" >&2; exit 2; }
+out=$here/knobs/$planet-$lambda
+mkdir -p "$out"
+declare -A knobs=([defaults]="" [slope-0.01]="--slope 0.01" [slope-0.04]="--slope 0.04" [dx-0.25]="--dx 0.25"
+                  [density-64]="--flight-density 64" [quantum-0.001]="--quantum 0.001" [refresh-1]="--bed-refresh 1")
+order="defaults slope-0.04 slope-0.01 dx-0.25 density-64 quantum-0.001 refresh-1"
+[[ -n ${PLOT_ONLY:-} ]] || for name in $order; do
+  [[ -s $out/$name.json ]] && continue
+  # shellcheck disable=SC2086
+  "$bin" splash --params "$root/params/$planet.toml" --lambda "$lambda" --members 8 --target-error 0 --seed 7 --threads "${THREADS:-2}" \
+    --summary ${knobs[$name]} 2>/dev/null > "$out/$name.json.tmp"
+  mv "$out/$name.json.tmp" "$out/$name.json"
+  echo "knobs.sh: $planet $lambda d, $name done" >&2
+done
+"$py" - "$out" "$order" "$planet" "$lambda" <<'PY' | tee "$out.txt"
+import json, os, sys
+out, order, planet, lam = sys.argv[1], sys.argv[2].split(), sys.argv[3], sys.argv[4]
+print(f"{planet}, lambda = {lam} d, 8 antithetic members (seed 7), one knob changed from the defaults; z = (splash - theory) / standard error")
+print(f"{'knob':16} {'sigma/theory-1':>14} {'z_sigma':>8} {'c':>8} {'+-':>7} {'c/theory-1':>10} {'z_c':>6}")
+j = None
+for n in order:
+    p = os.path.join(out, n + ".json")
+    if not os.path.exists(p):
+        continue
+    j = json.load(open(p))
+    print(f"{n:16} {100 * (j['sigma'] / j['sigma_theory'] - 1):+13.1f}% {(j['sigma'] - j['sigma_theory']) / j['sigma_err']:+8.1f} "
+          f"{j['c']:+8.4f} {j['c_err']:7.4f} {100 * (j['c'] / j['c_theory'] - 1):+9.2f}% {(j['c'] - j['c_theory']) / j['c_err']:+6.1f}")
+if j:
+    print(f"theory (exponential lag): sigma = {j['sigma_theory']:.4e} phi0/d, c = {j['c_theory']:+.4f} phi0")
+PY
