@@ -31,13 +31,19 @@ struct Candidate {
 // impact's expected ejecta and lag sum.
 void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vector<std::vector<Candidate>>& parents,
                const LinkWindow& w, double area, std::vector<double>& ejecta, std::vector<double>& lag_sum) {
+    // Lag bins uniform in asinh(lag / a): a tenth of a d wide near zero, where the ejecta land
+    // (a lag density resolved more coarsely than eps(l) varies cannot tell an impact's own ejecta
+    // from a neighbour's, and shares them out, flattening eps(l)), wider towards the window's edge.
     const int nx = 40, nt = 20;
+    const double a = 0.25, u_max = std::asinh(w.dx / a), du = 2 * u_max / nx;
+    std::vector<double> width(nx);
+    for (int i = 0; i < nx; ++i) width[static_cast<std::size_t>(i)] = a * (std::sinh(-u_max + (i + 1) * du) - std::sinh(-u_max + i * du));
     std::vector<double> n(bins, 1.0), h(nt, 1.0 / w.dt);
     std::vector<std::vector<double>> g(bins, std::vector<double>(nx, 1.0 / (2 * w.dx)));
     std::vector<double> per_bin(bins, 0.0);
     for (const int b : bin_of) per_bin[static_cast<std::size_t>(b)] += 1;
     double mu = static_cast<double>(parents.size()) / area;
-    auto gx = [&](double lag) { return std::min(nx - 1, static_cast<int>((lag + w.dx) / (2 * w.dx) * nx)); };
+    auto gx = [&](double lag) { return std::clamp(static_cast<int>((std::asinh(lag / a) + u_max) / du), 0, nx - 1); };
     auto ht = [&](double delay) { return std::min(nt - 1, static_cast<int>(delay / w.dt * nt)); };
     std::vector<double> prob;
     for (int iteration = 0; iteration < 60; ++iteration) {
@@ -78,7 +84,8 @@ void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vect
             n[b] = per_bin[b] > 0 ? n_new[b] / per_bin[b] : 0.0;
             double gs = 0;
             for (double v : g_new[b]) gs += v;
-            for (int i = 0; i < nx; ++i) g[b][static_cast<std::size_t>(i)] = gs > 0 ? g_new[b][static_cast<std::size_t>(i)] / gs * nx / (2 * w.dx) : 0.0;
+            for (int i = 0; i < nx; ++i)
+                g[b][static_cast<std::size_t>(i)] = gs > 0 ? g_new[b][static_cast<std::size_t>(i)] / gs / width[static_cast<std::size_t>(i)] : 0.0;
         }
         for (int i = 0; i < nt; ++i) h[static_cast<std::size_t>(i)] = hs > 0 ? h_new[static_cast<std::size_t>(i)] / hs * nt / w.dt : 0.0;
         mu = std::max(background, 1e-9) / area;

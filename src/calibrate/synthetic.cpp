@@ -11,7 +11,7 @@
 
 namespace ripples::calibrate {
 
-EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
+EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o, Measurement* truth) {
     if (!(o.length > 0) || o.impacts < 1) throw InputError("synthetic: need length > 0 and impacts >= 1");
     if (!(o.burst_amplitude >= 0 && o.burst_amplitude <= 3))
         throw InputError("--burst-amplitude", "--burst-amplitude " + std::to_string(o.burst_amplitude) + ": must lie in [0, 3]");
@@ -46,6 +46,7 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
         const splash::Block b = stream.block(draw++, 2);
         launch(next_id++, splash::to_unit(b[0]), splash::to_unit(b[1]) * o.length);
     }
+    if (truth) *truth = Measurement{};
     double burst = 0, t_burst = 0;  // the Ornstein-Uhlenbeck state y and when it was last advanced
     for (std::uint64_t n = 0; n < o.impacts && !flights.empty(); ++n) {
         const Flight f = flights.top();
@@ -73,16 +74,29 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o) {
             p *= mean_factor * n_up / ejecta;
             cdf += p;
         }
+        Impact record;
+        record.l = f.l;
+        record.t = f.t_land;
+        record.cot = f.cot;
+        record.linked = ejecta;
+        record.lag_weight = ejecta;
         for (int j = 0; j < ejecta; ++j) {
             const splash::Block e = stream.block(draw++, 4);
             const double eps = laws.lag_shape() == LagShape::exponential ? -eps_mean * std::log(splash::to_unit(e[0])) : eps_mean;
             const bool rebound = j == 0 && splash::to_unit(e[1]) < o.rebound;
             launch(rebound ? f.grain : next_id++, f.t_land + o.ejection_delay * splash::to_unit(e[2]), x + eps);
+            record.lag_sum += eps;
         }
+        if (truth) truth->impacts.push_back(record);
         if (flights.empty()) {
             const splash::Block r = stream.block(draw++, 5);
             launch(next_id++, f.t_land, splash::to_unit(r[0]) * o.length);
         }
+    }
+    if (truth && !truth->impacts.empty()) {
+        truth->length = o.length;
+        truth->duration = truth->impacts.back().t - truth->impacts.front().t;
+        truth->phi0 = truth->duration > 0 ? static_cast<double>(truth->impacts.size()) / (o.length * truth->duration) : 0.0;
     }
     return log;
 }

@@ -16,10 +16,14 @@ namespace ripples::cli {
 namespace {
 
 struct CalibrateArgs {
-    std::string events, format = "ripples", out, synthetic, events_out, attribution = "most-energetic";
-    double window_dx = 20, window_dt = 2, impacts = 200000, length = 20000, min_hop = 0, flight_density = 0.05, ejection_delay = 0.5, angle_scatter = 0.4,
-           burst_amplitude = 0, burst_time = 20, block_time = 0;
-    int bins = 40, bootstrap = 100;
+    std::string events, format = "ripples", out, synthetic, events_out, attribution = "declustered";
+    double window_dx = calibrate::LinkWindow{}.dx, window_dt = calibrate::LinkWindow{}.dt;
+    double impacts = static_cast<double>(calibrate::SyntheticOptions{}.impacts), length = calibrate::SyntheticOptions{}.length;
+    double min_hop = calibrate::FitOptions{}.min_hop, flight_density = calibrate::SyntheticOptions{}.flight_density;
+    double ejection_delay = calibrate::SyntheticOptions{}.ejection_delay, angle_scatter = calibrate::SyntheticOptions{}.angle_scatter;
+    double burst_amplitude = calibrate::SyntheticOptions{}.burst_amplitude, burst_time = calibrate::SyntheticOptions{}.burst_time;
+    double block_time = calibrate::FitOptions{}.block_time;
+    int bins = calibrate::FitOptions{}.bins, bootstrap = calibrate::FitOptions{}.bootstrap;
     std::uint64_t seed = 1;
     bool summary = false;
     std::string command;
@@ -49,6 +53,7 @@ void run(const CalibrateArgs& a) {
         io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
     }
     calibrate::EventLog log;
+    calibrate::Measurement truth;  // synthetic: the generator's own record of each impact's ejecta
     std::string source;
     if (!a.synthetic.empty()) {
         const TransportLaws laws = io::load_params(a.synthetic).laws();
@@ -61,7 +66,7 @@ void run(const CalibrateArgs& a) {
         so.burst_amplitude = a.burst_amplitude;
         so.burst_time = a.burst_time;
         so.seed = a.seed;
-        log = calibrate::synthesize(laws, so);
+        log = calibrate::synthesize(laws, so, &truth);
         source = "synthetic events from " + a.synthetic;
         if (!a.events_out.empty())
             calibrate::write_event_log(a.events_out, log,
@@ -107,6 +112,16 @@ void run(const CalibrateArgs& a) {
             .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
             .add("bootstrap_block_time", c.block_time).add("bootstrap_blocks", static_cast<long long>(c.blocks))
             .add("rate_correlation_time", c.rate_correlation_time);
+        if (!truth.impacts.empty()) {
+            // The laws the synthetic events hold (perfect linking), fitted alike: in bursts they
+            // differ from the input laws (calibrate/synthetic.hpp).
+            calibrate::FitOptions exact = fo;
+            exact.bootstrap = 0;
+            const calibrate::Calibration t = calibrate::calibrate(truth, exact);
+            j.add("true_mean_replacement", t.mean_replacement).add("true_mu", t.fit.mu).add("true_alpha", t.fit.alpha)
+                .add("true_gamma_n", t.fit.gamma_n).add("true_gamma_eps", t.fit.gamma_eps).add("true_eps_1d", t.fit.eps_1d)
+                .add("true_gamma_theta", t.fit.gamma_theta).add("true_cot_theta_1d", t.fit.cot_theta_1d);
+        }
         std::cout << j.str() << "\n";
     }
 }
@@ -140,17 +155,17 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     c->add_option("--events-out", args->events_out, "synthetic or lammps: also write the event log here");
     c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();
     c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
-    c->add_option("--attribution", args->attribution, "lift-offs to the most-energetic (paper) or most-recent impactor in the window, or declustered: shared among the impacts in the window with the probabilities of a fitted branching model (no rule)")->capture_default_str();
+    c->add_option("--attribution", args->attribution, "declustered: each lift-off shared among the impacts in the window with the probabilities of a fitted branching model (no rule); most-energetic (the paper's rule) or most-recent impactor in the window, for comparison (biased where windows overlap: validation/calibration_coverage)")->capture_default_str();
     c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
     c->add_option("--block-time", args->block_time,
                   "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport comes in bursts; 0 = 4 integrated "
                   "autocorrelation times of the impact rate, at most a twentieth of the record")
         ->capture_default_str();
-    c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d), e.g. 0.1 for DEM runs (plane-crossing jitter)")->capture_default_str();
+    c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws start at 0.1 d")->capture_default_str();
     c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
     add_seed_option(c, args->seed, "seed (bootstrap, synthetic events)");
     c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
-    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
+    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with --synthetic the laws its events hold fitted alike from the generator's own record (true_*), bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
     c->callback([args] { run(*args); });
 }
 

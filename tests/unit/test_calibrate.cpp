@@ -117,8 +117,9 @@ TEST(Calibrate, RecoversEveryExponentWithinBootstrapErrors) {
     calibrate::SyntheticOptions so;
     so.impacts = 100000;
     so.length = 20000;
-    so.flight_density = 0.01;
+    so.flight_density = 0.01;  // rarefied, prompt and steady: any rule links right, the laws hold as input
     so.ejection_delay = 0.01;
+    so.burst_amplitude = 0;
     const calibrate::EventLog log = calibrate::synthesize(laws, so);
     calibrate::LinkWindow w;
     w.dx = 80;
@@ -179,50 +180,34 @@ TEST(Calibrate, SyntheticTransportInBursts) {
 }
 
 // No linking rule: every lift-off shared among the impacts of its window with the probabilities
-// of the fitted branching model. At the generator's default difficulty (0.05 grains in flight per
-// d, ejecta up to 0.5 sqrt(d/g) after the impact, 40 % angle scatter), where the paper's rule
-// returns gamma_n 0.49 for 0.40, it recovers n_up(l) and eps(l). Errors: the scatter of four
-// independent data sets; the allowance (0.015 in exponents, 0.05 in eps_1d) is the bias left by
-// the model's histograms and the window's truncation of the lag tail, a sixth of the rule's.
+// of the fitted branching model. At the generator's DEM-like defaults (0.089 grains in flight per
+// d, ejecta up to 1 sqrt(d/g) after the impact, bursts, 40 % angle scatter) it recovers the laws
+// the events hold (the generator's own record, fitted alike) within 3 block-bootstrap standard
+// errors; the paper's rule on the same events misses gamma_n by more than ten.
 TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
     const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
-    const PowerLawTransport& in = *laws.power_law_params();
-    std::vector<double> gn, ge, e1, rule_gn;
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-        calibrate::SyntheticOptions so;
-        so.impacts = 100000;
-        so.length = 20000;
-        so.seed = seed;
-        const calibrate::EventLog log = calibrate::synthesize(laws, so);
-        calibrate::LinkWindow w;
-        w.attribution = calibrate::Attribution::declustered;
-        calibrate::FitOptions fo;
-        fo.bootstrap = 0;
-        const calibrate::Calibration c = calibrate::calibrate(calibrate::measure(log, w), fo);
-        gn.push_back(c.fit.gamma_n);
-        ge.push_back(c.fit.gamma_eps);
-        e1.push_back(c.fit.eps_1d);
-        EXPECT_NEAR(c.mean_replacement, 1.0, 0.02);
-        if (seed == 1) {
-            w.attribution = calibrate::Attribution::most_energetic;
-            rule_gn.push_back(calibrate::calibrate(calibrate::measure(log, w), fo).fit.gamma_n);
-        }
-    }
-    auto mean = [](const std::vector<double>& v) {
-        double s = 0;
-        for (double x : v) s += x / static_cast<double>(v.size());
-        return s;
-    };
-    auto se = [&](const std::vector<double>& v) {
-        const double m = mean(v);
-        double ss = 0;
-        for (double x : v) ss += (x - m) * (x - m);
-        return std::sqrt(ss / static_cast<double>((v.size() - 1) * v.size()));
-    };
-    EXPECT_NEAR(mean(gn), in.gamma_n, 3 * se(gn) + 0.015) << "se " << se(gn);
-    EXPECT_NEAR(mean(ge), in.gamma_eps, 3 * se(ge) + 0.015) << "se " << se(ge);
-    EXPECT_NEAR(mean(e1), in.eps_1d, 3 * se(e1) + 0.05) << "se " << se(e1);
-    EXPECT_GT(rule_gn[0], in.gamma_n + 0.06);  // the paper's rule on the same events
+    calibrate::SyntheticOptions so;
+    so.impacts = 100000;
+    so.length = 5000;
+    calibrate::Measurement record;
+    const calibrate::EventLog log = calibrate::synthesize(laws, so, &record);
+    calibrate::FitOptions fo;
+    fo.bootstrap = 40;
+    calibrate::FitOptions exact = fo;
+    exact.bootstrap = 0;
+    const calibrate::Calibration truth = calibrate::calibrate(record, exact);
+    const calibrate::Calibration c = calibrate::calibrate(calibrate::measure(log, calibrate::LinkWindow{}), fo);
+    EXPECT_NEAR(c.fit.gamma_n, truth.fit.gamma_n, 3 * c.stderr_.gamma_n);
+    EXPECT_NEAR(c.fit.gamma_eps, truth.fit.gamma_eps, 3 * c.stderr_.gamma_eps);
+    EXPECT_NEAR(c.fit.eps_1d, truth.fit.eps_1d, 3 * c.stderr_.eps_1d);
+    EXPECT_NEAR(c.mean_replacement, truth.mean_replacement, 0.01);
+    // The bursts' realised gamma_n is below the input's 0.40 by more than the errors (synthetic.hpp).
+    EXPECT_LT(truth.fit.gamma_n, 0.40 - 3 * c.stderr_.gamma_n);
+    calibrate::LinkWindow rule;
+    rule.attribution = calibrate::Attribution::most_energetic;
+    rule.dx = 20;
+    const calibrate::Calibration paper = calibrate::calibrate(calibrate::measure(log, rule), fo);
+    EXPECT_GT(paper.fit.gamma_n, truth.fit.gamma_n + 10 * paper.stderr_.gamma_n);
 }
 
 // Events in clusters of K = 50 spread uniformly over w = 10 sqrt(d/g), clusters at Poisson times

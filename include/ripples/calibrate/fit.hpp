@@ -16,8 +16,10 @@ struct FitOptions {
     std::uint64_t seed = 1;
     int min_count = 20;  // bins with fewer events are left out of the n_up, eps, cot fits
     // Hops shorter than this (d) are left out: in a DEM, grains rocking across the crossing
-    // plane make "hops" of 1e-5 d that are not transport (Table M1's l_min is 0.1 d).
-    double min_hop = 0;
+    // plane make "hops" of 1e-5 d that are not transport, and Table M1's laws start at 0.1 d; for
+    // laws from l = 0 (alpha > 0) the log bins below it hold hops with hardly any ejecta, whose
+    // zero means leave the n_up fit unstable (Venus: gamma_n 0.20-0.31 for 0.18 from 0).
+    double min_hop = 0.1;
     // Bootstrap block (sqrt(d/g)); 0 = automatic: 4 integrated autocorrelation times of the impact
     // rate, at most a twentieth of the record (at least 20 blocks).
     double block_time = 0;

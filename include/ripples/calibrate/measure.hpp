@@ -22,10 +22,14 @@ enum class Attribution {
     declustered,
 };
 
+// The window of candidate parents of a lift-off: impacts up to dt before it and within dx. 40 d
+// holds all but e^-5 of an exponential lag of mean 8 d (eps of Earth's 4000 d hops): a window
+// that cuts the lag tail shortens the long hops' lags and flattens eps(l) (20 d: gamma_eps 0.232
+// for 0.25 on Earth's laws).
 struct LinkWindow {
-    double dx = 20;  // d
+    double dx = 40;  // d
     double dt = 2;   // sqrt(d/g)
-    Attribution attribution = Attribution::most_energetic;
+    Attribution attribution = Attribution::declustered;
 };
 
 struct Impact {

@@ -10,22 +10,32 @@
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
+#include "ripples/calibrate/measure.hpp"
 #include "ripples/transport_laws.hpp"
 
 namespace ripples::calibrate {
 
+// The defaults are the DEM's Earth transport (validation/dem_model/event_statistics.txt): 0.089
+// grains in flight per d, ejecta up to 1 sqrt(d/g) after their impact, bursts with the DEM's Fano
+// factor.
 struct SyntheticOptions {
-    double length = 2000;            // d
+    double length = 20000;           // d
     std::uint64_t impacts = 200000;
-    double flight_density = 0.05;    // grains in flight per d
+    double flight_density = 0.089;   // grains in flight per d
     double rebound = 0.6;            // probability that the first of the N is the impactor itself
-    double ejection_delay = 0.5;     // ejecta leave uniformly within this time after the impact, sqrt(d/g)
+    double ejection_delay = 1.0;     // ejecta leave uniformly within this time after the impact, sqrt(d/g)
     double angle_scatter = 0.4;      // log standard deviation of a hop's cot theta about cot theta(l)
-    double burst_amplitude = 0;      // s: log standard deviation of the number in flight's target (0 = steady)
-    double burst_time = 20;          // correlation time of the target, sqrt(d/g)
+    double burst_amplitude = 0.45;   // s: log standard deviation of the number in flight's target (0 = steady)
+    double burst_time = 8;           // correlation time of the target, sqrt(d/g)
     std::uint64_t seed = 1;
 };
 
-EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& options);
+// With `truth`, also the generator's own record of every complete hop's impact: its ejecta (the
+// rebound included) and their lags, as the calibration would measure them with a perfect linking
+// rule. In bursts the realised n_up(l) is not the input law: a burst's extra ejecta launch short
+// hops that land while it lasts, so short hops meet the raised ejection rate more often than long
+// ones (Earth at 0.089 grains per d, bursts of 0.45 over 8 sqrt(d/g): gamma_n 0.387 for 0.40).
+// calibrate() on `truth` gives the laws the events actually hold.
+EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& options, Measurement* truth = nullptr);
 
 }  // namespace ripples::calibrate
