@@ -40,6 +40,7 @@ add_library(ripples
   dem/simulation.cpp
   dem/simulation_state.cpp
   dem/run.cpp
+  dem/analyzers.cpp
   dem/impact.cpp
   dem/mode_growth.cpp
   dem/lammps_data.cpp

@@ -1,0 +1,183 @@
+#include "analyzers.hpp"
+
+#include "ripples/calibrate/events.hpp"
+#include "ripples/io/netcdf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
+
+namespace ripples::dem::analysis {
+
+io::Header RunContext::header(const std::string& what) const {
+    const RunOptions& o = options;
+    const SimulationConfig& c = o.config;
+    const std::string geometry = c.bed.geometry == Geometry::slab ? "slab (periodic in y over 1 d)" : "plane (x-z)";
+    const std::string sinusoid =
+        c.bed.wavelength > 0 ? ", sinusoid lambda = " + io::format_number(c.bed.wavelength) + " d, A = " + io::format_number(c.bed.amplitude) + " d" : "";
+    io::Header h("dem");
+    h.add("content", what)
+        .add("units", "lengths in d (mean grain diameter), time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3, stress in rho_p g d")
+        .add("params", o.params_source)
+        .add("conditions", "rho_p/rho_f = " + io::format_number(c.conditions.density_ratio) + ", Ga = " + io::format_number(c.conditions.galileo) +
+                               ", Theta = " + io::format_number(c.conditions.shields))
+        .add("bed", geometry + ", L = " + io::format_number(c.bed.length) + " d, depth " + io::format_number(c.bed.depth) + " d, diameters uniform in [" +
+                        io::format_number(1 - c.bed.polydispersity) + ", " + io::format_number(1 + c.bed.polydispersity) + "] d" + sinusoid)
+        .add("contacts", "k_n = " + io::format_number(sim.config().stiffness()) + " rho_p d^2 g, e_n = " + io::format_number(c.contact.restitution) +
+                             ", mu_c = " + io::format_number(c.contact.friction) + ", dt = " + io::format_number(sim.dt()))
+        .add("wind", "column " + io::format_number(sim.wind().height()) + " d in cells of " + io::format_number(sim.wind().dz()) +
+                         " d, mixing length " + to_string(c.wind_closure.form))
+        .add("seed", std::to_string(c.bed.seed))
+        .add("command", o.command);
+    return h;
+}
+
+Every every(double interval, double dt) { return {std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)))}; }
+
+void CrossingLog::collect(Simulation& sim) {
+    events_.insert(events_.end(), sim.crossings().begin(), sim.crossings().end());
+    sim.crossings().clear();
+}
+
+void CrossingLog::write(const RunContext& run) const {
+    const SimulationConfig& c = run.options.config;
+    calibrate::EventLog log;
+    log.length = c.bed.length;
+    log.crossings = events_;
+    calibrate::write_event_log(run.stage + "/events.csv", log,
+                               run.header("crossings of the plane " + io::format_number(c.crossing_height) + " d above the surface coarse-grained over " +
+                                          io::format_number(c.surface_bin) + " d")
+                                   .render());
+}
+
+void SurfaceSnapshots::sample(const Simulation& sim) {
+    t_.push_back(sim.time());
+    for (double z : sim.surface().heights()) z_.push_back(static_cast<float>(z));
+}
+
+void SurfaceSnapshots::write(const RunContext& run) const {
+    if (t_.empty()) return;
+    const RunOptions& o = run.options;
+    io::SpaceTime st;
+    st.time_long_name = "time in units of sqrt(d/g) (DEM time)";
+    const std::size_t bins = run.sim.surface().heights().size();
+    for (std::size_t b = 0; b < bins; ++b) st.x.push_back((static_cast<double>(b) + 0.5) * run.sim.surface().bin());
+    st.t = t_;
+    st.z = z_;
+    for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
+             {"title", "ripples dem: coarse-grained bed surface Z(x, t)"}, {"source", "ripples " + io::version() + " dem"},
+             {"units_note", "x and z in d, t in sqrt(d/g)"}, {"seed", std::to_string(o.config.bed.seed)}, {"command", o.command},
+             {"params", o.params_source}})
+        st.attributes[k] = v;
+    io::write_spacetime(run.stage + "/surface.nc", st);
+}
+
+TransportSampler::TransportSampler(Every trigger, std::uint64_t first_step, std::size_t planes)
+    : trigger_(trigger), first_step_(first_step), plane_start_(planes, 0.0), contact_start_(planes, 0.0), weight_above_(planes, 0.0) {}
+
+void TransportSampler::sample(const Simulation& sim, const RunOptions& o) {
+    if (start_ < 0) {
+        start_ = sim.time();
+        plane_start_ = sim.plane_momentum();
+        contact_start_ = sim.plane_contact_momentum();
+    }
+    const Grains& g = sim.grains();
+    const double L = o.config.bed.length;
+    // The transport load above each stress plane, next to tau_grains there: their ratio is the
+    // granular friction coefficient mu_b of M g~ = (tau - tau_t) / mu_b (Pahtz & Duran 2018).
+    const std::size_t planes = o.config.stress_planes.size();
+    double plane_z[kMaxStressPlanes], load[kMaxStressPlanes] = {};
+    for (std::size_t p = 0; p < planes; ++p) plane_z[p] = sim.surface().mean() + o.config.stress_planes[p];
+    double flying = 0, flux = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        for (std::size_t p = 0; p < planes && g.z[i] > plane_z[p]; ++p) load[p] += g.mass[i];
+        if (g.motion[i] != Motion::awake) continue;
+        flux += g.mass[i] * g.vx[i];
+        if (g.z[i] > sim.surface().at(g.x[i]) + o.config.crossing_height) flying += 1;
+    }
+    in_flight_ += flying;
+    flux_ += flux / L;
+    const double buoyant = 1.0 - 1.0 / o.config.conditions.density_ratio;
+    for (std::size_t p = 0; p < planes; ++p) weight_above_[p] += buoyant * load[p] / L;
+    const std::vector<double>& u = sim.wind().velocity();
+    const std::vector<double> tau = sim.wind().fluid_stress(sim.surface().mean());
+    const std::vector<double>& phi = sim.phi();
+    if (u_.empty()) {
+        u_.assign(u.size(), 0.0);
+        tau_.assign(tau.size(), 0.0);
+        phi_.assign(phi.size(), 0.0);
+    }
+    for (std::size_t k = 0; k < u.size(); ++k) u_[k] += u[k];
+    for (std::size_t k = 0; k < tau.size(); ++k) tau_[k] += tau[k];
+    for (std::size_t k = 0; k < phi.size(); ++k) phi_[k] += phi[k];
+    surface_sum_ += sim.surface().mean();
+    samples_ += 1;
+}
+
+void TransportSampler::summarise(RunSummary& s, double length) const {
+    s.moving_grains_per_area = mean(in_flight_) / length;
+    s.mass_flux = mean(flux_);
+    s.mean_surface = mean(surface_sum_);
+}
+
+void TransportSampler::write_wind(const RunContext& run) const {
+    const WindColumn& wind = run.sim.wind();
+    std::ostringstream csv;
+    io::Header h = run.header("time-averaged wind over " + io::format_number(samples_) + " samples from t = " + io::format_number(start_));
+    h.add("mean surface", io::format_number(mean(surface_sum_)) + " d (coarse-grained bed surface, averaged like the wind)");
+    h.add("columns", "z (d, cell centre; tau at the cell's lower face), u (sqrt(g d)), tau_fluid (rho_p g d), phi (grain volume fraction)");
+    csv << h.render() << "z,u,tau_fluid,phi\n";
+    for (std::size_t k = 0; k < u_.size(); ++k)
+        csv << io::format_number((k + 0.5) * wind.dz()) << ',' << io::format_number(mean(u_[k])) << ',' << io::format_number(mean(tau_[k])) << ','
+            << io::format_number(mean(phi_[k])) << '\n';
+    io::write_atomically(run.stage + "/wind.csv", csv.str());
+}
+
+double TransportSampler::write_stress(const RunContext& run) const {
+    const RunOptions& o = run.options;
+    const Simulation& sim = run.sim;
+    const double L = o.config.bed.length, rho_us2 = o.config.conditions.top_stress();
+    std::ostringstream csv;
+    io::Header h = run.header("stress balance over the averaging window");
+    h.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (x-momentum carried down per area and time: m vx of grains crossing, "
+                     "down minus up, plus x-forces of contacts straddling the plane), tau_contact (that contact part), "
+                     "(tau_fluid + tau_grains) / (rho_f u*^2), weight_above (buoyant weight of the grains whose centres are above the plane, "
+                     "per area: the transport load M g~), friction (tau_grains / weight_above: the granular friction coefficient mu_b; nan if no grain is above)");
+    csv << h.render() << "height,tau_fluid,tau_grains,tau_contact,sum_over_top,weight_above,friction\n";
+    const double window = sim.time() - start_;
+    const std::vector<double> carried = sim.plane_momentum(), by_contacts = sim.plane_contact_momentum();
+    double deviation = 0;
+    for (std::size_t p = 0; p < o.config.stress_planes.size() && samples_ > 0 && window > 0; ++p) {
+        const double zp = sim.surface().mean() + o.config.stress_planes[p];
+        const auto face = std::min(tau_.size() - 1, static_cast<std::size_t>(std::llround(zp / sim.wind().dz())));
+        const double tf = mean(tau_[face]);
+        const double tg = (carried[p] - plane_start_[p]) / (L * window);
+        const double tc = (by_contacts[p] - contact_start_[p]) / (L * window);
+        const double ratio = (tf + tg) / rho_us2;
+        // Every plane counts: with the contacts' part in tau_grains the balance holds down to 1 d
+        // above the surface (validation/dem_stress; the kinetic part alone fell ~40 % short there).
+        deviation = std::max(deviation, std::abs(ratio - 1.0));
+        const double weight = mean(weight_above_[p]);
+        csv << io::format_number(o.config.stress_planes[p]) << ',' << io::format_number(tf) << ',' << io::format_number(tg) << ','
+            << io::format_number(tc) << ',' << io::format_number(ratio) << ',' << io::format_number(weight) << ','
+            << (weight > 0 ? io::format_number(tg / weight) : std::string("nan")) << '\n';
+    }
+    io::write_atomically(run.stage + "/stress.csv", csv.str());
+    return deviation;
+}
+
+void ProgressReport::maybe_report(const Simulation& sim, std::uint64_t total, std::size_t events) {
+    const auto now = std::chrono::steady_clock::now();
+    const std::uint64_t step = sim.steps();
+    if (!on_ || (now - last_ <= std::chrono::seconds(2) && step != total)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    const double rate = static_cast<double>(step - first_) / std::max(elapsed, 1e-9);
+    std::fprintf(stderr, "dem: t = %.1f / %.1f sqrt(d/g) (%.1f%%), %zu awake, %zu crossings, %.0f steps/s, ETA %.0f s\n", sim.time(), time_,
+                 100.0 * static_cast<double>(step) / static_cast<double>(total), sim.awake(), events, rate,
+                 static_cast<double>(total - step) / std::max(rate, 1e-9));
+}
+
+}  // namespace ripples::dem::analysis

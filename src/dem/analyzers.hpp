@@ -1,0 +1,98 @@
+// The measurements of a DEM run (run.cpp's loop calls them; internal to src/dem), each with its
+// own trigger, state, checkpoint section and writer, in the manner of HOOMD-blue's analyzers:
+//   CrossingLog       after every chunk of steps: the crossings since the last call  -> events.csv
+//   SurfaceSnapshots  every snapshot_interval: the coarse-grained Z(x)               -> surface.nc
+//   TransportSampler  every surface_interval from average_after: grains in flight, mass flux,
+//                     the load above each stress plane, u, tau_fluid, phi            -> wind.csv, stress.csv
+//   ProgressReport    every 2 s of wall clock: done/total, rate, ETA on stderr
+// A new measurement is one more of these: a trigger, fields(io) for the checkpoint, write().
+#pragma once
+
+#include "ripples/dem/run.hpp"
+#include "ripples/io/output.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ripples::dem::analysis {
+
+// What every writer needs: the run, the simulation at its end, the staging folder.
+struct RunContext {
+    const RunOptions& options;
+    const Simulation& sim;
+    std::string stage;
+    io::Header header(const std::string& what) const;  // units, conditions, bed, contacts, wind, seed, command
+};
+
+// Fires on the steps that are multiples of `period` (the loop stops at each of them).
+struct Every {
+    std::uint64_t period = 1;
+    bool operator()(std::uint64_t step) const { return step % period == 0; }
+    std::uint64_t steps_to_next(std::uint64_t step) const { return period - step % period; }
+};
+Every every(double interval, double dt);  // at least one step
+
+class CrossingLog {
+public:
+    void collect(Simulation& sim);
+    const std::vector<calibrate::Crossing>& events() const { return events_; }
+    template <class IO> void fields(IO& io) { io.array(events_); }
+    void write(const RunContext& run) const;
+
+private:
+    std::vector<calibrate::Crossing> events_;
+};
+
+class SurfaceSnapshots {
+public:
+    explicit SurfaceSnapshots(Every trigger) : trigger_(trigger) {}
+    Every trigger() const { return trigger_; }
+    void sample(const Simulation& sim);
+    template <class IO> void fields(IO& io) { io.array(t_); io.array(z_); }
+    void write(const RunContext& run) const;
+
+private:
+    Every trigger_;
+    std::vector<double> t_;
+    std::vector<float> z_;
+};
+
+class TransportSampler {
+public:
+    TransportSampler(Every trigger, std::uint64_t first_step, std::size_t planes);
+    Every trigger() const { return trigger_; }
+    bool due(std::uint64_t step) const { return step >= first_step_ && trigger_(step); }
+    void sample(const Simulation& sim, const RunOptions& o);
+    template <class IO> void fields(IO& io) {
+        io.scalar(samples_); io.scalar(in_flight_); io.scalar(flux_); io.scalar(start_);
+        io.array(u_); io.array(tau_); io.array(phi_); io.array(plane_start_); io.array(contact_start_);
+        io.array(weight_above_); io.scalar(surface_sum_);
+    }
+    void summarise(RunSummary& s, double length) const;  // moving grains, mass flux, mean surface
+    void write_wind(const RunContext& run) const;
+    double write_stress(const RunContext& run) const;  // returns the largest deviation of the stress balance
+
+private:
+    double mean(double sum) const { return sum / std::max(1.0, samples_); }
+    Every trigger_;
+    std::uint64_t first_step_;
+    double samples_ = 0, in_flight_ = 0, flux_ = 0, start_ = -1, surface_sum_ = 0;
+    std::vector<double> u_, tau_, phi_, plane_start_, contact_start_;  // *_start: plane momenta when averaging began
+    std::vector<double> weight_above_;  // per stress plane: buoyant weight of the grains above it, summed over samples
+};
+
+class ProgressReport {
+public:
+    ProgressReport(bool on, double time, std::uint64_t first_step) : on_(on), time_(time), first_(first_step) {}
+    void maybe_report(const Simulation& sim, std::uint64_t total, std::size_t events);
+
+private:
+    bool on_;
+    double time_;
+    std::uint64_t first_;
+    std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), last_ = started_;
+};
+
+}  // namespace ripples::dem::analysis
