@@ -35,4 +35,16 @@ r = ripples_csv.read_csv(sys.argv[1])
 hit = r[r['rebound'] == 1]
 assert len(hit) > 0 and (hit['v_out'] / hit['v_in'] < 0.9).all(), r
 print('below e_n')" "$tmp/head-on/impacts.csv" "$src"
+
+# The same two checks in the quasi-3-D slab (impactor at a random y).
+"$bin" "${short[@]}" --geometry slab --shots 4 --out "$tmp/slab" >/dev/null 2>&1
+"$bin" "${short[@]}" --geometry slab --shots 4 --angle 90 --speed 10 --out "$tmp/slab-head-on" >/dev/null 2>&1
+expect_exit 0 'slab ok' -- "$py" -c "
+import sys; sys.path.insert(0, sys.argv[3] + '/scripts'); import ripples_csv
+r = ripples_csv.read_csv(sys.argv[1])
+assert len(r) == 4 and (r['energy_out'] <= r['energy_in']).all() and r['ejecta'].sum() > 0, r
+hit = ripples_csv.read_csv(sys.argv[2]); hit = hit[hit['rebound'] == 1]
+assert len(hit) > 0 and (hit['v_out'] / hit['v_in'] < 0.9).all(), hit
+print('slab ok')" "$tmp/slab/impacts.csv" "$tmp/slab-head-on/impacts.csv" "$src"
+expect_exit 2 'geometry' -- "$bin" "${short[@]}" --geometry tube --summary
 finish

@@ -7,7 +7,7 @@
 # the mixing-length closure (local damping, the default; van Driest from 1 d inside the bed), the
 # normal restitution (0.9 / 0.8 / 0.7), the bed depth (8 / 12 d) and the geometry (the x-z plane,
 # the default; the quasi-3-D slab 1 d wide); then the slab with van Driest's closure and e_n 0.7
-# with van Driest's closure. For each it prints the moving
+# with van Driest's closure, and the slab with e_n 0.7. For each it prints the moving
 # grains per d^2, u(z) at 2, 5, 9, 20 and 50 d above the mean surface against the authors' DEM
 # profile (authors_profile.csv), the fluid stress at 2 d, the mass flux, <l> and the single-grain
 # impact statistics (`ripples impact` at 20 sqrt(g d), 12 deg, same contacts).
@@ -36,8 +36,9 @@ declare -A args=(
   [slab]="--geometry slab"
   [slab-van-driest]="--geometry slab --mixing-length van-driest"
   [restitution-0.7-van-driest]="--restitution 0.7 --mixing-length van-driest"
+  [slab-restitution-0.7]="--geometry slab --restitution 0.7"
 )
-order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12 slab slab-van-driest restitution-0.7-van-driest"
+order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12 slab slab-van-driest restitution-0.7-van-driest slab-restitution-0.7"
 variants=${VARIANTS:-$order}
 
 [[ -n ${PLOT_ONLY:-} ]] || for v in $variants; do
@@ -61,6 +62,7 @@ variants=${VARIANTS:-$order}
     "") same=base ;;
     "--geometry slab ") same=slab ;;
     "--restitution 0.7 ") same=restitution-0.7 ;;
+    "--geometry slab --restitution 0.7 ") same=slab-restitution-0.7 ;;
     *) same=$v ;;
   esac
   if [[ ! -s $out/impact.json && $v != "$same" && -s $here/runs/$same/impact.json ]]; then
