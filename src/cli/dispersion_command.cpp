@@ -117,7 +117,25 @@ void run(const DispersionArgs& a) {
             .add("lambda_marginal", s.lambda_marginal)
             .add("eps_theta", s.eps_theta)
             .add("mean_lag", mom.mean_lag)
-            .add("mean_cot_theta_n", mom.mean_cot_theta_n)
+            .add("mean_cot_theta_n", mom.mean_cot_theta_n);
+        // Intervals from a calibration's standard errors, for the power laws only.
+        const auto& fit = params.fit_statistics;
+        const bool has_errors = a.laws == "power-law" && fit.count("mu_stderr") && fit.count("gamma_n_stderr");
+        if (has_errors) {
+            PowerLawTransport e;
+            auto get = [&fit](const char* key) { const auto it = fit.find(key); return it == fit.end() ? 0.0 : it->second; };
+            e.mu = get("mu_stderr");
+            e.alpha = get("alpha_stderr");
+            e.gamma_n = get("gamma_n_stderr");
+            e.gamma_eps = get("gamma_eps_stderr");
+            e.eps_1d = get("eps_1d_stderr");
+            e.gamma_theta = get("gamma_theta_stderr");
+            e.cot_theta_1d = get("cot_theta_1d_stderr");
+            const dispersion::SummaryErrors err = dispersion::propagate_errors(params.transport, e, laws.lag_shape(), opt);
+            j.add("lambda_max_err", err.lambda_max).add("sigma_max_err", scaled(err.sigma_max)).add("c_at_lambda_max_err", scaled(err.c_at_lambda_max));
+        }
+        j.add("errors", has_errors ? "linear propagation of the params file's [fit] *_stderr (independent)"
+                                   : "none: the params file has no [fit] *_stderr (or --laws table)")
             .add("version", io::version());
         std::cout << j.str() << "\n";
     }
@@ -150,7 +168,7 @@ void add_dispersion_command(CLI::App& app) {
                 "multiply sigma and c by [fit] sigma_dem_over_pred (the paper's fit to its DEM; default off)");
     c->add_option("--out", args->out, "write the CSV here (atomically) instead of stdout");
     c->add_flag("--summary", args->summary,
-                "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), "
+                "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), with _err standard errors when the params file is a calibration's (its [fit] *_stderr propagated linearly, taken as independent; none for Table M1 files or --laws table, as 'errors' says), "
                 "lambda_marginal (d, smallest unstable wavelength), eps_theta (d); the CSV then goes to --out only");
     c->callback([args] { run(*args); });
 }

@@ -27,5 +27,13 @@ assert set(t) >= {'transport', 'table', 'provenance'} and len(t['table']['l']) =
 print('ok')" "$tmp/earth-syn.toml"
 expect_exit 0 'lambda_max' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --laws table --summary
 expect_exit 0 'lambda_max' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --summary
+# A calibrated file carries its errors to lambda_max (272.6 d from the input laws, within 3 of them);
+# Table M1's file has none and says so.
+expect_exit 0 'intervals' -- /usr/bin/python3 -c "
+import json, sys; a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+assert 0 < a['lambda_max_err'] < 0.1 * a['lambda_max'] and abs(a['lambda_max'] - 272.57) < 3 * a['lambda_max_err'], a
+assert a['sigma_max_err'] > 0 and a['c_at_lambda_max_err'] > 0, a
+assert 'lambda_max_err' not in b and b['errors'].startswith('none'), b
+print('intervals')" "$("$bin" dispersion --params "$tmp/earth-syn.toml" --summary)" "$("$bin" dispersion --params "$src/params/earth.toml" --summary)"
 expect_exit 0 'mean_replacement' -- "$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --summary
 finish

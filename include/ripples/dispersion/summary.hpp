@@ -25,4 +25,15 @@ struct Summary {
 
 Summary summarize(const DispersionRelation& relation, const SearchRange& range = {});
 
+// Standard errors of lambda_max, sigma_max and c_at_lambda_max from those of the power-law
+// parameters (a calibration's [fit] *_stderr), by linear propagation: central differences of
+// +-1 standard error in each parameter, summed in quadrature (the parameters' errors taken as
+// independent). A parameter with zero error does not count; empty where a perturbed relation has
+// no maximum.
+struct SummaryErrors {
+    std::optional<double> lambda_max, sigma_max, c_at_lambda_max;
+};
+SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTransport& stderr_, LagShape lag, const Options& options,
+                               const SearchRange& range = {});
+
 }  // namespace ripples::dispersion
