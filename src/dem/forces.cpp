@@ -254,6 +254,9 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::integrate() {
+    constexpr std::uint8_t crossed = kernel::bit(kernel::StepFlag::crossed), upward = kernel::bit(kernel::StepFlag::upward);
+    constexpr std::uint8_t near_stress_plane = kernel::bit(kernel::StepFlag::near_stress_plane);
+    constexpr std::uint8_t falls_asleep = kernel::bit(kernel::StepFlag::falls_asleep);
     const double dt = dt_, L = config_.bed.length, half = 0.5 * L, limit = 0.25 * skin_ * skin_;
     const double h = config_.crossing_height, lo = surface_.lowest() + h, hi = surface_.highest() + h;
     const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
@@ -305,12 +308,12 @@ void Simulation::integrate() {
                 const auto i = static_cast<std::size_t>(pending[n]);
                 std::uint8_t f = flags_[i];
                 const double x = g_.x[i], z = g_.z[i];
-                if (f & kernel::kPendingCrossing) {
+                if (kernel::has(f, kernel::StepFlag::pending_crossing)) {
                     const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = z > surface_.at(x) + h;
-                    if (above_before != above_now) f |= above_now ? 1 | 8 : 1;
+                    if (above_before != above_now) f |= crossed | (above_now ? upward : 0);
                 }
-                if ((f & kernel::kPendingDepth) && surface_.at(x) - z > sleep_depth) f |= 4;
-                flags_[i] = f & ~(kernel::kPendingCrossing | kernel::kPendingDepth);
+                if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > sleep_depth) f |= falls_asleep;
+                flags_[i] = f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
             }
         }
     } else
@@ -359,21 +362,20 @@ void Simulation::integrate() {
         }
         const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
         if (d2 > moved) moved = d2;
-        // Flags for the serial pass, which records in grain order: crossed the plane h above the
-        // local surface (1; 8: upwards), near a stress plane (2), falling asleep (4). The tests run
+        // Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run
         // here, in parallel, so that the serial pass only visits the few grains that crossed.
         std::uint8_t f = 0;
         const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
         if (zh > lo && zl < hi) {  // near the crossing plane: did it cross, from its own motion?
             const bool above_before = z0 > surface_.at(x0) + h, above_now = z > surface_.at(x) + h;
-            if (above_before != above_now) f |= above_now ? 1 | 8 : 1;
+            if (above_before != above_now) f |= crossed | (above_now ? upward : 0);
         }
-        if (planes && zh > plane_lo && zl < plane_hi) f |= 2;
+        if (planes && zh > plane_lo && zl < plane_hi) f |= near_stress_plane;
         if (sleep) {
             const double rw = g_.radius[i] * w;
             if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
                 g_.calm_time[i] += static_cast<float>(dt);
-                if (g_.calm_time[i] >= sleep_time && (sleep_depth <= 0 || surface_.at(x) - z > sleep_depth)) f |= 4;
+                if (g_.calm_time[i] >= sleep_time && (sleep_depth <= 0 || surface_.at(x) - z > sleep_depth)) f |= falls_asleep;
             } else {
                 g_.calm_time[i] = 0;
             }

@@ -1,5 +1,7 @@
 #include "ripples/dem/simulation.hpp"
 
+#include "step_kernel.hpp"
+
 #include "ripples/error.hpp"
 #include "ripples/io/output.hpp"
 
@@ -283,10 +285,10 @@ void Simulation::bookkeeping() {
     for (const int ii : awake_) {
         const auto i = static_cast<std::size_t>(ii);
         const std::uint8_t f = flags_[i];
-        if (f & 1)  // crossed the plane h above the local surface (tested in integrate)
+        if (kernel::has(f, kernel::StepFlag::crossed))  // tested in integrate
             crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
-                                  g_.vx[i], g_.vz[i], f & 8 ? 1 : -1});
-        if (f & 2) {
+                                  g_.vx[i], g_.vz[i], kernel::has(f, kernel::StepFlag::upward) ? 1 : -1});
+        if (kernel::has(f, kernel::StepFlag::near_stress_plane)) {
             for (std::size_t p = 0; p < plane_momentum_.size(); ++p) {
                 const double zp = mean + config_.stress_planes[p];
                 if ((old_z_[i] > zp) != (g_.z[i] > zp)) plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
@@ -302,7 +304,7 @@ void Simulation::bookkeeping() {
                 if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && (depth == 0 || surface_.at(g_.x[sj]) - g_.z[sj] < depth)) wake(j);
             }
         }
-        if (f & 4) fall_asleep(ii);
+        if (kernel::has(f, kernel::StepFlag::falls_asleep)) fall_asleep(ii);
     }
     if (config_.wind) ++fluid_samples_;
     merge_awake();

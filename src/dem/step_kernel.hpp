@@ -37,9 +37,19 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
     std::uint32_t* wake_mask;
 };
 
-// Flags integrate() leaves for the portable caller to finish (besides its own 1, 2, 4, 8).
-inline constexpr std::uint8_t kPendingCrossing = 16;  // near the crossing plane: test with Z(x)
-inline constexpr std::uint8_t kPendingDepth = 32;     // calm long enough: deep enough to rest?
+// What integrate() found for a grain this step (Simulation::flags_, one byte per grain), for the
+// serial bookkeeping pass; the two pending flags are left by the AVX-512 pass for its portable
+// caller to finish (the tests that need the surface Z(x)).
+enum class StepFlag : std::uint8_t {
+    crossed = 1,             // crossed the plane crossing_height above the local surface
+    near_stress_plane = 2,   // may have crossed a stress plane
+    falls_asleep = 4,        // calm long enough (and deep enough) to rest
+    upward = 8,              // with crossed: upwards, a lift-off
+    pending_crossing = 16,   // near the crossing plane: test with Z(x)
+    pending_depth = 32,      // calm long enough: deep enough to rest?
+};
+constexpr std::uint8_t bit(StepFlag f) { return static_cast<std::uint8_t>(f); }
+constexpr bool has(std::uint8_t flags, StepFlag f) { return (flags & bit(f)) != 0; }
 
 struct IntegratePass {
     double *x, *z, *vx, *vz, *spin;

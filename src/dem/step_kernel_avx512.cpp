@@ -320,10 +320,10 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
             else deep = _mm512_mask_cmp_pd_mask(ready, z, deep_below, _CMP_LT_OQ);
         }
         const __m256i none = _mm256_setzero_si256();
-        __m256i f = _mm256_mask_mov_epi32(none, band, _mm256_set1_epi32(kPendingCrossing));
-        f = _mm256_mask_or_epi32(f, near_planes, f, _mm256_set1_epi32(2));
-        f = _mm256_mask_or_epi32(f, asleep, f, _mm256_set1_epi32(4));
-        f = _mm256_mask_or_epi32(f, deep, f, _mm256_set1_epi32(kPendingDepth));
+        __m256i f = _mm256_mask_mov_epi32(none, band, _mm256_set1_epi32(bit(StepFlag::pending_crossing)));
+        f = _mm256_mask_or_epi32(f, near_planes, f, _mm256_set1_epi32(bit(StepFlag::near_stress_plane)));
+        f = _mm256_mask_or_epi32(f, asleep, f, _mm256_set1_epi32(bit(StepFlag::falls_asleep)));
+        f = _mm256_mask_or_epi32(f, deep, f, _mm256_set1_epi32(bit(StepFlag::pending_depth)));
         _mm256_mask_cvtepi32_storeu_epi8(p.flags + first, m, f);
         const __mmask8 left = __mmask8(band | deep);
         if (left) {
