@@ -143,6 +143,18 @@ void Simulation::rebuild_lists() {
     entries_stale_ = true;
 }
 
+Simulation::StressPlaneBand Simulation::stress_plane_band() const {
+    StressPlaneBand b;
+    b.count = config_.stress_planes.size();
+    for (std::size_t p = 0; p < b.count; ++p) b.z[p] = surface_.mean() + config_.stress_planes[p];
+    const double reach = 2.0 * max_radius_;
+    if (b.count) {
+        b.lo = b.z[0] - reach;
+        b.hi = b.z[b.count - 1] + reach;
+    }
+    return b;
+}
+
 void Simulation::compute_forces() {
     if (lists_stale_) rebuild_lists();
     if (slab_) {
@@ -162,13 +174,11 @@ void Simulation::compute_forces() {
     // through it, F_x on the lower grain from the upper; counted by the lower grain when it is
     // integrated, else by the upper one (under --sleep, contacts between two resting grains are
     // not evaluated and carry nothing).
-    const std::size_t planes = config_.stress_planes.size();
-    double plane_z[kMaxStressPlanes];
-    for (std::size_t p = 0; p < planes; ++p) plane_z[p] = surface_.mean() + config_.stress_planes[p];
-    const double reach = 2.0 * max_radius_;
-    const double planes_lo = planes ? plane_z[0] - reach : 0.0, planes_hi = planes ? plane_z[planes - 1] + reach : 0.0;
+    const StressPlaneBand band = stress_plane_band();
+    const std::size_t planes = band.count;
+    const double planes_lo = band.lo, planes_hi = band.hi;
     double* PLANE_CONTACT = plane_contact_.data();
-    const kernel::ContactInputs in{X, Z, VX, VZ, W, R, MO, k, mu, L, half, planes, plane_z};
+    const kernel::ContactInputs in{X, Z, VX, VZ, W, R, MO, k, mu, L, half, planes, band.z};
     double overlap = max_overlap_;
     if (kernel::avx512_enabled()) {
         if (blocks_stale_) remake_blocks();

@@ -16,14 +16,11 @@ void Simulation::compute_forces_slab() {
     const bool wind = config_.wind;
     const double wake_force = config_.sleep.wake_force * gr;
     const auto n_awake = static_cast<long>(awake_.size());
-    const std::size_t planes = config_.stress_planes.size();
-    double plane_z[kMaxStressPlanes];
-    for (std::size_t p = 0; p < planes; ++p) plane_z[p] = surface_.mean() + config_.stress_planes[p];
-    const double reach = 2.0 * max_radius_;
-    const double planes_lo = planes ? plane_z[0] - reach : 0.0, planes_hi = planes ? plane_z[planes - 1] + reach : 0.0;
+    const StressPlaneBand band = stress_plane_band();
+    const std::size_t planes = band.count;
     double* PLANE_CONTACT = plane_contact_.data();
     const kernel::ContactInputs in{g_.x.data(), g_.z.data(), g_.vx.data(), g_.vz.data(), g_.spin.data(), g_.radius.data(), g_.motion.data(),
-                                   k, mu, L, half, planes, plane_z};
+                                   k, mu, L, half, planes, band.z};
     const kernel::SlabInputs slab{g_.y.data(), g_.vy.data(), g_.spin_x.data(), g_.spin_z.data()};
     double overlap = max_overlap_;
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
@@ -53,7 +50,7 @@ void Simulation::compute_forces_slab() {
             drag_sum_[si] += cd * rx;
         }
         c.wake_force = wake_force * mi;
-        c.near_planes = planes && zi > planes_lo && zi < planes_hi;
+        c.near_planes = planes && zi > band.lo && zi < band.hi;
         for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
         kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity], list_count_[si], c, sg);
         overlap = c.sums.overlap;

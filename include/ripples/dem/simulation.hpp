@@ -152,6 +152,13 @@ public:
 private:
     friend struct SimulationAccess;
     void initialise();
+    // The stress planes' heights for this step, and the band of grains whose contacts may straddle one.
+    struct StressPlaneBand {
+        std::size_t count = 0;
+        double z[kMaxStressPlanes] = {};
+        double lo = 0, hi = 0;
+    };
+    StressPlaneBand stress_plane_band() const;
     void compute_forces();
     void compute_forces_slab();  // slab.cpp
     void integrate();
