@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # One knob of the automaton at a time, from its defaults, at one point of validation/splash_agreement:
 #   bash knobs.sh PLANET LAMBDA        (e.g. mars 150, the point furthest from the theory)
-# Knobs: initial slope k A (0.01, 0.04; a finite-amplitude bias grows as (k A)^2), lattice spacing
+# Knobs: initial slope k A (0.01 and 0.04; a finite-amplitude bias grows as (k A)^2), lattice spacing
 # (0.25 d), flight density (64 grains per d), grain quantum (0.001 d), bed refresh (1: strictly
 # sequential landings). Each point: 8 antithetic members (seed 7, one round) against
 # `ripples dispersion --lag exponential`.
 # Outputs (committed): knobs/<planet>-<lambda>/<knob>.json (the --summary of each) and
 # knobs/<planet>-<lambda>.txt. Finished points are skipped: a killed run resumes. PLOT_ONLY=1
-# tabulates what is there. THREADS (default 2) sets the automaton's threads.
+# tabulates what is there (a knob that failed shows its message; remove its .err to retry).
+# THREADS (default 2) sets the automaton's threads.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -22,12 +23,17 @@ declare -A knobs=([defaults]="" [slope-0.01]="--slope 0.01" [slope-0.04]="--slop
                   [density-64]="--flight-density 64" [quantum-0.001]="--quantum 0.001" [refresh-1]="--bed-refresh 1")
 order="defaults slope-0.04 slope-0.01 dx-0.25 density-64 quantum-0.001 refresh-1"
 [[ -n ${PLOT_ONLY:-} ]] || for name in $order; do
-  [[ -s $out/$name.json ]] && continue
+  [[ -s $out/$name.json || -s $out/$name.err ]] && continue
   # shellcheck disable=SC2086
-  "$bin" splash --params "$root/params/$planet.toml" --lambda "$lambda" --members 8 --target-error 0 --seed 7 --threads "${THREADS:-2}" \
-    --summary ${knobs[$name]} 2>/dev/null > "$out/$name.json.tmp"
-  mv "$out/$name.json.tmp" "$out/$name.json"
-  echo "knobs.sh: $planet $lambda d, $name done" >&2
+  if "$bin" splash --params "$root/params/$planet.toml" --lambda "$lambda" --members 8 --target-error 0 --seed 7 --threads "${THREADS:-2}" \
+    --summary ${knobs[$name]} 2> "$out/$name.err" > "$out/$name.json.tmp"; then
+    mv "$out/$name.json.tmp" "$out/$name.json"
+    rm -f "$out/$name.err"
+    echo "knobs.sh: $planet $lambda d, $name done" >&2
+  else
+    rm -f "$out/$name.json.tmp"
+    echo "knobs.sh: $planet $lambda d, $name failed: $(tail -1 "$out/$name.err")" >&2
+  fi
 done
 "$py" - "$out" "$order" "$planet" "$lambda" <<'PY' | tee "$out.txt"
 import json, os, sys
@@ -38,6 +44,8 @@ j = None
 for n in order:
     p = os.path.join(out, n + ".json")
     if not os.path.exists(p):
+        if os.path.exists(os.path.join(out, n + ".err")):
+            print(f"{n:16} failed: " + open(os.path.join(out, n + ".err")).read().strip().splitlines()[-1])
         continue
     j = json.load(open(p))
     print(f"{n:16} {100 * (j['sigma'] / j['sigma_theory'] - 1):+13.1f}% {(j['sigma'] - j['sigma_theory']) / j['sigma_err']:+8.1f} "
