@@ -48,7 +48,8 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
         "Discrete element model of wind-blown grains with two-way wind coupling (periodic in x; grains in the x-z plane, or in the quasi-3-D slab 1 d wide of --geometry slab). Units: lengths in "
         "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's [planet] "
         "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), surface.nc, wind.csv, "
-        "stress.csv, summary.json and checkpoint.bin in --out; rerunning the same command resumes.");
+        "stress.csv, summary.json, with --wavelength mode.csv (the bed mode and the fluxes' components at k per snapshot, for "
+        "`ripples growth`), and checkpoint.bin in --out; rerunning the same command resumes.");
     cmd->add_option("--params", a->params, "params TOML with a [planet] table")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out", o.out, "output directory")->required();
     cmd->add_option("--length", c.bed.length, "periodic length L (d)")->capture_default_str();
@@ -61,7 +62,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
     cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")->capture_default_str();
     cmd->add_option("--wavelength", c.bed.wavelength, "sinusoidal initial bed: wavelength (d, a divisor of L; 0 = flat)")->capture_default_str();
-    cmd->add_option("--amplitude", c.bed.amplitude, "sinusoidal initial bed: amplitude (d)")->capture_default_str();
+    cmd->add_option("--amplitude", c.bed.amplitude, "sinusoidal initial bed: amplitude of the settled bed (d); settling relaxes short modes (about 20 % at 60 d, 3 % at 150 d): mode.csv gives the actual one")->capture_default_str();
     add_seed_option(cmd, c.bed.seed, "seed of the bed's sizes and roughness");
     cmd->add_option("--shields", a->shields, "override [planet] shields (Theta)");
     cmd->add_option("--stiffness", c.contact.stiffness, "k_n (rho_p d^2 g); 0 = automatic: overlap <= --max-overlap at 6 u*")->capture_default_str();
@@ -70,7 +71,8 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
     cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")->capture_default_str();
     cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 100 d (300 d if Ga < 5); grains above see u(top)")->capture_default_str();
-    cmd->add_option("--wind-start", c.wind_start, "initial wind: clear-fluid profile at this fraction of u*")->capture_default_str();
+    cmd->add_option("--wind-start", c.wind_start, "initial wind: clear-fluid profile at this fraction of u* (transport that dies is not restarted: "
+                    "surface grains are not lifted by the fluid)")->capture_default_str();
     cmd->add_option("--mixing-length", a->mixing_length,
                     "mixing-length closure of the wind: local (damped by the local Reynolds number u l/nu, R_c = 7, l = 0 at the "
                     "surface) or van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d below the surface)")
@@ -101,7 +103,8 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--stop-after", o.stop_after_steps, "testing: stop after this many steps as if killed")->group("");
     cmd->add_flag("--summary", a->summary,
                   "JSON on stdout: grains, steps, particle_steps_per_second (loop only), max_overlap (d), moving_grains_per_area (1/d^2), mean_surface (d), "
-                  "mass_flux (rho_p d sqrt(g d)), stress balance, momentum bookkeeping");
+                  "mass_flux (rho_p d sqrt(g d)), impact_flux and impact_flux_err (phi0: impacts' bed height per d per sqrt(d/g), "
+                  "over the averaging window), stress balance, momentum bookkeeping");
     cmd->callback([a] { run(*a); });
 }
 

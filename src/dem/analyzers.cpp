@@ -1,10 +1,12 @@
 #include "analyzers.hpp"
 
 #include "ripples/calibrate/events.hpp"
+#include "ripples/dem/mode_growth.hpp"
 #include "ripples/io/netcdf.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <sstream>
 #include <utility>
@@ -166,6 +168,92 @@ double TransportSampler::write_stress(const RunContext& run) const {
     }
     io::write_atomically(run.stage + "/stress.csv", csv.str());
     return deviation;
+}
+
+ImpactFlux impact_flux(const std::vector<calibrate::Crossing>& events, const Simulation& sim, double t_begin, double t_end) {
+    constexpr int kBlocks = 10;
+    const double L = sim.config().bed.length, span = t_end - t_begin;
+    double block[kBlocks] = {};
+    if (!(span > 0)) return {};
+    for (const auto& e : events) {
+        if (e.direction > 0 || e.t < t_begin || e.t > t_end) continue;
+        const int b = std::min(kBlocks - 1, static_cast<int>((e.t - t_begin) / span * kBlocks));
+        block[b] += sim.grains().mass[e.grain] / sim.packing();  // rho_p = 1: mass is volume
+    }
+    double sum = 0, sq = 0;
+    for (double& b : block) {
+        b /= L * span / kBlocks;
+        sum += b;
+        sq += b * b;
+    }
+    const double mean = sum / kBlocks;
+    return {mean, std::sqrt(std::max(0.0, sq / kBlocks - mean * mean) / (kBlocks - 1))};
+}
+
+ModeMeasurement::ModeMeasurement(Every trigger, double length, double wavelength)
+    : trigger_(trigger), length_(length), k_(wavelength > 0 ? 2 * std::numbers::pi / wavelength : 0), pending_(8, 0.0) {}
+
+void ModeMeasurement::count(const std::vector<calibrate::Crossing>& fresh, const Simulation& sim) {
+    if (!active()) return;
+    for (const auto& e : fresh) {
+        const double v = sim.grains().mass[e.grain] / sim.packing();
+        double* p = &pending_[e.direction > 0 ? 4 : 0];
+        p[0] += 1;
+        p[1] += v;
+        p[2] += v * std::cos(k_ * e.x);  // e.x is unwrapped; k is a multiple of 2 pi / L
+        p[3] -= v * std::sin(k_ * e.x);
+    }
+}
+
+void ModeMeasurement::sample(const Simulation& sim) {
+    if (!active()) return;
+    const std::vector<double>& z = sim.surface().heights();
+    const double bin = sim.surface().bin();
+    SurfaceModes modes(z.size(), bin, 0.5 * bin);
+    const auto& zk = modes.of(z.data());
+    const auto n = static_cast<std::size_t>(std::llround(k_ * length_ / (2 * std::numbers::pi)));
+    auto at = [&](std::size_t m) { return m < zk.size() ? zk[m] : std::complex<double>(0, 0); };
+    const double t = sim.time(), span = since_ < 0 ? 0 : t - since_;
+    const double per = span > 0 ? 1.0 / (length_ * span) : 0.0;
+    const double row[kColumns] = {t,
+                                  at(n).real(),
+                                  at(n).imag(),
+                                  std::abs(at(2 * n)),
+                                  std::abs(at(3 * n)),
+                                  pending_[0],
+                                  per * pending_[1],
+                                  2 * per * pending_[2],
+                                  2 * per * pending_[3],
+                                  pending_[4],
+                                  per * pending_[5],
+                                  2 * per * pending_[6],
+                                  2 * per * pending_[7],
+                                  span};
+    rows_.insert(rows_.end(), row, row + kColumns);
+    std::fill(pending_.begin(), pending_.end(), 0.0);
+    since_ = t;
+}
+
+void ModeMeasurement::write(const RunContext& run, const ImpactFlux& phi0, double t_begin) const {
+    if (!active()) return;
+    const SimulationConfig& c = run.options.config;
+    io::Header h = run.header("the bed mode k = 2 pi / " + io::format_number(2 * std::numbers::pi / k_) + " d and the crossing fluxes' components at k, per surface snapshot");
+    h.add("phi0", io::format_number(phi0.value) + " +- " + io::format_number(phi0.err) +
+                      " d/sqrt(d/g): this run's impact flux, grains crossing down the plane " + io::format_number(c.crossing_height) +
+                      " d above the surface, each counted as its volume / (packing " + io::format_number(run.sim.packing()) +
+                      " x 1 d), per d of bed, from t = " + io::format_number(t_begin) + " to the end (error: batch means of 10 time blocks)");
+    h.add("columns", "t (sqrt(d/g)); Z^ = (2/N) sum Z_i e^{-i k x_i} of the surface coarse-grained over " + io::format_number(c.surface_bin) +
+                         " d: zk_re, zk_im (d); |Z^| at 2k and 3k (d); over the interval since the previous snapshot: impacts (count), "
+                         "impact_flux (phi_0, d/sqrt(d/g)), impact_k_re, impact_k_im (phi^ = (2/(L dt)) sum v e^{-i k x}, d/sqrt(d/g)), "
+                         "the same for lift-offs; interval (sqrt(d/g), 0 for the first row)");
+    std::ostringstream csv;
+    csv << h.render()
+        << "t,zk_re,zk_im,z2k_abs,z3k_abs,impacts,impact_flux,impact_k_re,impact_k_im,lift_offs,lift_off_flux,lift_off_k_re,lift_off_k_im,interval\n";
+    for (std::size_t r = 0; r + kColumns <= rows_.size(); r += kColumns) {
+        for (std::size_t j = 0; j < kColumns; ++j) csv << (j ? "," : "") << io::format_number(rows_[r + j]);
+        csv << '\n';
+    }
+    io::write_atomically(run.stage + "/mode.csv", csv.str());
 }
 
 void ProgressReport::maybe_report(const Simulation& sim, std::uint64_t total, std::size_t events) {

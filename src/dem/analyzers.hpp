@@ -4,6 +4,8 @@
 //   SurfaceSnapshots  every snapshot_interval: the coarse-grained Z(x)               -> surface.nc
 //   TransportSampler  every surface_interval from average_after: grains in flight, mass flux,
 //                     the load above each stress plane, u, tau_fluid, phi            -> wind.csv, stress.csv
+//   ModeMeasurement   with the snapshots, on a sinusoidal bed: the bed mode Z^ at k, 2k, 3k and the
+//                     impact and lift-off fluxes' components at k since the last snapshot -> mode.csv
 //   ProgressReport    every 2 s of wall clock: done/total, rate, ETA on stderr
 // A new measurement is one more of these: a trigger, fields(io) for the checkpoint, write().
 #pragma once
@@ -81,6 +83,37 @@ private:
     double samples_ = 0, in_flight_ = 0, flux_ = 0, start_ = -1, surface_sum_ = 0;
     std::vector<double> u_, tau_, phi_, plane_start_, contact_start_;  // *_start: plane momenta when averaging began
     std::vector<double> weight_above_;  // per stress plane: buoyant weight of the grains above it, summed over samples
+};
+
+// Bed-height fluxes through the crossing plane: a grain of volume V counts V / (phi_b W) d per d of
+// bed (W = 1 d, the width), the height it adds to or takes from a bed of packing phi_b, like
+// the coarse-grained surface's Z.
+struct ImpactFlux {
+    double value = 0, err = 0;  // d per sqrt(d/g); err: batch means over 10 equal time blocks
+};
+ImpactFlux impact_flux(const std::vector<calibrate::Crossing>& events, const Simulation& sim, double t_begin, double t_end);
+
+// On a bed started as A cos(k x) (k = 2 pi / lambda): per snapshot the mode Z^(t) = (2/N) sum Z_i
+// e^{-i k x_i} of the coarse-grained surface, |Z^| at 2k and 3k, and over the interval since the
+// previous snapshot the impact (down) and lift-off (up) bed-height fluxes phi_0 = (1/(L dt)) sum v_j
+// and their components phi^ = (2/(L dt)) sum v_j e^{-i k x_j} (SI: phi^ = phi0 F k Z^).
+class ModeMeasurement {
+public:
+    ModeMeasurement(Every trigger, double length, double wavelength);
+    bool active() const { return k_ > 0; }
+    Every trigger() const { return trigger_; }
+    void count(const std::vector<calibrate::Crossing>& fresh, const Simulation& sim);  // before CrossingLog::collect
+    void sample(const Simulation& sim);
+    template <class IO> void fields(IO& io) { io.array(rows_); io.array(pending_); io.scalar(since_); }
+    void write(const RunContext& run, const ImpactFlux& phi0, double t_begin) const;
+    static constexpr std::size_t kColumns = 14;
+
+private:
+    Every trigger_;
+    double length_, k_;
+    std::vector<double> rows_;     // kColumns per snapshot
+    std::vector<double> pending_;  // impacts, their sum v, Re, Im of sum v e^{-ikx}; the same for lift-offs
+    double since_ = -1;            // time of the previous snapshot (-1: none yet)
 };
 
 class ProgressReport {

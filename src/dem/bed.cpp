@@ -78,7 +78,8 @@ Grains make_bed(const BedSpec& s) {
     const int per_row = static_cast<int>(std::floor(s.length / (dmax * 1.01)));
     const double dx = s.length / per_row, dz = std::sqrt(dx * dx - 0.25 * dx * dx) * 1.01;
     const double p = s.polydispersity;
-    const double fill = slab ? kSlabPacking / (std::numbers::pi / 6.0 * (1.0 + p * p)) * dx * dz : 1.0;  // <D^3> = 1 + p^2
+    const double settled = slab ? kSlabPacking : kPlanePacking;
+    const double fill = settled / (std::numbers::pi / 6.0 * (1.0 + p * p)) * dx * dz;  // <D^3> = 1 + p^2
     auto top = [&](double x) { return 1.0 + fill * (bed_top(s, x) - 1.0); };
     for (int row = 0;; ++row) {
         const double zc = 0.65 + dmax + row * dz;  // clear of the fixed layer (centres <= 0.6 d)

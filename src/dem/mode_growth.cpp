@@ -23,22 +23,27 @@ ModeSeries mode_series(const io::SpaceTime& s, int n) {
     if (n < 1 || static_cast<std::size_t>(n) > nx / 2)
         throw InputError("--wavelength", "the mode number " + std::to_string(n) + " must be in 1.." + std::to_string(nx / 2) +
                                              " (the wavelength a divisor of the bed length, at least two cells)");
-    std::vector<double> in(nx);
-    std::vector<std::complex<double>> out(nx / 2 + 1);
-    fftw_plan plan =
-        fftw_plan_dft_r2c_1d(static_cast<int>(nx), in.data(), reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
+    SurfaceModes modes(nx, dx, s.x[0]);
     ModeSeries m;
-    // The grid's first centre sits at x0, not 0: the phase is referred to x = 0.
-    const double k = 2 * M_PI * n / (dx * static_cast<double>(nx));
-    const std::complex<double> shift = std::polar(1.0, -k * s.x[0]);
     for (std::size_t j = 0; j < nt; ++j) {
-        for (std::size_t i = 0; i < nx; ++i) in[i] = s.z[j * nx + i];
-        fftw_execute(plan);
         m.t.push_back(s.t[j]);
-        m.mode.push_back(out[n] * (2.0 / static_cast<double>(nx)) * shift);
+        m.mode.push_back(modes.of(&s.z[j * nx])[static_cast<std::size_t>(n)]);
     }
-    fftw_destroy_plan(plan);
     return m;
+}
+
+SurfaceModes::SurfaceModes(std::size_t cells, double dx, double x0) : cells_(cells), dx_(dx), x0_(x0), in_(cells), out_(cells / 2 + 1) {
+    plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(cells), in_.data(), reinterpret_cast<fftw_complex*>(out_.data()), FFTW_ESTIMATE);
+}
+
+SurfaceModes::~SurfaceModes() { fftw_destroy_plan(static_cast<fftw_plan>(plan_)); }
+
+const std::vector<std::complex<double>>& SurfaceModes::transform() {
+    fftw_execute(static_cast<fftw_plan>(plan_));
+    const double length = dx_ * static_cast<double>(cells_);
+    for (std::size_t n = 0; n < out_.size(); ++n)  // the first centre sits at x0: phases referred to x = 0
+        out_[n] *= (2.0 / static_cast<double>(cells_)) * std::polar(1.0, -2 * M_PI * static_cast<double>(n) * x0_ / length);
+    return out_;
 }
 
 namespace {

@@ -41,6 +41,8 @@ std::string describe(const RunOptions& o) {
     return s.str();
 }
 
+double averaging_start(const RunOptions& o) { return o.average_after < 0 ? 0.5 * o.time : o.average_after; }
+
 std::string fingerprint(const std::string& text) { return io::fnv1a_hex(text); }  // stable across platforms
 
 // The loop's own state beyond the simulation's and the analyzers': the phase and the kernel timing.
@@ -54,15 +56,17 @@ struct Analyzers {
     analysis::CrossingLog crossings;
     analysis::SurfaceSnapshots surface;
     analysis::TransportSampler transport;
+    analysis::ModeMeasurement mode;
     template <class IO> void fields(IO& io) {
         crossings.fields(io);
         surface.fields(io);
         transport.fields(io);
+        mode.fields(io);
     }
 };
 
 // Checkpoints on the wall clock, at the end of each phase, and (tests) as if killed after
-// --stop-after steps. The tag names the layout (6: the analyzers' sections); a file of another
+// --stop-after steps. The tag names the layout (7: the analyzers' sections, with the mode's); a file of another
 // layout or command is refused unless --force.
 class Checkpointer {
 public:
@@ -96,7 +100,7 @@ public:
     }
 
 private:
-    static constexpr const char* kTag = "RIPPLES-DEM6";
+    static constexpr const char* kTag = "RIPPLES-DEM7";
     std::string path_, print_;
     const RunOptions& options_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
@@ -135,8 +139,8 @@ void transport(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, C
     analysis::ProgressReport progress(o.progress, o.time, first);
     while (sim.steps() < total) {
         const auto t0 = clock::now();
-        const std::uint64_t chunk =
-            std::min({a.transport.trigger().steps_to_next(sim.steps()), a.surface.trigger().steps_to_next(sim.steps()), total - sim.steps()});
+        const std::uint64_t chunk = std::min({a.transport.trigger().steps_to_next(sim.steps()), a.surface.trigger().steps_to_next(sim.steps()),
+                                              a.mode.trigger().steps_to_next(sim.steps()), total - sim.steps()});
         for (std::uint64_t s = 0; s < chunk; ++s) {
             sim.step();
             loop.awake_sum += static_cast<double>(sim.awake());
@@ -144,8 +148,10 @@ void transport(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, C
         loop.steps_counted += static_cast<double>(chunk);
         loop.seconds += std::chrono::duration<double>(clock::now() - t0).count();
         const std::uint64_t step = sim.steps();
+        a.mode.count(sim.crossings(), sim);
         a.crossings.collect(sim);
         if (a.surface.trigger()(step)) a.surface.sample(sim);
+        if (a.mode.trigger()(step)) a.mode.sample(sim);
         if (a.transport.due(step)) a.transport.sample(sim, o);
         progress.maybe_report(sim, total, a.crossings.events().size());
         checkpoints.tick(loop, a, sim, step - first);
@@ -169,6 +175,9 @@ RunSummary summarise(const Simulation& sim, const Loop& loop, const Analyzers& a
     s.packing = sim.packing();
     a.transport.summarise(s, o.config.bed.length);
     for (const auto& e : a.crossings.events()) (e.direction > 0 ? s.lift_offs : s.impacts) += 1;
+    const analysis::ImpactFlux phi0 = analysis::impact_flux(a.crossings.events(), sim, averaging_start(o), sim.time());
+    s.impact_flux = phi0.value;
+    s.impact_flux_err = phi0.err;
     const MomentumBudget& b = sim.budget();
     s.momentum_imbalance = b.top > 0 ? std::abs(sim.momentum_imbalance()) / b.top : 0.0;
     return s;
@@ -183,6 +192,7 @@ void write_outputs(const Simulation& sim, const Analyzers& a, const RunOptions& 
     a.crossings.write(run);
     a.surface.write(run);
     a.transport.write_wind(run);
+    a.mode.write(run, {summary.impact_flux, summary.impact_flux_err}, averaging_start(o));
     summary.stress_balance_max_deviation = a.transport.write_stress(run);
     io::write_atomically(run.stage + "/summary.json", summary.json(o).str() + "\n");
     for (const auto& entry : std::filesystem::directory_iterator(run.stage))
@@ -217,12 +227,13 @@ RunSummary run_dem(const RunOptions& o) {
     const io::OutputLock lock = io::prepare_output_directory(o.out);
     Simulation sim(o.config);
     const double dt = sim.dt();
-    const double average_after = o.average_after < 0 ? 0.5 * o.time : o.average_after;
+    const double average_after = averaging_start(o);
     Loop loop;
     Analyzers a{{},
                 analysis::SurfaceSnapshots(analysis::every(o.snapshot_interval, dt)),
                 analysis::TransportSampler(analysis::every(o.config.surface_interval, dt), static_cast<std::uint64_t>(std::llround(average_after / dt)),
-                                           o.config.stress_planes.size())};
+                                           o.config.stress_planes.size()),
+                analysis::ModeMeasurement(analysis::every(o.snapshot_interval, dt), o.config.bed.length, o.config.bed.wavelength)};
     Checkpointer checkpoints(o);
     const bool resumed = checkpoints.load(loop, a, sim);
     if (resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.time());
@@ -252,6 +263,8 @@ io::JsonObject RunSummary::json(const RunOptions& o) const {
         .add("mean_surface", mean_surface)
         .add("impacts", impacts)
         .add("lift_offs", lift_offs)
+        .add("impact_flux", impact_flux)
+        .add("impact_flux_err", impact_flux_err)
         .add("stress_balance_max_deviation", stress_balance_max_deviation)
         .add("momentum_imbalance", momentum_imbalance)
         .add("resumed", resumed)

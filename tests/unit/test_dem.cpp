@@ -211,7 +211,9 @@ TEST(DemBed, SinusoidalBedAndInputChecks) {
         if (g.x[i] < 5 || g.x[i] > 195) crest = std::max(crest, g.z[i]);
         if (std::abs(g.x[i] - 50) < 5) trough = std::max(trough, g.z[i]);
     }
-    EXPECT_NEAR(crest - trough, 4.0, 1.3);
+    // the lattice is the settled bed stretched by its compaction (kPlanePacking over the lattice's
+    // packing, about 1.35); the settled bed's amplitude: DemMode.FrozenBedGivesTheImposedMode
+    EXPECT_NEAR(crest - trough, 4.0 * 1.35, 1.3);
     b.wavelength = 70;  // not a divisor of 200
     EXPECT_THROW(make_bed(b), ripples::InputError);
     b.wavelength = 100;

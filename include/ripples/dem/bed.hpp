@@ -2,9 +2,10 @@
 // diameters uniform in [1 - polydispersity, 1 + polydispersity] d, optionally with a
 // sinusoidal top (wavelength, amplitude) for growth-rate runs. Grains are placed on a
 // staggered lattice without overlaps; the simulation then lets them settle. In the slab each
-// lattice site gets a random y, and the lattice is filled higher by the ratio of a settled slab's
-// grains per d^2 (random packing, volume fraction kSlabPacking) to the lattice's, so that the
-// settled bed is about `depth` thick in both geometries.
+// lattice site gets a random y. The lattice is filled higher by the ratio of a settled bed's
+// grains per d^2 (volume fraction kSlabPacking in the slab's random packing, kPlanePacking for
+// discs in the plane, per 1 d of width) to the lattice's, so that the settled bed is `depth`
+// thick and its sinusoid has the amplitude asked for (the lattice compacts by about 0.72).
 #pragma once
 
 #include "ripples/dem/grains.hpp"
@@ -27,6 +28,7 @@ struct BedSpec {
 // Grains come out ordered by columns of kBedColumn (d) along x, bottom to top within each.
 inline constexpr double kBedColumn = 4.0;
 inline constexpr double kSlabPacking = 0.58;
+inline constexpr double kPlanePacking = 0.57;  // Surface::measure_packing of settled plane beds: 0.567-0.574
 Grains make_bed(const BedSpec& spec);
 
 // Height of the lattice bed's top at x before settling (for the surface's first estimate).

@@ -29,6 +29,28 @@ struct ModeSeries {
 // Z^_n(t) for mode n (k = 2 pi n / L) of every snapshot; the x grid must be uniform and periodic.
 ModeSeries mode_series(const io::SpaceTime& surface, int mode_number);
 
+// The Fourier amplitudes Z^_n = (2/N) sum_i Z_i e^{-i k_n x_i} (n = 0 .. N/2) of heights on N cells
+// of width dx centred at x_i = x0 + i dx, the phase referred to x = 0 (FFTW, real to complex).
+class SurfaceModes {
+public:
+    SurfaceModes(std::size_t cells, double dx, double x0);
+    ~SurfaceModes();
+    SurfaceModes(const SurfaceModes&) = delete;
+    SurfaceModes& operator=(const SurfaceModes&) = delete;
+    template <class Real> const std::vector<std::complex<double>>& of(const Real* heights) {
+        for (std::size_t i = 0; i < cells_; ++i) in_[i] = static_cast<double>(heights[i]);
+        return transform();
+    }
+
+private:
+    const std::vector<std::complex<double>>& transform();
+    std::size_t cells_;
+    double dx_, x0_;
+    std::vector<double> in_;
+    std::vector<std::complex<double>> out_;
+    void* plan_;
+};
+
 struct FitWindow {
     double skip_time = -1;   // sqrt(d/g); < 0: the larger of 20 sqrt(d/g) and 10 % of the series
     double max_slope = 0.1;  // k |Z^| at which the linear regime is taken to end

@@ -70,7 +70,10 @@ struct SimulationConfig {
     double time_step = 0;          // sqrt(d/g); 0 = contact time / 20
     bool wind = true;
     double wind_height = 0;        // d; 0 = automatic (100 d; 300 d if Ga < 5, Mars-like)
-    double wind_start = 0.7;       // the wind starts from the clear-fluid profile at this fraction of u*
+    // The wind starts from the clear-fluid profile at this fraction of u*. Surface grains are not
+    // lifted by the fluid, so transport that dies never restarts; below u* the launched grains can
+    // die before the wind has spun up (Venus 300 d at 0.7: no impact after t = 60 sqrt(d/g)).
+    double wind_start = 1.0;
     double wind_dz = 0.5;          // d
     WindClosure wind_closure;      // mixing-length form (wind.hpp)
     double wind_interval = 0.02;   // longest time between wind updates, sqrt(d/g) (shortened for stability, see update_wind)

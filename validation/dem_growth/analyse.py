@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""The DEM growth campaign against its predictions (validation/dem_growth): for every finished
+sinusoidal run, sigma and c from `ripples growth` in the run's own phi0 (impact flux in bed
+height, summary.json impact_flux); next to it the dispersion relation from the flat run's
+calibrated tables and fits, the automaton with the fitted laws, and Table M1's laws. Writes
+growth.csv, transport.csv (each run's phi0 against the flat bed's, in standard errors), the
+least-squares factor sigma_DEM / sigma_pred per prediction, and growth.png. Missing runs are
+left out and named.
+usage: analyse.py CAMPAIGN_DIR RIPPLES_BINARY"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+here, binary = sys.argv[1:3]
+root = os.path.normpath(os.path.join(here, "..", ".."))
+planet = "venus"
+runs_dir = os.path.join(here, planet)
+version = subprocess.run([binary, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+
+
+def ripples(*args):
+    out = subprocess.run([binary, *map(str, args)], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"ripples {' '.join(map(str, args))}: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+def finished(name):
+    path = os.path.join(runs_dir, name, "summary.json")
+    return json.load(open(path)) if os.path.exists(path) else None
+
+
+def dispersion_at(params, laws, lambdas):
+    """sigma (phi0/d) and c (phi0) at each wavelength, from the CSV of `ripples dispersion`."""
+    out = subprocess.run([binary, "dispersion", "--params", params, "--laws", laws, "--lambda",
+                          ",".join(f"{l:g}" for l in lambdas)], capture_output=True, text=True, check=True).stdout
+    rows = [l.split(",") for l in out.splitlines() if l and l[0].isdigit()]
+    header = next(l for l in out.splitlines() if l and not l.startswith("#") and not l[0].isdigit()).split(",")
+    col = {h: i for i, h in enumerate(header)}
+    return {float(r[col["lambda"]]): (float(r[col["sigma"]]), float(r[col["c"]])) for r in rows}
+
+
+flat = finished("flat")
+missing = []
+laws = os.path.join(runs_dir, "laws.toml")
+if flat is None:
+    missing.append("flat")
+elif not os.path.exists(laws):
+    ripples("calibrate", "--events", os.path.join(runs_dir, "flat", "events.csv"), "--out", laws, "--min-hop", 0.1, "--seed", 1,
+            "--summary")
+
+measured = []
+for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
+    if not name.startswith("lambda-"):
+        continue
+    summary = finished(name)
+    if summary is None:
+        missing.append(name)
+        continue
+    lam = float(name.split("-")[1])
+    run = os.path.join(runs_dir, name)
+    phi0 = summary["impact_flux"]
+    fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--summary")
+    measured.append(dict(name=name, lam=lam, phi0=phi0, phi0_err=summary["impact_flux_err"], fit=fit))
+measured.sort(key=lambda m: m["lam"])
+
+lambdas = [m["lam"] for m in measured]
+pred = {}
+if lambdas:
+    pred["table_m1"] = dispersion_at(os.path.join(root, "params", f"{planet}.toml"), "power-law", lambdas)
+    if os.path.exists(laws):
+        pred["tables"] = dispersion_at(laws, "table", lambdas)
+        pred["fits"] = dispersion_at(laws, "power-law", lambdas)
+        cache = os.path.join(here, "automaton_cache.json")
+        auto = json.load(open(cache)) if os.path.exists(cache) else {}
+        for lam in lambdas:
+            key = f"{lam:g}"
+            if key not in auto:  # one round of 8 antithetic members at a coarser quantum: a prediction, not a test
+                s = ripples("splash", "--params", laws, "--lambda", lam, "--members", 8, "--target-error", 0, "--quantum", 0.0025,
+                            "--seed", 1, "--summary")
+                auto[key] = [s["sigma"], s["sigma_err"], s["c"], s["c_err"]]
+                json.dump(auto, open(cache + ".tmp", "w"))
+                os.replace(cache + ".tmp", cache)
+        pred["automaton"] = {lam: (auto[f"{lam:g}"][0], auto[f"{lam:g}"][2]) for lam in lambdas}
+
+nan = float("nan")
+columns = ["planet", "lambda", "sigma", "sigma_err", "c", "c_err", "sigma_pred_tables", "c_pred_tables", "sigma_pred_fits",
+           "c_pred_fits", "sigma_pred_automaton", "c_pred_automaton", "sigma_pred_table_m1", "c_pred_table_m1", "phi0", "t_begin", "t_end"]
+with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
+    f.write(f"# ripples {version}: DEM growth campaign (validation/dem_growth/run.sh) against its predictions\n")
+    f.write("# units: lambda in d; sigma in phi0/d, c in phi0, phi0 = each run's impact flux in bed height (d/sqrt(d/g)), "
+            "t_begin/t_end (fit window) in sqrt(d/g)\n")
+    f.write("# predictions: dispersion relation (first-order lag) from the flat run's calibrated tables and power-law fits "
+            "(venus/laws.toml), the automaton with those fits (8 antithetic members, q = 0.0025 d), Table M1's laws\n")
+    f.write(",".join(columns) + "\n")
+    for m in measured:
+        lam, fit = m["lam"], m["fit"]
+        row = [planet, f"{lam:g}", fit["sigma_phi0"], fit["sigma_phi0_err"], fit["c_phi0"], fit["c_phi0_err"]]
+        for key in ("tables", "fits", "automaton", "table_m1"):
+            row += list(pred[key][lam]) if key in pred else [nan, nan]
+        row += [m["phi0"], fit.get("t_begin", nan), fit.get("t_end", nan)]
+        f.write(",".join(x if isinstance(x, str) else f"{x:.6g}" for x in row) + "\n")
+os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"))
+
+print(f"ripples {version}: {planet} DEM growth, {len(measured)} wavelengths measured" +
+      (f"; not yet run: {', '.join(missing)}" if missing else ""))
+print(f"{'lambda':>6} {'sigma (phi0/d)':>22} {'c (phi0)':>18} {'tables':>18} {'fits':>18} {'automaton':>18} {'Table M1':>18}")
+for m in measured:
+    lam, fit = m["lam"], m["fit"]
+    cells = [f"{fit['sigma_phi0']:+.2e} +- {fit['sigma_phi0_err']:.1e}", f"{fit['c_phi0']:+.3f} +- {fit['c_phi0_err']:.3f}"]
+    for key in ("tables", "fits", "automaton", "table_m1"):
+        cells.append(f"{pred[key][lam][0]:+.2e} {pred[key][lam][1]:+.3f}" if key in pred else "-")
+    print(f"{lam:6g} {cells[0]:>22} {cells[1]:>18} " + " ".join(f"{c:>18}" for c in cells[2:]))
+
+# sigma_DEM / sigma_pred by weighted least squares over the measured wavelengths (Table M1's factor)
+for key in ("tables", "fits", "automaton", "table_m1"):
+    if key not in pred or not measured:
+        continue
+    s = np.array([m["fit"]["sigma_phi0"] for m in measured])
+    e = np.array([m["fit"]["sigma_phi0_err"] for m in measured])
+    p = np.array([pred[key][m["lam"]][0] for m in measured])
+    w = 1 / e**2
+    factor = np.sum(w * p * s) / np.sum(w * p * p)
+    print(f"sigma_DEM / sigma_pred ({key}): {factor:.3f} +- {1 / math.sqrt(np.sum(w * p * p)):.3f}")
+
+# transport on the modulated beds against the flat bed
+if flat is not None:
+    with open(os.path.join(here, "transport.csv.tmp"), "w") as f:
+        f.write(f"# ripples {version}: impact flux phi0 (d/sqrt(d/g), errors from 10 time blocks) of each run against the flat bed's\n")
+        f.write("run,phi0,phi0_err,z_against_flat\n")
+        f.write(f"flat,{flat['impact_flux']:.6g},{flat['impact_flux_err']:.3g},0\n")
+        for m in measured:
+            z = (m["phi0"] - flat["impact_flux"]) / math.hypot(m["phi0_err"], flat["impact_flux_err"])
+            f.write(f"{m['name']},{m['phi0']:.6g},{m['phi0_err']:.3g},{z:.2f}\n")
+            print(f"transport {m['name']}: phi0 {m['phi0']:.4g} +- {m['phi0_err']:.2g} against flat {flat['impact_flux']:.4g} "
+                  f"+- {flat['impact_flux_err']:.2g} ({z:+.1f} standard errors)")
+    os.replace(os.path.join(here, "transport.csv.tmp"), os.path.join(here, "transport.csv"))
+
+if measured:
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    grid = np.geomspace(40, 1500, 80)
+    styles = {"tables": ("C0", "calibrated tables"), "fits": ("C1", "calibrated fits"), "table_m1": ("C2", "Table M1")}
+    for key, (color, label) in styles.items():
+        if key == "table_m1":
+            curve = dispersion_at(os.path.join(root, "params", f"{planet}.toml"), "power-law", grid)
+        elif os.path.exists(laws):
+            curve = dispersion_at(laws, "table" if key == "tables" else "power-law", grid)
+        else:
+            continue
+        lam = sorted(curve)
+        a1.plot(lam, [curve[l][0] for l in lam], color=color, label=label)
+        a2.plot(lam, [curve[l][1] for l in lam], color=color, label=label)
+    if "automaton" in pred:
+        a1.plot(lambdas, [pred["automaton"][l][0] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")
+        a2.plot(lambdas, [pred["automaton"][l][1] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")
+    for ax, key, err in ((a1, "sigma_phi0", "sigma_phi0_err"), (a2, "c_phi0", "c_phi0_err")):
+        ax.errorbar(lambdas, [m["fit"][key] for m in measured], yerr=[m["fit"][err] for m in measured], fmt="ko", label="DEM")
+        ax.set_xscale("log")
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.set_xlabel("wavelength (d)")
+    a1.set_ylabel("growth rate sigma (phi0/d)")
+    a2.set_ylabel("speed c (phi0)")
+    a1.legend(fontsize=7)
+    fig.suptitle(f"{planet}: DEM growth (plane, L = 600 d) against predictions; ripples {version}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "growth.png.tmp.png"), dpi=120)
+    os.replace(os.path.join(here, "growth.png.tmp.png"), os.path.join(here, "growth.png"))

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# DEM growth campaign: Venus (antiripples) beds started as A cos(2 pi x / lambda), plane geometry,
+# every grain integrated, L = 600 d, 4000 sqrt(d/g) each, and the flat bed of the same conditions
+# (its events calibrate the laws the predictions use; its impact flux is phi0).
+#   lambda (d) / A (d): 150 / 3, 300 / 4, 75 / 2, 600 / 4   (k A <= 0.13; DEM-calibrated
+#   lambda_max 119 d from tables, 148 d from fits: validation/dem_calibration/comparison.txt)
+# One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
+# summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
+# (next session) until all are done. RUNS="flat lambda-300" picks some.
+# Outputs per run (committed): <run>/{summary.json,mode.csv,progress.log}; events.csv,
+# surface.nc and checkpoint.bin stay out of git (the commands remake them).
+# Rerun: bash validation/dem_growth/run.sh
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+declare -A options=(
+  [lambda-150]="--wavelength 150 --amplitude 3"
+  [flat]=""
+  [lambda-300]="--wavelength 300 --amplitude 4"
+  [lambda-75]="--wavelength 75 --amplitude 2"
+  [lambda-600]="--wavelength 600 --amplitude 4"
+)
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-75 lambda-600}; do
+  out=$here/venus/$name
+  mkdir -p "$out"
+  [[ -s $out/summary.json ]] && continue
+  # shellcheck disable=SC2086
+  "$bin" dem --params "$root/params/venus.toml" --length 600 --time 4000 --seed 1 --threads 1 --out "$out" ${options[$name]} \
+    --summary > "$out/summary.json.tmp" 2>> "$out/progress.log"
+  mv "$out/summary.json.tmp" "$out/summary.json"
+  echo "dem_growth: venus $name done" >&2
+done
+py=${RIPPLES_PYTHON:-/usr/bin/python3}
+"$py" "$here/analyse.py" "$here" "$bin" | tee "$here/growth.txt"
