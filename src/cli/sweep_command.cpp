@@ -30,7 +30,7 @@ struct SweepArgs {
     std::vector<std::string> vary;
     bool summary = false, plot = true, force = false;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    double lambda_min = 2, lambda_max = 1e5, quantum = 0.0025;
+    double lambda_min = 2, lambda_max = 1e5, quantum = splash::Resolution{}.quantum;
     int members = 8;
     std::uint64_t seed = 1;
     std::size_t stop_after = 0;

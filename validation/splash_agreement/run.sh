@@ -18,7 +18,7 @@ py=${RIPPLES_PYTHON:-/usr/bin/python3}
 cache=$here/cache
 mkdir -p "$cache"
 # PLOT_ONLY=1: the table and figure from the points in cache/, measuring none.
-[[ -n ${PLOT_ONLY:-} ]] || for planet in earth venus mars; do
+[[ -n ${PLOT_ONLY:-} ]] || for planet in mars venus earth; do  # cheapest first
   lambdas="150 200 300 500 1000"
   [[ $planet == earth ]] && lambdas+=" 3000"  # beyond 2000 d: one planet (each such point costs ~8 min)
   for lambda in $lambdas; do

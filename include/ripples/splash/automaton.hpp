@@ -22,9 +22,9 @@
 // (and f as it was then), so that the landings of one refresh interval are independent of each
 // other and are computed in stages over arrays (vectorised exp and log, no data-dependent
 // branches in the Poisson draw) before their deposits and ejections are committed in order. The
-// delay, bed_refresh q dx / L in d/phi0, is a small fraction of a flight (M q dx / L, M ~ L grains
-// in flight: 6 % at L = 1000 d) and below 1e-6 of a growth time (1.6e-4 d/phi0 at L = 1000 d,
-// q = 0.0025 d). bed_refresh = 1 is the strictly sequential automaton; validation/splash_refresh
+// delay, bed_refresh q dx / L in d/phi0, is bed_refresh / M of a flight (M grains in flight: 0.4 %
+// at the default 16 per d and L = 1000 d) and 3e-5 d/phi0 at the default q and dx, below 1e-6 of a
+// growth time. bed_refresh = 1 is the strictly sequential automaton; validation/splash_refresh
 // compares the two.
 #pragma once
 
@@ -55,11 +55,11 @@ struct Resolution {
     // biases sigma at 1000 d by -10 % (-9 standard errors); 0.5 d is within 1.2 standard errors of
     // the theory with the default flight density (validation/splash_convergence/venus_knobs.txt).
     double dx = 0.5;
-    // Bed-height change per grain, q (d). The bed's grain-scale roughness grows with q, and landings
-    // on a rough bed bias the modes (Mars at 150 d: c -7 % at q = 0.01, within 1 standard error from
-    // q = 0.0025: validation/splash_convergence). Noise variance scales with q, so at a target error
-    // the cost hardly depends on it.
-    double quantum = 0.0025;
+    // Bed-height change per grain, q (d). The bed's grain-scale roughness per cell grows as q/dx, and
+    // landings on a rough bed slow the modes shorter than <l>: Mars at 150 d, c is -3.8 % (-5 standard
+    // errors) at q = 0.0025 and dx = 0.5 d, -0.4 % at q = 0.001 (validation/splash_convergence/knobs).
+    // Events per unit time scale as 1/q; the noise variance of Z as q.
+    double quantum = 0.001;
     Surface surface = Surface::linear;
     int window = 1;          // cells averaged for Surface::smoothed
 };
