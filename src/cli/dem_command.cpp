@@ -17,7 +17,7 @@ struct DemArgs {
     dem::RunOptions run;
     std::optional<double> shields;
     bool sleep = false, no_wind = false, summary = false;
-    std::string mixing_length = "local", geometry = "plane";
+    std::string mixing_length = "local", geometry = "plane", wind_frame = "surface";
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
 
@@ -29,6 +29,7 @@ void run(DemArgs& a) {
     o.config.sleep.enabled = a.sleep;
     o.config.wind = !a.no_wind;
     o.config.wind_closure.form = dem::mixing_length_from_string(a.mixing_length);
+    o.config.wind_frame = dem::wind_frame_from_string(a.wind_frame);
     o.config.bed.geometry = dem::parse_geometry(a.geometry);
     o.config.stress_planes = a.planes;
     o.params_source = a.params;
@@ -76,6 +77,11 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--mixing-length", a->mixing_length,
                     "mixing-length closure of the wind: local (damped by the local Reynolds number u l/nu, R_c = 7, l = 0 at the "
                     "surface) or van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d below the surface)")
+        ->capture_default_str();
+    cmd->add_option("--wind-frame", a->wind_frame,
+                    "heights in the wind column: surface (above the local surface coarse-grained over --surface-bin: the column "
+                    "follows a wavy bed, as in the linear theory) or level (above the mean surface: crests reach into the near-bed wind)")
+        ->check(CLI::IsMember({"surface", "level"}))
         ->capture_default_str();
     cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
     cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();

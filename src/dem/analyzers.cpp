@@ -30,7 +30,8 @@ io::Header RunContext::header(const std::string& what) const {
         .add("contacts", "k_n = " + io::format_number(sim.config().stiffness()) + " rho_p d^2 g, e_n = " + io::format_number(c.contact.restitution) +
                              ", mu_c = " + io::format_number(c.contact.friction) + ", dt = " + io::format_number(sim.dt()))
         .add("wind", "column " + io::format_number(sim.wind().height()) + " d in cells of " + io::format_number(sim.wind().dz()) +
-                         " d, mixing length " + to_string(c.wind_closure.form))
+                         " d, mixing length " + to_string(c.wind_closure.form) + ", heights above the " +
+                         (c.wind_frame == WindFrame::surface ? "local coarse-grained surface" : "mean surface"))
         .add("seed", std::to_string(c.bed.seed))
         .add("command", o.command);
     return h;

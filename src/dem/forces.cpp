@@ -191,6 +191,7 @@ void Simulation::compute_forces() {
             p.wind = wind_.velocity().data();
             p.wind_cells = static_cast<long>(wind_.cells());
             p.wind_dz = wind_.dz();
+            p.wind_shift = wind_shift_.data();
         }
         p.wake_speed2 = wake_speed2;
         p.wake_force = wake_force;
@@ -236,7 +237,7 @@ void Simulation::compute_forces() {
         c.sums.fz = -mi * gr;
         c.sums.overlap = overlap;
         {  // drag; without wind the fluid is at rest
-            const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, rz = -vzi;
+            const double rx = (wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, rz = -vzi;
             const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + rz * rz));
             c.sums.fx += cd * rx;
             c.sums.fz += cd * rz;

@@ -36,6 +36,7 @@ std::string describe(const RunOptions& o) {
     for (double p : c.stress_planes) s << " plane " << p;
     if (c.sleep.sleep_depth > 0) s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
     if (c.bed.geometry != Geometry::plane) s << " geometry " << to_string(c.bed.geometry);
+    if (c.wind_frame != WindFrame::surface) s << " frame " << to_string(c.wind_frame);
     if (c.wind_closure.form != MixingLength::local)
         s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " " << c.wind_closure.origin_depth;
     return s.str();

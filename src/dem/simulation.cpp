@@ -151,7 +151,7 @@ void Simulation::initialise() {
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_})
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_, &wind_shift_})
         v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
@@ -189,7 +189,7 @@ void Simulation::wake(int j) {
 
 void Simulation::fall_asleep(int i) {
     const auto si = static_cast<std::size_t>(i);
-    if (config_.wind) deposit(fluid_force_, g_.z[si], g_.radius[si], drag_sum_[si], wind_.dz());
+    if (config_.wind) deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], wind_.dz());
     drag_sum_[si] = 0;
     budget_.slept += g_.mass[si] * g_.vx[si];
     g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
@@ -249,6 +249,7 @@ void Simulation::begin_transport() {
         rebuild_awake();
     }
     max_overlap_ = 0;
+    refresh_wind_shift();
     if (config_.wind) start_wind();
     else {
         budget_ = MomentumBudget{grain_momentum()};
@@ -310,6 +311,15 @@ void Simulation::bookkeeping() {
     merge_awake();
 }
 
+// The grains' heights in the wind column are z - wind_shift (WindFrame::surface: the local
+// coarse-grained surface's height above the mean), fixed between wind updates like the drag's
+// deposits, so that what a grain took from the wind goes back to the cells it was drawn from.
+void Simulation::refresh_wind_shift() {
+    if (config_.wind_frame != WindFrame::surface) return;
+    const double mean = surface_.mean();
+    for (std::size_t i = 0; i < g_.size(); ++i) wind_shift_[i] = surface_.at(g_.x[i]) - mean;
+}
+
 void Simulation::update_wind() {
     const std::size_t n = wind_.cells();
     const double dz = wind_.dz(), L = config_.bed.length, area = L * 1.0;  // cross-wind width 1 d
@@ -317,14 +327,15 @@ void Simulation::update_wind() {
     const double gr = config_.conditions.reduced_gravity();
     for (const int i : awake_) {
         const auto si = static_cast<std::size_t>(i);
-        deposit(fluid_force_, g_.z[si], g_.radius[si], drag_sum_[si], dz);
+        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], dz);
         drag_sum_[si] = 0;
     }
+    refresh_wind_shift();
     std::fill(phi_.begin(), phi_.end(), 0.0);
     std::fill(resting_beta_.begin(), resting_beta_.end(), 0.0);
     std::vector<double> awake_beta(n, 0.0);  // d(drag on the fluid)/du of the awake grains, per volume
     for (std::size_t i = 0; i < g_.size(); ++i) {
-        const double zc = g_.z[i], r = g_.radius[i];
+        const double zc = g_.z[i] - wind_shift_[i], r = g_.radius[i];
         const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
         if (k0 >= n) continue;
         const auto k1 = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));

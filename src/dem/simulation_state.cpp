@@ -28,7 +28,7 @@ struct SimulationAccess {
     io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
     io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
     io.array(s.wind_.velocity()); surface(io, s.surface_);
-    io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_); io.array(s.plane_contact_);
+    io.array(s.wind_shift_); io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_); io.array(s.plane_contact_);
     io.array(s.neighbours_); io.array(s.list_gamma_); io.array(s.list_count_); io.array(s.ref_x_); io.array(s.ref_z_); io.scalar(s.lists_stale_);
     io.scalar(s.time_); io.scalar(s.max_overlap_); io.scalar(s.steps_); io.scalar(s.fluid_samples_); io.scalar(s.next_wind_);
     io.scalar(s.packing_); io.scalar(s.fluid_change_); io.scalar(s.budget_);

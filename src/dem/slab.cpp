@@ -42,7 +42,7 @@ void Simulation::compute_forces_slab() {
         sg.wi[1] = -g_.spin[si];
         sg.wi[2] = g_.spin_z[si];
         {  // drag: the fluid moves along x only
-            const double rx = (wind ? wind_.at(zi) : 0.0) - vxi, ry = -vyi, rz = -vzi;
+            const double rx = (wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, ry = -vyi, rz = -vzi;
             const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + ry * ry + rz * rz));
             c.sums.fx += cd * rx;
             sg.fy += cd * ry;

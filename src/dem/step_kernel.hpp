@@ -23,6 +23,7 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
     const double* wind = nullptr;           // the wind column's velocities (null: fluid at rest)
     long wind_cells = 0;
     double wind_dz = 1;
+    const double* wind_shift = nullptr;    // per grain: subtracted from z for the wind's height (Simulation::refresh_wind_shift)
     double wake_speed2, wake_force;         // the resting rule's wake thresholds (force per unit mass)
     double planes_lo, planes_hi;            // a grain between these may touch across a stress plane
     // The neighbour lists of each block's awake grains end to end (AwakeBlock::entry_begin):

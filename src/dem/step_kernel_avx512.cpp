@@ -181,7 +181,7 @@ inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four
         const __m512d c_lo = _mm512_maskz_loadu_pd(spread(m & 15u), constants), c_hi = _mm512_maskz_loadu_pd(spread(m >> 4), constants + 8);
         const __m512d area = _mm512_permutex2var_pd(c_lo, even, c_hi), root = _mm512_permutex2var_pd(c_lo, odd, c_hi);
         // Drag (drag_from_constants); without wind the fluid is at rest.
-        const __m512d rx = _mm512_sub_pd(p.wind ? wind_at(p, z, m) : zero, vx), rz = negate(vz);
+        const __m512d rx = _mm512_sub_pd(p.wind ? wind_at(p, _mm512_sub_pd(z, _mm512_maskz_loadu_pd(m, p.wind_shift + first)), m) : zero, vx), rz = negate(vz);
         const __m512d a = _mm512_add_pd(_mm512_sqrt_pd(_mm512_mul_pd(half, _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(rz, rz))))), root);
         const __m512d cd = _mm512_mul_pd(_mm512_mul_pd(area, a), a);
         const __m512d drag_x = _mm512_mul_pd(cd, rx);

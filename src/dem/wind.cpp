@@ -31,6 +31,14 @@ MixingLength mixing_length_from_string(const std::string& s) {
 
 std::string to_string(MixingLength m) { return m == MixingLength::local ? "local" : "van-driest"; }
 
+const char* to_string(WindFrame f) { return f == WindFrame::surface ? "surface" : "level"; }
+
+WindFrame wind_frame_from_string(const std::string& s) {
+    if (s == "surface") return WindFrame::surface;
+    if (s == "level") return WindFrame::level;
+    throw InputError("--wind-frame", "--wind-frame '" + s + "': allowed are surface (heights above the local surface), level (above the mean surface)");
+}
+
 WindColumn::WindColumn(const Conditions& c, double height, double dz, WindClosure closure)
     : c_(c), closure_(closure), dz_(dz) {
     if (!(dz > 0 && height > 10 * dz)) throw InputError("wind-dz", "wind column: height must exceed 10 cells");

@@ -47,6 +47,7 @@ def dispersion_at(params, laws, lambdas):
     return {float(r[col["lambda"]]): (float(r[col["sigma"]]), float(r[col["c"]])) for r in rows}
 
 
+nan = float("nan")
 flat = finished("flat")
 missing = []
 laws = os.path.join(runs_dir, "laws.toml")
@@ -67,7 +68,9 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
     lam = float(name.split("-")[1])
     run = os.path.join(runs_dir, name)
     phi0 = summary["impact_flux"]
-    fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--summary")
+    # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084); the default skip (10 % of the run)
+    fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
+                  "--summary")
     measured.append(dict(name=name, lam=lam, phi0=phi0, phi0_err=summary["impact_flux_err"], fit=fit))
 measured.sort(key=lambda m: m["lam"])
 
@@ -80,17 +83,23 @@ if lambdas:
         pred["fits"] = dispersion_at(laws, "power-law", lambdas)
         cache = os.path.join(here, "automaton_cache.json")
         auto = json.load(open(cache)) if os.path.exists(cache) else {}
+        unstable = (ripples("dispersion", "--params", laws, "--summary").get("sigma_max") or 0) > 0
         for lam in lambdas:
             key = f"{lam:g}"
+            if key not in auto and not unstable:  # the automaton's duration is 1/sigma_max of these laws
+                auto[key] = [nan, nan, nan, nan]
             if key not in auto:  # one round of 8 antithetic members at a coarser quantum: a prediction, not a test
-                s = ripples("splash", "--params", laws, "--lambda", lam, "--members", 8, "--target-error", 0, "--quantum", 0.0025,
-                            "--seed", 1, "--summary")
-                auto[key] = [s["sigma"], s["sigma_err"], s["c"], s["c_err"]]
-                json.dump(auto, open(cache + ".tmp", "w"))
-                os.replace(cache + ".tmp", cache)
+                try:
+                    s = ripples("splash", "--params", laws, "--lambda", lam, "--members", 8, "--target-error", 0, "--quantum", 0.0025,
+                                "--seed", 1, "--summary")
+                    auto[key] = [s["sigma"], s["sigma_err"], s["c"], s["c_err"]]
+                except RuntimeError as e:  # e.g. a mode that leaves the linear regime at once: no prediction
+                    print(f"automaton at {lam:g} d: {e}", file=sys.stderr)
+                    auto[key] = [nan, nan, nan, nan]
+            json.dump(auto, open(cache + ".tmp", "w"))
+            os.replace(cache + ".tmp", cache)
         pred["automaton"] = {lam: (auto[f"{lam:g}"][0], auto[f"{lam:g}"][2]) for lam in lambdas}
 
-nan = float("nan")
 columns = ["planet", "lambda", "sigma", "sigma_err", "c", "c_err", "sigma_pred_tables", "c_pred_tables", "sigma_pred_fits",
            "c_pred_fits", "sigma_pred_automaton", "c_pred_automaton", "sigma_pred_table_m1", "c_pred_table_m1", "phi0", "t_begin", "t_end"]
 with open(os.path.join(here, "growth.csv.tmp"), "w") as f:

@@ -76,6 +76,10 @@ struct SimulationConfig {
     double wind_start = 1.0;
     double wind_dz = 0.5;          // d
     WindClosure wind_closure;      // mixing-length form (wind.hpp)
+    // Heights in the wind column: above the local coarse-grained surface (the column draped over
+    // the bed, as the linear theory's unperturbed wind) or above the mean surface (a horizontal
+    // column: crests 2 d high stick into the near-bed wind and take ~20 % of Venus' transport).
+    WindFrame wind_frame = WindFrame::surface;
     double wind_interval = 0.02;   // longest time between wind updates, sqrt(d/g) (shortened for stability, see update_wind)
     double surface_bin = 10;       // coarse-graining of the surface Z(x), d
     double surface_interval = 0.1; // sqrt(d/g)
@@ -173,6 +177,7 @@ private:
     void rebuild_lists();
     void wake(int grain);
     void fall_asleep(int grain);
+    void refresh_wind_shift();
     void merge_awake();
     void remake_blocks();
     void lay_out_lists();
@@ -198,6 +203,7 @@ private:
     bool slab_ = false;  // config_.bed.geometry == Geometry::slab
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
     std::vector<double> fy_, torque_x_, torque_z_, ref_y_;  // the slab's cross-wind force, torques about x and z, list reference y
+    std::vector<double> wind_shift_;  // per grain: local surface minus mean surface (WindFrame::surface), else 0; set at wind updates
     std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step

@@ -27,6 +27,10 @@ enum class MixingLength { local, van_driest };
 MixingLength mixing_length_from_string(const std::string&);  // "local" or "van-driest"; else InputError
 std::string to_string(MixingLength);
 
+enum class WindFrame { surface, level };
+const char* to_string(WindFrame);
+WindFrame wind_frame_from_string(const std::string& name);  // InputError on anything else
+
 struct WindClosure {
     MixingLength form = MixingLength::local;
     double van_driest_constant = 26.0;  // A
