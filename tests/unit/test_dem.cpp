@@ -460,3 +460,39 @@ TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
     EXPECT_GT(unlimited, 3.0) << "the wave of this impact should reach below 3 d when nothing stops it";
     EXPECT_GT(woken_unlimited, woken_limited);
 }
+
+// The wind column's heights: with WindFrame::surface a grain is placed in the column by its height
+// above the local coarse-grained surface, so over a settled sinusoidal bed (lambda = 60 d,
+// A = 2 d) the grain volume fraction per wind cell drops from the bed's to zero within about the
+// grain roughness, as over a flat bed; with WindFrame::level the crests and troughs smear that
+// drop over the bed's 2 A = 4 d. (Fails if the drag or the volume fraction ignores the shift.)
+TEST(DemWind, ColumnFollowsTheSurface) {
+    auto transition = [](WindFrame frame) {
+        SimulationConfig c;
+        c.conditions = {50, 40, 0.036};
+        c.bed.length = 60;
+        c.bed.depth = 5;
+        c.bed.wavelength = 60;
+        c.bed.amplitude = 2;
+        c.launch_spacing = 0;
+        c.wind_frame = frame;
+        Simulation sim(c);
+        sim.set_wind(false);
+        sim.run(static_cast<std::uint64_t>(8.0 / sim.dt()));
+        sim.set_wind(true);
+        sim.begin_transport();
+        sim.update_wind();
+        const std::vector<double>& phi = sim.phi();
+        const double bulk = phi[static_cast<std::size_t>(3.0 / sim.wind().dz())];  // 3 d up: inside the bed everywhere
+        double lo = -1, hi = -1;  // the highest cells where phi still exceeds 90 % and 10 % of the bulk
+        for (std::size_t k = 0; k < phi.size(); ++k) {
+            if (phi[k] > 0.9 * bulk) lo = (k + 0.5) * sim.wind().dz();
+            if (phi[k] > 0.1 * bulk) hi = (k + 0.5) * sim.wind().dz();
+        }
+        return hi - lo;
+    };
+    const double follows = transition(WindFrame::surface), level = transition(WindFrame::level);
+    std::printf("phi from 90 %% to 10 %% of the bed's over %.2f d (surface frame), %.2f d (level)\n", follows, level);
+    EXPECT_LT(follows, 2.0);
+    EXPECT_GT(level, 3.0);
+}
