@@ -57,8 +57,13 @@ for planet, run_dir in runs.items():
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
     for (label, d), style in zip(curves.items(), ["o", "-", "--"]):
         kw = dict(ms=3) if style == "o" else dict(lw=1.3)
-        ax[0].semilogx(d["lambda"], d["sigma"], style, label=label, **kw)
-        ax[1].semilogx(d["lambda"], d["c"], style, label=label, **kw)
+        line = ax[0].semilogx(d["lambda"], d["sigma"], style, label=label, **kw)[0]
+        ax[1].semilogx(d["lambda"], d["c"], style, label=label, color=line.get_color(), **kw)
+        if "sigma_p2_5" in d:  # percentiles over the calibration's bootstrap replicates: 95 % light, 68 % darker
+            for q, (lo, hi), alpha in ((0, ("p2_5", "p97_5"), 0.15), (1, ("p16", "p84"), 0.3)):
+                for a, key in ((ax[0], "sigma"), (ax[1], "c")):
+                    a.fill_between(d["lambda"], d[f"{key}_{lo}"], d[f"{key}_{hi}"], color=line.get_color(), alpha=alpha, lw=0,
+                                   label=(f"{label}: 68 %, 95 % intervals" if key == "sigma" and q == 1 else None))
     for a in ax:
         a.axhline(0, color="grey", lw=0.6)
         a.set_xlabel("$\\lambda$ (d)")

@@ -9,6 +9,7 @@ add_library(ripples
   dispersion/closed_form.cpp
   dispersion/quadrature.cpp
   dispersion/summary.cpp
+  dispersion/intervals.cpp
   io/params.cpp
   io/output.cpp
   io/journal.cpp

@@ -233,6 +233,7 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     c.stderr_.eps_1d = sd(&PowerLawTransport::eps_1d);
     c.stderr_.gamma_theta = sd(&PowerLawTransport::gamma_theta);
     c.stderr_.cot_theta_1d = sd(&PowerLawTransport::cot_theta_1d);
+    c.replicates = std::move(fits);
     return c;
 }
 

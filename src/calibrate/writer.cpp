@@ -65,8 +65,21 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
     line("mean_lag", c.mean_lag);
     t << "\n"
       << "[table]\nl = " << array(c.table.l) << "\nP0 = " << array(c.table.P0) << "\nn_up = " << array(c.table.n_up)
-      << "\neps = " << array(c.table.eps) << "\ncot_theta = " << array(c.table.cot_theta) << "\ncount = " << array(c.table.count)
-      << "\n\n[provenance]\nsource = " << quoted(source) << "\ncommand = " << quoted(command) << "\nversion = "
+      << "\neps = " << array(c.table.eps) << "\ncot_theta = " << array(c.table.cot_theta) << "\ncount = " << array(c.table.count) << "\n";
+    if (!c.replicates.empty()) {
+        t << "\n# The " << c.replicates.size() << " bootstrap refits of [transport] (the same blocks as *_stderr): the intervals of `ripples dispersion`.\n"
+          << "[replicates]\n";
+        const std::pair<const char*, double PowerLawTransport::*> fields[] = {
+            {"mu", &PowerLawTransport::mu},         {"alpha", &PowerLawTransport::alpha},   {"gamma_n", &PowerLawTransport::gamma_n},
+            {"gamma_eps", &PowerLawTransport::gamma_eps}, {"eps_1d", &PowerLawTransport::eps_1d}, {"gamma_theta", &PowerLawTransport::gamma_theta},
+            {"cot_theta_1d", &PowerLawTransport::cot_theta_1d}};
+        for (const auto& [key, field] : fields) {
+            std::vector<double> v;
+            for (const auto& r : c.replicates) v.push_back(r.*field);
+            t << key << " = " << array(v) << "\n";
+        }
+    }
+    t << "\n[provenance]\nsource = " << quoted(source) << "\ncommand = " << quoted(command) << "\nversion = "
       << quoted(io::version()) << "\ndate = " << quoted(date) << "\n";
     return t.str();
 }

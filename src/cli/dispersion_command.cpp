@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/dispersion/intervals.hpp"
 #include "ripples/dispersion/summary.hpp"
 #include "ripples/error.hpp"
 #include "ripples/io/output.hpp"
@@ -67,6 +68,8 @@ void run(const DispersionArgs& a) {
     }
     const std::vector<double> lambdas = wavelengths(a);
     const FlatBedMoments& mom = laws.moments();
+    // A calibration's bootstrap replicates give intervals for the power laws (tables have none).
+    const bool replicated = a.laws == "power-law" && !params.replicates.empty();
 
     if (!a.summary || !a.out.empty()) {
         const PowerLawTransport& p = params.transport;
@@ -85,15 +88,26 @@ void run(const DispersionArgs& a) {
             .add("mean_hop", io::format_number(mom.mean_hop))
             .add("eps_theta", io::format_number(mom.eps_theta))
             .add("seed", "none (deterministic)");
+        const dispersion::Band band =
+            replicated ? dispersion::replicate_band(params.replicates, laws.lag_shape(), opt, lambdas) : dispersion::Band{};
+        if (!band.sigma.empty())
+            h.add("band", "sigma_p*, c_p*: percentiles 2.5, 16, 84, 97.5 over the " + std::to_string(params.replicates.size()) +
+                              " bootstrap replicates of [replicates]");
         std::ostringstream csv;
-        csv << h.render() << "lambda,sigma,c,k,lambda_over_mean_hop,flux_up_re,flux_up_im,flux_down_re,flux_down_im\n";
-        for (double lambda : lambdas) {
+        csv << h.render() << "lambda,sigma,c,k,lambda_over_mean_hop,flux_up_re,flux_up_im,flux_down_re,flux_down_im"
+            << (band.sigma.empty() ? "" : ",sigma_p2_5,sigma_p16,sigma_p84,sigma_p97_5,c_p2_5,c_p16,c_p84,c_p97_5") << "\n";
+        for (std::size_t i = 0; i < lambdas.size(); ++i) {
+            const double lambda = lambdas[i];
             const dispersion::Mode m = relation.at_wavelength(lambda);
             csv << io::format_number(lambda) << ',' << io::format_number(factor * m.sigma) << ','
                 << io::format_number(factor * m.c) << ',' << io::format_number(m.k) << ','
                 << io::format_number(lambda / mom.mean_hop) << ',' << io::format_number(m.flux_up.real()) << ','
                 << io::format_number(m.flux_up.imag()) << ',' << io::format_number(m.flux_down.real()) << ','
-                << io::format_number(m.flux_down.imag()) << '\n';
+                << io::format_number(m.flux_down.imag());
+            if (!band.sigma.empty())
+                for (const auto* q : {&band.sigma[i], &band.c[i]})
+                    for (double v : *q) csv << ',' << io::format_number(factor * v);
+            csv << '\n';
         }
         if (a.out.empty())
             std::cout << csv.str();
@@ -135,7 +149,29 @@ void run(const DispersionArgs& a) {
             j.add("lambda_max_err", err.lambda_max).add("sigma_max_err", scaled(err.sigma_max)).add("c_at_lambda_max_err", scaled(err.c_at_lambda_max));
         }
         j.add("errors", has_errors ? "linear propagation of the params file's [fit] *_stderr (independent)"
-                                   : "none: the params file has no [fit] *_stderr (or --laws table)")
+                                   : "none: the params file has no [fit] *_stderr (or --laws table)");
+        if (replicated) {
+            const dispersion::SummaryIntervals iv = dispersion::replicate_intervals(params.replicates, laws.lag_shape(), opt);
+            auto pair = [](const std::array<double, 2>& p, double scale) {
+                return io::json_array({io::format_number(scale * p[0]), io::format_number(scale * p[1])});
+            };
+            auto entry = [&](const std::optional<dispersion::Interval>& v, double scale) {
+                io::JsonObject o;
+                if (v) o.add_raw("p68", pair(v->p68, scale)).add_raw("p95", pair(v->p95, scale)).add("replicates", static_cast<long long>(v->replicates));
+                return o;
+            };
+            io::JsonObject intervals;
+            intervals.add("lambda_max", entry(iv.lambda_max, 1.0))
+                .add("sigma_max", entry(iv.sigma_max, factor))
+                .add("c_at_lambda_max", entry(iv.c_at_lambda_max, factor))
+                .add("lambda_marginal", entry(iv.lambda_marginal, 1.0))
+                .add("replicates", static_cast<long long>(iv.replicates));
+            j.add("intervals", intervals);
+        } else {
+            j.add_raw("intervals", "null");
+        }
+        j.add("intervals_from", replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
+                                           : "none: the params file has no [replicates] (Table M1 files, --laws table)")
             .add("version", io::version());
         std::cout << j.str() << "\n";
     }
@@ -169,7 +205,9 @@ void add_dispersion_command(CLI::App& app) {
     c->add_option("--out", args->out, "write the CSV here (atomically) instead of stdout");
     c->add_flag("--summary", args->summary,
                 "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), with _err standard errors when the params file is a calibration's (its [fit] *_stderr propagated linearly, taken as independent; none for Table M1 files or --laws table, as 'errors' says), "
-                "lambda_marginal (d, smallest unstable wavelength), eps_theta (d); the CSV then goes to --out only");
+                "lambda_marginal (d, smallest unstable wavelength), eps_theta (d), intervals (for lambda_max, sigma_max, c_at_lambda_max, "
+                "lambda_marginal: {p68: [lo, hi], p95: [lo, hi]}, percentiles over a calibration's [replicates]; null for files without "
+                "them, e.g. Table M1's, or --laws table, as intervals_from says; the CSV then gains the band sigma_p*, c_p*); the CSV then goes to --out only");
     c->callback([args] { run(*args); });
 }
 

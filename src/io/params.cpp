@@ -108,8 +108,32 @@ void read_table(const Reader& r, const toml::table& t) {
     r.out.table = std::move(tab);
 }
 
+// Replicate j of every field builds replicate j of the laws; l_min stays [transport]'s.
+void read_replicates(const Reader& r, const toml::table& t) {
+    static const std::set<std::string> keys{"mu", "alpha", "gamma_n", "gamma_eps", "eps_1d", "gamma_theta", "cot_theta_1d"};
+    r.known_keys(t, "replicates", keys);
+    std::size_t n = 0;
+    for (const std::string& key : keys) {
+        const toml::node* node = t.get(key);
+        if (!node) throw InputError(where(r.source, t) + ": [replicates] is missing key " + key + " (required: all seven fit parameters)");
+        const std::vector<double> v = r.numbers(*node, "replicates." + key);
+        if (r.out.replicates.empty()) {
+            n = v.size();
+            r.out.replicates.assign(n, r.out.transport);
+        }
+        if (v.size() != n)
+            r.fail(*node, "replicates." + key + " has " + std::to_string(v.size()) + " values, the other keys " + std::to_string(n) + ": must be equal");
+        for (std::size_t j = 0; j < n; ++j) {
+            if (!std::isfinite(v[j])) r.fail(*node, "replicates." + key + "[" + std::to_string(j) + "] = " + show_number(v[j]) + ": must be finite");
+            PowerLawTransport& p = r.out.replicates[j];
+            (key == "mu" ? p.mu : key == "alpha" ? p.alpha : key == "gamma_n" ? p.gamma_n : key == "gamma_eps" ? p.gamma_eps
+             : key == "eps_1d" ? p.eps_1d : key == "gamma_theta" ? p.gamma_theta : p.cot_theta_1d) = v[j];
+        }
+    }
+}
+
 void read_all(const Reader& r, const toml::table& root) {
-    r.known_keys(root, "(top level)", {"transport", "lag", "planet", "fit", "table", "provenance"});
+    r.known_keys(root, "(top level)", {"transport", "lag", "planet", "fit", "table", "replicates", "provenance"});
     const toml::node* transport = root.get("transport");
     if (!transport) throw InputError(r.source + ": missing table [transport] (keys mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
     read_transport(r, r.table(*transport, "transport"));
@@ -153,6 +177,7 @@ void read_all(const Reader& r, const toml::table& root) {
             if (key.str() != "sigma_dem_over_pred") r.out.fit_statistics[std::string(key.str())] = r.number(node, "fit." + std::string(key.str()));
     }
     if (const toml::node* n = root.get("table")) read_table(r, r.table(*n, "table"));
+    if (const toml::node* n = root.get("replicates")) read_replicates(r, r.table(*n, "replicates"));
     if (const toml::node* n = root.get("provenance")) {
         const auto& t = r.table(*n, "provenance");
         r.known_keys(t, "provenance", {"source", "command", "version", "date", "note"});

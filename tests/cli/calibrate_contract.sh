@@ -34,6 +34,14 @@ import json, sys; a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
 assert 0 < a['lambda_max_err'] < 0.1 * a['lambda_max'] and abs(a['lambda_max'] - 272.57) < 3 * a['lambda_max_err'], a
 assert a['sigma_max_err'] > 0 and a['c_at_lambda_max_err'] > 0, a
 assert 'lambda_max_err' not in b and b['errors'].startswith('none'), b
+# percentile intervals over the 20 bootstrap replicates the file keeps; none for Table M1's file
+for key in ('lambda_max', 'sigma_max', 'c_at_lambda_max', 'lambda_marginal'):
+    iv = a['intervals'][key]
+    assert iv['p95'][0] <= iv['p68'][0] <= iv['p68'][1] <= iv['p95'][1] and iv['replicates'] == 20, (key, iv)
+    assert iv['p95'][0] <= a[key] <= iv['p95'][1], (key, a[key], iv)
+assert b['intervals'] is None and b['intervals_from'].startswith('none'), b
 print('intervals')" "$("$bin" dispersion --params "$tmp/earth-syn.toml" --summary)" "$("$bin" dispersion --params "$src/params/earth.toml" --summary)"
+# the CSV of a calibrated file carries the band
+expect_exit 0 'sigma_p2_5' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --lambda 200,300
 expect_exit 0 'mean_replacement' -- "$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --summary
 finish

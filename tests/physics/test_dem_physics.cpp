@@ -39,6 +39,9 @@ RunOptions options(const Conditions& c, double length, double time, const std::s
 TEST(DemSteadyTransport, StressBalanceVenus) {
     RunOptions o = options({50, 40, 0.036}, 300, 1500, "venus");
     o.average_after = 750;
+    // The stress planes are level (mean surface + h), so the balance is closed in the column's
+    // level frame; in the surface frame the column's heights follow the surface's 10 d bins.
+    o.config.wind_frame = WindFrame::level;
     const RunSummary s = run_dem(o);
     EXPECT_GT(s.moving_grains_per_area, 0.005);
     EXPECT_LT(s.stress_balance_max_deviation, 0.02);

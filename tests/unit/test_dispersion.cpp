@@ -2,6 +2,7 @@
 // model grows everywhere, and the paper's planetary numbers come out.
 #include "ripples/dispersion/closed_form.hpp"
 #include "ripples/dispersion/dispersion_relation.hpp"
+#include "ripples/dispersion/intervals.hpp"
 #include "ripples/dispersion/quadrature.hpp"
 #include "ripples/dispersion/summary.hpp"
 #include "ripples/error.hpp"
@@ -156,4 +157,44 @@ TEST(Dispersion, FluxModulationsCloseTheBudget) {
     // Near lambda_max the ejection flux peaks on the upwind face (arg F_up ~ pi/2, SI Fig. Fup).
     EXPECT_GT(std::arg(m.flux_up), 0.25 * M_PI);
     EXPECT_LT(std::arg(m.flux_up), 0.75 * M_PI);
+}
+
+// Percentile intervals over replicates: 101 replicates of Table M1's Earth laws with gamma_n evenly
+// spread over [0.30, 0.50]. sigma_max and lambda_max are monotonic in gamma_n, so their 68 % and 95 %
+// intervals are the summaries at the gamma_n quantiles (0.305, 0.332, 0.468, 0.495), whatever order
+// the replicates come in.
+TEST(Dispersion, IntervalsArePercentilesOverReplicates) {
+    const PowerLawTransport base = io::load_params(test::params_path("earth.toml")).transport;
+    std::vector<PowerLawTransport> replicates;
+    for (int j = 0; j <= 100; ++j) {
+        PowerLawTransport p = base;
+        p.gamma_n = 0.30 + 0.002 * ((j * 37) % 101);  // a permutation of 0..100
+        replicates.push_back(p);
+    }
+    const dispersion::Options options;
+    const auto iv = dispersion::replicate_intervals(replicates, LagShape::exponential, options);
+    auto at = [&](double gamma_n) {
+        PowerLawTransport p = base;
+        p.gamma_n = gamma_n;
+        return dispersion::summarize(DispersionRelation(TransportLaws::power_law(p, LagShape::exponential), options));
+    };
+    ASSERT_TRUE(iv.lambda_max && iv.sigma_max);
+    EXPECT_EQ(iv.replicates, 101u);
+    EXPECT_EQ(iv.sigma_max->replicates, 101u);
+    const double q[4] = {0.305, 0.332, 0.468, 0.495};
+    double lam[4], sig[4];
+    for (int i = 0; i < 4; ++i) {
+        const auto s = at(q[i]);
+        lam[i] = *s.lambda_max;
+        sig[i] = *s.sigma_max;
+    }
+    // sigma_max grows with gamma_n; lambda_max falls
+    // the 2.5 and 97.5 % quantiles fall between two replicates (indices 2.5, 97.5): linear between them
+    EXPECT_NEAR(iv.sigma_max->p95[0], sig[0], 1e-4 * sig[0]);
+    EXPECT_NEAR(iv.sigma_max->p68[0], sig[1], 1e-9 * sig[1]);
+    EXPECT_NEAR(iv.sigma_max->p68[1], sig[2], 1e-9 * sig[2]);
+    EXPECT_NEAR(iv.sigma_max->p95[1], sig[3], 1e-4 * sig[3]);
+    EXPECT_NEAR(iv.lambda_max->p68[0], std::min(lam[1], lam[2]), 1e-6 * lam[1]);
+    EXPECT_NEAR(iv.lambda_max->p68[1], std::max(lam[1], lam[2]), 1e-6 * lam[1]);
+    EXPECT_LT(sig[1], sig[2]);
 }

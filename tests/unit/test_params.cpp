@@ -100,6 +100,26 @@ TEST(Params, TablesAreReadAndChecked) {
     EXPECT_NE(e.find("test.toml:"), std::string::npos) << e;
 }
 
+// [replicates]: one array per fitted parameter, replicate j of each building replicate j of the
+// laws (l_min from [transport]); unequal lengths, missing keys and unknown keys are errors.
+TEST(Params, ReplicatesAreReadAndChecked) {
+    const std::string text = std::string(kValid) +
+                             "[replicates]\nmu = [700, 800]\nalpha = [0.01, -0.01]\ngamma_n = [0.38, 0.42]\ngamma_eps = [0.2, 0.3]\n"
+                             "eps_1d = [0.9, 1.1]\ngamma_theta = [0.2, 0.28]\ncot_theta_1d = [0.9, 1.0]\n";
+    const io::Params p = io::parse_params(text, "r.toml");
+    ASSERT_EQ(p.replicates.size(), 2u);
+    EXPECT_EQ(p.replicates[1].mu, 800);
+    EXPECT_EQ(p.replicates[0].alpha, 0.01);
+    EXPECT_EQ(p.replicates[1].cot_theta_1d, 1.0);
+    EXPECT_EQ(p.replicates[0].l_min, 0.1);
+    std::string e = error_of(replace(text, "mu = [700, 800]", "mu = [700, 800, 900]"));
+    EXPECT_NE(e.find("replicates.mu has 3 values, the other keys 2"), std::string::npos) << e;
+    e = error_of(replace(text, "mu = [700, 800]\n", ""));
+    EXPECT_NE(e.find("[replicates] is missing key mu"), std::string::npos) << e;
+    e = error_of(text + "l_min = [0.1, 0.1]\n");
+    EXPECT_NE(e.find("unknown key replicates.l_min"), std::string::npos) << e;
+}
+
 TEST(Params, SetNumberForSweeps) {
     io::Params p = io::parse_params(kValid, "x.toml");
     p.set_number("transport.mu", 100);

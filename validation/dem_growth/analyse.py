@@ -37,14 +37,16 @@ def finished(name):
     return json.load(open(path)) if os.path.exists(path) else None
 
 
-def dispersion_at(params, laws, lambdas):
-    """sigma (phi0/d) and c (phi0) at each wavelength, from the CSV of `ripples dispersion`."""
+def dispersion_at(params, laws, lambdas, band=False):
+    """sigma (phi0/d) and c (phi0) at each wavelength, from the CSV of `ripples dispersion`; with band,
+    also the 68 % interval (p16, p84) of each over a calibration's bootstrap replicates."""
     out = subprocess.run([binary, "dispersion", "--params", params, "--laws", laws, "--lambda",
                           ",".join(f"{l:g}" for l in lambdas)], capture_output=True, text=True, check=True).stdout
     rows = [l.split(",") for l in out.splitlines() if l and l[0].isdigit()]
     header = next(l for l in out.splitlines() if l and not l.startswith("#") and not l[0].isdigit()).split(",")
     col = {h: i for i, h in enumerate(header)}
-    return {float(r[col["lambda"]]): (float(r[col["sigma"]]), float(r[col["c"]])) for r in rows}
+    keys = ["sigma", "c"] + (["sigma_p16", "sigma_p84", "c_p16", "c_p84"] if band and "sigma_p16" in col else [])
+    return {float(r[col["lambda"]]): tuple(float(r[col[k]]) for k in keys) for r in rows}
 
 
 nan = float("nan")
@@ -113,7 +115,7 @@ with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
         lam, fit = m["lam"], m["fit"]
         row = [planet, f"{lam:g}", fit["sigma_phi0"], fit["sigma_phi0_err"], fit["c_phi0"], fit["c_phi0_err"]]
         for key in ("tables", "fits", "automaton", "table_m1"):
-            row += list(pred[key][lam]) if key in pred else [nan, nan]
+            row += list(pred[key][lam][:2]) if key in pred else [nan, nan]
         row += [m["phi0"], fit.get("t_begin", nan), fit.get("t_end", nan)]
         f.write(",".join(x if isinstance(x, str) else f"{x:.6g}" for x in row) + "\n")
 os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"))
@@ -160,12 +162,15 @@ if measured:
         if key == "table_m1":
             curve = dispersion_at(os.path.join(root, "params", f"{planet}.toml"), "power-law", grid)
         elif os.path.exists(laws):
-            curve = dispersion_at(laws, "table" if key == "tables" else "power-law", grid)
+            curve = dispersion_at(laws, "table" if key == "tables" else "power-law", grid, band=key == "fits")
         else:
             continue
         lam = sorted(curve)
         a1.plot(lam, [curve[l][0] for l in lam], color=color, label=label)
         a2.plot(lam, [curve[l][1] for l in lam], color=color, label=label)
+        if len(curve[lam[0]]) == 6:  # the fits' 68 % band over the calibration's bootstrap replicates
+            a1.fill_between(lam, [curve[l][2] for l in lam], [curve[l][3] for l in lam], color=color, alpha=0.25, lw=0)
+            a2.fill_between(lam, [curve[l][4] for l in lam], [curve[l][5] for l in lam], color=color, alpha=0.25, lw=0)
     if "automaton" in pred:
         a1.plot(lambdas, [pred["automaton"][l][0] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")
         a2.plot(lambdas, [pred["automaton"][l][1] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")

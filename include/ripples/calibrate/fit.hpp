@@ -33,6 +33,7 @@ double integrated_autocorrelation_time(const std::vector<double>& t, double dura
 struct Calibration {
     PowerLawTransport fit;     // alpha, mu by maximum likelihood; gamma_n, eps, cot theta by weighted log-log fits
     PowerLawTransport stderr_; // bootstrap standard errors of each field
+    std::vector<PowerLawTransport> replicates;  // the bootstrap refits themselves (for intervals downstream)
     TransportTable table;
     double mean_replacement = 0;  // <n_up> measured (1 in steady state)
     double mean_hop = 0, mean_lag = 0;
