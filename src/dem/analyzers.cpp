@@ -80,11 +80,29 @@ void SurfaceSnapshots::write(const RunContext& run) const {
 TransportSampler::TransportSampler(Every trigger, std::uint64_t first_step, std::size_t planes)
     : trigger_(trigger), first_step_(first_step), plane_start_(planes, 0.0), contact_start_(planes, 0.0), weight_above_(planes, 0.0) {}
 
+namespace {
+// Per stress plane: x-momentum per area of the grains whose centres are above it.
+std::vector<double> grain_momentum_above(const Simulation& sim, const RunOptions& o) {
+    const Grains& g = sim.grains();
+    std::vector<double> m(o.config.stress_planes.size(), 0.0);
+    for (std::size_t p = 0; p < m.size(); ++p) {
+        const double zp = sim.surface().mean() + o.config.stress_planes[p];
+        for (std::size_t i = 0; i < g.size(); ++i)
+            if (g.z[i] > zp) m[p] += g.mass[i] * g.vx[i];
+        m[p] /= o.config.bed.length;
+    }
+    return m;
+}
+}  // namespace
+
 void TransportSampler::sample(const Simulation& sim, const RunOptions& o) {
     if (start_ < 0) {
         start_ = sim.time();
         plane_start_ = sim.plane_momentum();
         contact_start_ = sim.plane_contact_momentum();
+        u_start_ = sim.wind().velocity();
+        phi_start_ = sim.phi();
+        grains_start_ = grain_momentum_above(sim, o);
     }
     const Grains& g = sim.grains();
     const double L = o.config.bed.length;
@@ -138,6 +156,15 @@ void TransportSampler::write_wind(const RunContext& run) const {
     io::write_atomically(run.stage + "/wind.csv", csv.str());
 }
 
+namespace {
+// x-momentum per area of the fluid in the cells from `face` up (the wind step's inertia: rho_f max(0.1, 1 - phi)).
+double fluid_momentum_above(const std::vector<double>& u, const std::vector<double>& phi, std::size_t face, double rho_f, double dz) {
+    double m = 0;
+    for (std::size_t k = face; k < u.size() && k < phi.size(); ++k) m += rho_f * std::max(0.1, 1.0 - phi[k]) * u[k] * dz;
+    return m;
+}
+}  // namespace
+
 double TransportSampler::write_stress(const RunContext& run) const {
     const RunOptions& o = run.options;
     const Simulation& sim = run.sim;
@@ -146,11 +173,13 @@ double TransportSampler::write_stress(const RunContext& run) const {
     io::Header h = run.header("stress balance over the averaging window");
     h.add("columns", "height above the mean surface (d), tau_fluid, tau_grains (x-momentum carried down per area and time: m vx of grains crossing, "
                      "down minus up, plus x-forces of contacts straddling the plane), tau_contact (that contact part), "
-                     "(tau_fluid + tau_grains) / (rho_f u*^2), weight_above (buoyant weight of the grains whose centres are above the plane, "
+                     "storage (the rate of change of the x-momentum of the fluid and the grains above the plane over the window: nonzero while the wind "
+                     "adjusts), (tau_fluid + tau_grains + storage) / (rho_f u*^2), weight_above (buoyant weight of the grains whose centres are above the plane, "
                      "per area: the transport load M g~), friction (tau_grains / weight_above: the granular friction coefficient mu_b; nan if no grain is above)");
-    csv << h.render() << "height,tau_fluid,tau_grains,tau_contact,sum_over_top,weight_above,friction\n";
+    csv << h.render() << "height,tau_fluid,tau_grains,tau_contact,storage,sum_over_top,weight_above,friction\n";
     const double window = sim.time() - start_;
     const std::vector<double> carried = sim.plane_momentum(), by_contacts = sim.plane_contact_momentum();
+    const std::vector<double> grains_end = grain_momentum_above(sim, o);
     double deviation = 0;
     for (std::size_t p = 0; p < o.config.stress_planes.size() && samples_ > 0 && window > 0; ++p) {
         const double zp = sim.surface().mean() + o.config.stress_planes[p];
@@ -158,13 +187,18 @@ double TransportSampler::write_stress(const RunContext& run) const {
         const double tf = mean(tau_[face]);
         const double tg = (carried[p] - plane_start_[p]) / (L * window);
         const double tc = (by_contacts[p] - contact_start_[p]) / (L * window);
-        const double ratio = (tf + tg) / rho_us2;
+        // Fluid and grains above the plane: d/dt (M_fluid + M_grains) = rho_f u*^2 - tau_fluid - tau_grains,
+        // at any time, so with the storage dM/dt the balance closes while the wind still adjusts.
+        const double rho_f = o.config.conditions.fluid_density(), dz = sim.wind().dz();
+        const double storage = (fluid_momentum_above(sim.wind().velocity(), sim.phi(), face, rho_f, dz) -
+                                fluid_momentum_above(u_start_, phi_start_, face, rho_f, dz) + grains_end[p] - grains_start_[p]) / window;
+        const double ratio = (tf + tg + storage) / rho_us2;
         // Every plane counts: with the contacts' part in tau_grains the balance holds down to 1 d
         // above the surface (validation/dem_stress; the kinetic part alone fell ~40 % short there).
         deviation = std::max(deviation, std::abs(ratio - 1.0));
         const double weight = mean(weight_above_[p]);
         csv << io::format_number(o.config.stress_planes[p]) << ',' << io::format_number(tf) << ',' << io::format_number(tg) << ','
-            << io::format_number(tc) << ',' << io::format_number(ratio) << ',' << io::format_number(weight) << ','
+            << io::format_number(tc) << ',' << io::format_number(storage) << ',' << io::format_number(ratio) << ',' << io::format_number(weight) << ','
             << (weight > 0 ? io::format_number(tg / weight) : std::string("nan")) << '\n';
     }
     io::write_atomically(run.stage + "/stress.csv", csv.str());

@@ -70,7 +70,7 @@ public:
     template <class IO> void fields(IO& io) {
         io.scalar(samples_); io.scalar(in_flight_); io.scalar(flux_); io.scalar(start_);
         io.array(u_); io.array(tau_); io.array(phi_); io.array(plane_start_); io.array(contact_start_);
-        io.array(weight_above_); io.scalar(surface_sum_);
+        io.array(weight_above_); io.scalar(surface_sum_); io.array(u_start_); io.array(phi_start_); io.array(grains_start_);
     }
     void summarise(RunSummary& s, double length) const;  // moving grains, mass flux, mean surface
     void write_wind(const RunContext& run) const;
@@ -83,6 +83,8 @@ private:
     double samples_ = 0, in_flight_ = 0, flux_ = 0, start_ = -1, surface_sum_ = 0;
     std::vector<double> u_, tau_, phi_, plane_start_, contact_start_;  // *_start: plane momenta when averaging began
     std::vector<double> weight_above_;  // per stress plane: buoyant weight of the grains above it, summed over samples
+    std::vector<double> u_start_, phi_start_;  // the wind column when averaging began: the fluid's momentum storage above each plane
+    std::vector<double> grains_start_;         // per stress plane: x-momentum per area of the grains above it then
 };
 
 // Bed-height fluxes through the crossing plane: a grain of volume V counts V / (phi_b W) d per d of

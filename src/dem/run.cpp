@@ -67,7 +67,7 @@ struct Analyzers {
 };
 
 // Checkpoints on the wall clock, at the end of each phase, and (tests) as if killed after
-// --stop-after steps. The tag names the layout (7: the analyzers' sections, with the mode's); a file of another
+// --stop-after steps. The tag names the layout (8: the analyzers' sections, with the mode's and the wind at the averaging start); a file of another
 // layout or command is refused unless --force.
 class Checkpointer {
 public:
@@ -101,7 +101,7 @@ public:
     }
 
 private:
-    static constexpr const char* kTag = "RIPPLES-DEM7";
+    static constexpr const char* kTag = "RIPPLES-DEM8";
     std::string path_, print_;
     const RunOptions& options_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();

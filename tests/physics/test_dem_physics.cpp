@@ -1,5 +1,5 @@
 // DEM in steady transport: the stress balance and the threshold; the bed mode of a frozen bed.
-// Tens of seconds in Release; kept out of the sanitizer pass (label "physics").
+// Minutes in Release; kept out of the sanitizer pass (label "physics").
 #include "ripples/dem/mode_growth.hpp"
 #include "ripples/dem/run.hpp"
 #include "ripples/io/netcdf.hpp"
@@ -32,16 +32,14 @@ RunOptions options(const Conditions& c, double length, double time, const std::s
 }
 }  // namespace
 
-// Venus conditions (Table M1), the run of validation/dem_transport: after the wind has adjusted
-// (~200 sqrt(d/g)), tau_fluid + tau_grains = rho_f u*^2 within 2 % at every plane 2-20 d above
-// the surface, averaged over 750 sqrt(d/g) (shorter windows: 5 % at 500; on a 200 d bed
-// transport can die out by chance); transport is sustained.
+// Venus conditions (Table M1), the run of validation/dem_transport: tau_fluid + tau_grains + the
+// storage (the x-momentum gained by the fluid and grains above the plane over the window) =
+// rho_f u*^2 within 2 % at every plane 2-20 d above the surface, averaged over 750 sqrt(d/g)
+// while the wind is still adjusting (without the storage 3 %: the column above decelerates; with
+// it 4e-7 at 20 d, 1.5 % at 2 d); transport is sustained.
 TEST(DemSteadyTransport, StressBalanceVenus) {
     RunOptions o = options({50, 40, 0.036}, 300, 1500, "venus");
     o.average_after = 750;
-    // The stress planes are level (mean surface + h), so the balance is closed in the column's
-    // level frame; in the surface frame the column's heights follow the surface's 10 d bins.
-    o.config.wind_frame = WindFrame::level;
     const RunSummary s = run_dem(o);
     EXPECT_GT(s.moving_grains_per_area, 0.005);
     EXPECT_LT(s.stress_balance_max_deviation, 0.02);
