@@ -33,11 +33,11 @@ for f in events.csv wind.csv stress.csv; do
   expect_exit 0 'units: lengths in d' -- head -4 "$tmp/full/$f"
 done
 expect_exit 0 'grain,t,x,z,vx,vz,direction' -- grep -m1 '^grain' "$tmp/full/events.csv"
-expect_exit 0 'height,tau_fluid,tau_grains,tau_contact,sum_over_top,weight_above,friction' -- grep -m1 '^height' "$tmp/full/stress.csv"
+expect_exit 0 'height,tau_fluid,tau_grains,tau_contact,storage,sum_over_top,weight_above,friction' -- grep -m1 '^height' "$tmp/full/stress.csv"
 expect_exit 0 'load ok' -- "$py" -c "
 import sys
 rows = [l.split(',') for l in open(sys.argv[1]) if l[0].isdigit()]
-w = [float(r[5]) for r in rows]
+w = [float(r[6]) for r in rows]
 assert len(w) == 6 and w[0] > 0 and all(a >= b >= 0 for a, b in zip(w, w[1:])), w   # fewer grains above higher planes
 print('load ok')" "$tmp/full/stress.csv"
 
