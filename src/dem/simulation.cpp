@@ -314,10 +314,13 @@ void Simulation::bookkeeping() {
 // The grains' heights in the wind column are z - wind_shift (WindFrame::surface: the local
 // coarse-grained surface's height above the mean), fixed between wind updates like the drag's
 // deposits, so that what a grain took from the wind goes back to the cells it was drawn from.
+// Deep under a crest the shift would put grains below the column's floor, where their drag still
+// reaches cell 0 but their volume and drag coefficient do not, and the explicit coupling grows
+// unstable (a Venus run blew up after 3370 sqrt(d/g)): those grains rest on the floor instead.
 void Simulation::refresh_wind_shift() {
     if (config_.wind_frame != WindFrame::surface) return;
     const double mean = surface_.mean();
-    for (std::size_t i = 0; i < g_.size(); ++i) wind_shift_[i] = surface_.at(g_.x[i]) - mean;
+    for (std::size_t i = 0; i < g_.size(); ++i) wind_shift_[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
 }
 
 void Simulation::update_wind() {

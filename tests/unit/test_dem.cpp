@@ -465,7 +465,8 @@ TEST(DemResting, ImpactWakesOnlyGrainsNearTheSurface) {
 // above the local coarse-grained surface, so over a settled sinusoidal bed (lambda = 60 d,
 // A = 2 d) the grain volume fraction per wind cell drops from the bed's to zero within about the
 // grain roughness, as over a flat bed; with WindFrame::level the crests and troughs smear that
-// drop over the bed's 2 A = 4 d. (Fails if the drag or the volume fraction ignores the shift.)
+// drop over the bed's 2 A = 4 d. (Fails if the drag or the volume fraction ignores the shift.) Every
+// grain's volume is in the column: none is shifted below its floor.
 TEST(DemWind, ColumnFollowsTheSurface) {
     auto transition = [](WindFrame frame) {
         SimulationConfig c;
@@ -483,6 +484,13 @@ TEST(DemWind, ColumnFollowsTheSurface) {
         sim.begin_transport();
         sim.update_wind();
         const std::vector<double>& phi = sim.phi();
+        // every grain inside the column, none below its floor (under the crests the shift is 2 d)
+        double volume = 0, in_column = 0;
+        for (std::size_t i = 0; i < sim.grains().size(); ++i) volume += 4.0 / 3.0 * std::numbers::pi * std::pow(sim.grains().radius[i], 3);
+        for (double p : phi) in_column += p * c.bed.length * sim.wind().dz();
+        if (frame == WindFrame::surface) {  // (level: the fixed grains reach below z = 0)
+            EXPECT_NEAR(in_column, volume, 1e-9 * volume);
+        }
         const double bulk = phi[static_cast<std::size_t>(3.0 / sim.wind().dz())];  // 3 d up: inside the bed everywhere
         double lo = -1, hi = -1;  // the highest cells where phi still exceeds 90 % and 10 % of the bulk
         for (std::size_t k = 0; k < phi.size(); ++k) {
