@@ -56,8 +56,9 @@ laws = os.path.join(runs_dir, "laws.toml")
 if flat is None:
     missing.append("flat")
 elif not os.path.exists(laws):
-    ripples("calibrate", "--events", os.path.join(runs_dir, "flat", "events.csv"), "--out", laws, "--min-hop", 0.1, "--seed", 1,
-            "--summary")
+    cal = ripples("calibrate", "--events", os.path.join(runs_dir, "flat", "events.csv"), "--out", laws, "--min-hop", 0.1, "--seed", 1,
+                  "--summary")
+    json.dump(cal, open(os.path.join(runs_dir, "calibration.json"), "w"), indent=1)
 
 measured = []
 for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:

@@ -9,8 +9,10 @@
 # One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
 # (next session) until all are done. RUNS="flat lambda-300" picks some.
-# Outputs per run (committed): <run>/{summary.json,mode.csv,progress.log}; events.csv,
-# surface.nc and checkpoint.bin stay out of git (the commands remake them).
+# Outputs per run (committed): <run>/{summary.json,mode.csv,stress.csv,wind.csv,progress.log}; events.csv,
+# surface.nc and checkpoint.bin stay out of git (the commands remake them). analyse.py then calibrates
+# the flat run (venus/laws.toml, venus/calibration.json) and writes growth.csv, growth.txt,
+# growth.png and transport.csv from what has finished.
 # Rerun: bash validation/dem_growth/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
