@@ -53,6 +53,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(netCDF REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
 # The automaton's staged loop again for AVX2 (no FMA: it rounds like the baseline), chosen at run
 # time (src/splash/automaton_stage.cpp); not needed when the whole build targets this machine.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
@@ -70,7 +71,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(dem/forces.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX512_CONTACTS)
 endif()
-target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen ripples_warnings)
+target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 
 add_executable(ripples_cli

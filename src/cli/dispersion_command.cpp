@@ -152,12 +152,10 @@ void run(const DispersionArgs& a) {
                                    : "none: the params file has no [fit] *_stderr (or --laws table)");
         if (replicated) {
             const dispersion::SummaryIntervals iv = dispersion::replicate_intervals(params.replicates, laws.lag_shape(), opt);
-            auto pair = [](const std::array<double, 2>& p, double scale) {
-                return io::json_array({io::format_number(scale * p[0]), io::format_number(scale * p[1])});
-            };
+            auto pair = [](const std::array<double, 2>& p, double scale) { return std::vector<double>{scale * p[0], scale * p[1]}; };
             auto entry = [&](const std::optional<dispersion::Interval>& v, double scale) {
                 io::JsonObject o;
-                if (v) o.add_raw("p68", pair(v->p68, scale)).add_raw("p95", pair(v->p95, scale)).add("replicates", static_cast<long long>(v->replicates));
+                if (v) o.add("p68", pair(v->p68, scale)).add("p95", pair(v->p95, scale)).add("replicates", static_cast<long long>(v->replicates));
                 return o;
             };
             io::JsonObject intervals;
@@ -168,7 +166,7 @@ void run(const DispersionArgs& a) {
                 .add("replicates", static_cast<long long>(iv.replicates));
             j.add("intervals", intervals);
         } else {
-            j.add_raw("intervals", "null");
+            j.add("intervals", std::optional<io::JsonObject>());
         }
         j.add("intervals_from", replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
                                            : "none: the params file has no [replicates] (Table M1 files, --laws table)")

@@ -144,18 +144,17 @@ void run(const SweepArgs& a) {
             const sweep::CriticalHop ch = sweep::find_critical_hop(hop, speed);
             critical = ch.mean_hop_critical;
             auto fit_json = [](const std::optional<sweep::PowerLawFit>& f) {
-                if (!f) return std::string("null");
+                if (!f) return std::optional<io::JsonObject>();
                 io::JsonObject o;
                 o.add("amplitude", f->amplitude).add("mean_hop_critical", f->mean_hop_critical).add("exponent", f->exponent).add("rms", f->rms);
-                return o.str();
+                return std::optional<io::JsonObject>(o);
             };
             j.add("mean_hop_critical", critical);
-            j.add_raw("fit", fit_json(ch.free_exponent));
-            j.add_raw("fit_exponent_2_5", fit_json(ch.fixed_exponent));
-            std::ostringstream fits;
-            fits << "{\"mean_hop_critical\": " << io::format_number(critical.value_or(NAN)) << ", \"fit\": " << fit_json(ch.free_exponent)
-                 << ", \"fit_exponent_2_5\": " << fit_json(ch.fixed_exponent) << "}\n";
-            io::write_atomically(a.out + "/critical_hop.json", fits.str());
+            j.add("fit", fit_json(ch.free_exponent));
+            j.add("fit_exponent_2_5", fit_json(ch.fixed_exponent));
+            io::JsonObject fits;
+            fits.add("mean_hop_critical", critical).add("fit", fit_json(ch.free_exponent)).add("fit_exponent_2_5", fit_json(ch.fixed_exponent));
+            io::write_atomically(a.out + "/critical_hop.json", fits.str() + "\n");
         }
     }
     j.add("elapsed_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -3,6 +3,8 @@
 #include "ripples/error.hpp"
 #include "ripples/version.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -133,50 +135,57 @@ OutputLock prepare_output_directory(const std::string& path) {
     return OutputLock(fd);
 }
 
-std::string json_string(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        switch (c) {
-            case '"': o += "\\\""; break;
-            case '\\': o += "\\\\"; break;
-            case '\n': o += "\\n"; break;
-            case '\t': o += "\\t"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    char b[8];
-                    std::snprintf(b, sizeof b, "\\u%04x", c);
-                    o += b;
-                } else {
-                    o += c;
-                }
-        }
-    }
-    return o + "\"";
-}
+struct JsonObject::Value {
+    nlohmann::ordered_json json = nlohmann::ordered_json::object();
+};
 
-JsonObject& JsonObject::add(const std::string& key, double value) { return add_raw(key, format_number(value)); }
-JsonObject& JsonObject::add(const std::string& key, std::optional<double> value) {
-    return add_raw(key, value ? format_number(*value) : "null");
+namespace {
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+}  // namespace
+
+JsonObject::JsonObject() : v_(std::make_unique<Value>()) {}
+JsonObject::JsonObject(const JsonObject& o) : v_(std::make_unique<Value>(*o.v_)) {}
+JsonObject::JsonObject(JsonObject&& o) noexcept : v_(std::move(o.v_)) {}
+JsonObject& JsonObject::operator=(JsonObject o) noexcept {
+    v_.swap(o.v_);
+    return *this;
 }
-JsonObject& JsonObject::add(const std::string& key, const std::string& value) { return add_raw(key, json_string(value)); }
-JsonObject& JsonObject::add(const std::string& key, long long value) { return add_raw(key, std::to_string(value)); }
-JsonObject& JsonObject::add(const std::string& key, const JsonObject& value) { return add_raw(key, value.str()); }
-JsonObject& JsonObject::add_raw(const std::string& key, const std::string& json) {
-    items_.emplace_back(key, json);
+JsonObject::~JsonObject() = default;
+
+JsonObject& JsonObject::add(const std::string& key, double value) {
+    v_->json[key] = number(value);
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, std::optional<double> value) { return add(key, value.value_or(NAN)); }
+JsonObject& JsonObject::add(const std::string& key, const std::string& value) {
+    v_->json[key] = value;
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, long long value) {
+    v_->json[key] = value;
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, bool value) {
+    v_->json[key] = value;
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, const JsonObject& value) {
+    v_->json[key] = value.v_->json;
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, const std::optional<JsonObject>& value) {
+    if (value) return add(key, *value);
+    v_->json[key] = nullptr;
+    return *this;
+}
+JsonObject& JsonObject::add(const std::string& key, const std::vector<double>& values) {
+    auto array = nlohmann::ordered_json::array();
+    for (double v : values) array.push_back(number(v));
+    v_->json[key] = std::move(array);
     return *this;
 }
 
-std::string JsonObject::str() const {
-    std::string s = "{";
-    for (std::size_t i = 0; i < items_.size(); ++i)
-        s += (i ? ", " : "") + json_string(items_[i].first) + ": " + items_[i].second;
-    return s + "}";
-}
-
-std::string json_array(const std::vector<std::string>& items) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
-    return s + "]";
-}
+// Invalid UTF-8 (a path in a foreign encoding) is replaced, not thrown.
+std::string JsonObject::str() const { return v_->json.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace); }
 
 }  // namespace ripples::io

@@ -1,12 +1,14 @@
 // The files that carry a run across a kill: the journal of finished items, the checkpoint
-// container and its payload codec, the space-time NetCDF.
+// container and its payload codec, the space-time NetCDF; the JSON of every --summary.
 #include "ripples/error.hpp"
 #include "ripples/io/binary.hpp"
 #include "ripples/io/journal.hpp"
 #include "ripples/io/netcdf.hpp"
+#include "ripples/io/output.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +123,22 @@ TEST(NetCdf, SpaceTimeRoundTrips) {
     EXPECT_THROW(read_spacetime(path), InputError);
     std::remove(path.c_str());
     EXPECT_THROW(read_spacetime(path), InputError);
+}
+
+// Scripts read --summary by key; a key out of order, an unescaped quote or a NaN printed as such
+// breaks json.loads and jq.
+TEST(Json, KeysInOrderNonFiniteAsNullNestedAndEscaped) {
+    JsonObject inner;
+    inner.add("p95", std::vector<double>{1.5, NAN}).add("n", 3LL);
+    JsonObject j;
+    j.add("zeta", 0.25).add("alpha", INFINITY).add("empty", std::optional<double>()).add("ok", true);
+    j.add("path", "a \"quoted\" \\ name\n").add("inner", inner).add("none", std::optional<JsonObject>());
+    EXPECT_EQ(j.str(), R"({"zeta":0.25,"alpha":null,"empty":null,"ok":true,"path":"a \"quoted\" \\ name\n",)"
+                       R"("inner":{"p95":[1.5,null],"n":3},"none":null})");
+    JsonObject copy = j;
+    copy.add("zeta", 1e-300);  // a repeated key replaces the value in place
+    EXPECT_EQ(copy.str().substr(0, 18), R"({"zeta":1e-300,"al)");
+    EXPECT_EQ(j.str().substr(0, 13), R"({"zeta":0.25,)");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // parameters and seed; files written atomically (temp file, then rename); JSON summaries.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -26,24 +27,30 @@ private:
 // Write to path.tmp.<pid> then rename over path, so readers never see half a file.
 void write_atomically(const std::string& path, const std::string& content);
 
-// A flat JSON object with keys in insertion order; NaN and empty optionals become null.
+// A JSON object with keys in insertion order (nlohmann::ordered_json underneath); NaN, infinities
+// and empty optionals become null.
 class JsonObject {
 public:
+    JsonObject();
+    JsonObject(const JsonObject& o);
+    JsonObject(JsonObject&& o) noexcept;
+    JsonObject& operator=(JsonObject o) noexcept;
+    ~JsonObject();
     JsonObject& add(const std::string& key, double value);
     JsonObject& add(const std::string& key, std::optional<double> value);
     JsonObject& add(const std::string& key, const std::string& value);
     JsonObject& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
     JsonObject& add(const std::string& key, long long value);
-    JsonObject& add(const std::string& key, bool value) { return add_raw(key, value ? "true" : "false"); }
+    JsonObject& add(const std::string& key, bool value);
     JsonObject& add(const std::string& key, const JsonObject& value);
-    JsonObject& add_raw(const std::string& key, const std::string& json);
-    std::string str() const;
+    JsonObject& add(const std::string& key, const std::optional<JsonObject>& value);  // null when empty
+    JsonObject& add(const std::string& key, const std::vector<double>& values);
+    std::string str() const;  // one line
 
 private:
-    std::vector<std::pair<std::string, std::string>> items_;
+    struct Value;
+    std::unique_ptr<Value> v_;
 };
-std::string json_array(const std::vector<std::string>& items);
-std::string json_string(const std::string& s);
 std::string format_number(double v);  // shortest round-trip-ish, "null" for non-finite
 std::string show_number(double v);    // for messages: %.10g, and nan, inf, -inf as such
 // InputError(key): "key = value: must be <allowed>", the one form of every range check's message.
