@@ -52,127 +52,151 @@ std::vector<double> wavelengths(const DispersionArgs& a) {
     return v;
 }
 
-void run(const DispersionArgs& a) {
-    const io::Params params = io::load_params(a.params);
-    const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
+// What every output of one invocation is computed from.
+struct Setup {
+    explicit Setup(const DispersionArgs& a);
+    io::Params params;
+    TransportLaws laws;
     dispersion::Options opt;
+    std::unique_ptr<dispersion::DispersionRelation> relation;
+    double factor = 1.0;  // sigma_DEM/sigma_pred with --dem-factor
+    std::vector<double> lambdas;
+    bool replicated = false;  // a calibration's bootstrap replicates give intervals (tables have none)
+};
+
+Setup::Setup(const DispersionArgs& a)
+    : params(io::load_params(a.params)), laws(params.laws(io::laws_form_from_string(a.laws))), lambdas(wavelengths(a)) {
     opt.lag = dispersion::lag_model_from_string(a.lag);
     opt.model = dispersion::model_from_string(a.model);
     opt.method = method_from_string(a.method);
-    const dispersion::DispersionRelation relation(laws, opt);
-    double factor = 1.0;
+    relation = std::make_unique<dispersion::DispersionRelation>(laws, opt);
     if (a.dem_factor) {
-        if (!params.sigma_dem_over_pred)
-            throw InputError(a.params + ": --dem-factor needs [fit] sigma_dem_over_pred in the params file");
+        if (!params.sigma_dem_over_pred) throw InputError(a.params + ": --dem-factor needs [fit] sigma_dem_over_pred in the params file");
         factor = *params.sigma_dem_over_pred;
     }
-    const std::vector<double> lambdas = wavelengths(a);
-    const FlatBedMoments& mom = laws.moments();
-    // A calibration's bootstrap replicates give intervals for the power laws (tables have none).
-    const bool replicated = a.laws == "power-law" && !params.replicates.empty();
+    replicated = a.laws == "power-law" && !params.replicates.empty();
+}
 
-    if (!a.summary || !a.out.empty()) {
-        const PowerLawTransport& p = params.transport;
-        std::ostringstream pl;
-        pl << "mu=" << p.mu << " alpha=" << p.alpha << " l_min=" << p.l_min << " gamma_n=" << p.gamma_n
-           << " gamma_eps=" << p.gamma_eps << " eps_1d=" << p.eps_1d << " gamma_theta=" << p.gamma_theta
-           << " cot_theta_1d=" << p.cot_theta_1d;
-        io::Header h("dispersion");
-        h.add("units", "lambda in d; k in 1/d; sigma in phi0/d; c in phi0 (positive downwind); F = phi^/(phi0 k Z^)")
-            .add("params", a.params)
-            .add("laws", a.laws + (a.laws == "power-law" ? " (" + pl.str() + ")" : ""))
-            .add("lag", a.lag)
-            .add("model", a.model)
-            .add("method", method_name(relation.method()))
-            .add("dem_factor", a.dem_factor ? io::format_number(factor) + " (sigma and c multiplied by sigma_DEM/sigma_pred)" : "none")
-            .add("mean_hop", io::format_number(mom.mean_hop))
-            .add("eps_theta", io::format_number(mom.eps_theta))
-            .add("seed", "none (deterministic)");
-        const dispersion::Band band =
-            replicated ? dispersion::replicate_band(params.replicates, laws.lag_shape(), opt, lambdas) : dispersion::Band{};
-        if (!band.sigma.empty())
-            h.add("band", "sigma_p*, c_p*: percentiles 2.5, 16, 84, 97.5 over the " + std::to_string(params.replicates.size()) +
-                              " bootstrap replicates of [replicates]");
-        std::ostringstream csv;
-        csv << h.render() << "lambda,sigma,c,k,lambda_over_mean_hop,flux_up_re,flux_up_im,flux_down_re,flux_down_im"
-            << (band.sigma.empty() ? "" : ",sigma_p2_5,sigma_p16,sigma_p84,sigma_p97_5,c_p2_5,c_p16,c_p84,c_p97_5") << "\n";
-        for (std::size_t i = 0; i < lambdas.size(); ++i) {
-            const double lambda = lambdas[i];
-            const dispersion::Mode m = relation.at_wavelength(lambda);
-            csv << io::format_number(lambda) << ',' << io::format_number(factor * m.sigma) << ','
-                << io::format_number(factor * m.c) << ',' << io::format_number(m.k) << ','
-                << io::format_number(lambda / mom.mean_hop) << ',' << io::format_number(m.flux_up.real()) << ','
-                << io::format_number(m.flux_up.imag()) << ',' << io::format_number(m.flux_down.real()) << ','
-                << io::format_number(m.flux_down.imag());
-            if (!band.sigma.empty())
-                for (const auto* q : {&band.sigma[i], &band.c[i]})
-                    for (double v : *q) csv << ',' << io::format_number(factor * v);
-            csv << '\n';
-        }
-        if (a.out.empty())
-            std::cout << csv.str();
-        else
-            io::write_atomically(a.out, csv.str());
+io::Header table_header(const DispersionArgs& a, const Setup& s, std::size_t band_replicates) {
+    const PowerLawTransport& p = s.params.transport;
+    std::ostringstream pl;
+    pl << "mu=" << p.mu << " alpha=" << p.alpha << " l_min=" << p.l_min << " gamma_n=" << p.gamma_n << " gamma_eps=" << p.gamma_eps
+       << " eps_1d=" << p.eps_1d << " gamma_theta=" << p.gamma_theta << " cot_theta_1d=" << p.cot_theta_1d;
+    io::Header h("dispersion");
+    h.add("units", "lambda in d; k in 1/d; sigma in phi0/d; c in phi0 (positive downwind); F = phi^/(phi0 k Z^)")
+        .add("params", a.params)
+        .add("laws", a.laws + (a.laws == "power-law" ? " (" + pl.str() + ")" : ""))
+        .add("lag", a.lag)
+        .add("model", a.model)
+        .add("method", method_name(s.relation->method()))
+        .add("dem_factor", a.dem_factor ? io::format_number(s.factor) + " (sigma and c multiplied by sigma_DEM/sigma_pred)" : "none")
+        .add("mean_hop", io::format_number(s.laws.moments().mean_hop))
+        .add("eps_theta", io::format_number(s.laws.moments().eps_theta))
+        .add("seed", "none (deterministic)");
+    if (band_replicates)
+        h.add("band", "sigma_p*, c_p*: percentiles 2.5, 16, 84, 97.5 over the " + std::to_string(band_replicates) +
+                          " bootstrap replicates of [replicates]");
+    return h;
+}
+
+void write_table(const DispersionArgs& a, const Setup& s) {
+    const dispersion::Band band =
+        s.replicated ? dispersion::replicate_band(s.params.replicates, s.laws.lag_shape(), s.opt, s.lambdas) : dispersion::Band{};
+    const bool banded = !band.sigma.empty();
+    std::ostringstream csv;
+    csv << table_header(a, s, banded ? s.params.replicates.size() : 0).render()
+        << "lambda,sigma,c,k,lambda_over_mean_hop,flux_up_re,flux_up_im,flux_down_re,flux_down_im"
+        << (banded ? ",sigma_p2_5,sigma_p16,sigma_p84,sigma_p97_5,c_p2_5,c_p16,c_p84,c_p97_5" : "") << "\n";
+    for (std::size_t i = 0; i < s.lambdas.size(); ++i) {
+        const double lambda = s.lambdas[i];
+        const dispersion::Mode m = s.relation->at_wavelength(lambda);
+        csv << io::format_number(lambda);
+        for (double v : {s.factor * m.sigma, s.factor * m.c, m.k, lambda / s.laws.moments().mean_hop, m.flux_up.real(), m.flux_up.imag(),
+                         m.flux_down.real(), m.flux_down.imag()})
+            csv << ',' << io::format_number(v);
+        if (banded)
+            for (const auto* q : {&band.sigma[i], &band.c[i]})
+                for (double v : *q) csv << ',' << io::format_number(s.factor * v);
+        csv << '\n';
     }
-    if (a.summary) {
-        const dispersion::Summary s = dispersion::summarize(relation);
-        auto scaled = [factor](std::optional<double> v) { return v ? std::optional<double>(*v * factor) : v; };
-        io::JsonObject j;
-        j.add("params", a.params)
-            .add("laws", a.laws)
-            .add("lag", a.lag)
-            .add("model", a.model)
-            .add("method", method_name(relation.method()))
-            .add("dem_factor", factor)
-            .add("mean_hop", s.mean_hop)
-            .add("lambda_max", s.lambda_max)
-            .add("sigma_max", scaled(s.sigma_max))
-            .add("c_at_lambda_max", scaled(s.c_at_lambda_max))
-            .add("lambda_marginal", s.lambda_marginal)
-            .add("eps_theta", s.eps_theta)
-            .add("mean_lag", mom.mean_lag)
-            .add("mean_cot_theta_n", mom.mean_cot_theta_n);
-        // Intervals from a calibration's standard errors, for the power laws only.
-        const auto& fit = params.fit_statistics;
-        const bool has_errors = a.laws == "power-law" && fit.count("mu_stderr") && fit.count("gamma_n_stderr");
-        if (has_errors) {
-            PowerLawTransport e;
-            auto get = [&fit](const char* key) { const auto it = fit.find(key); return it == fit.end() ? 0.0 : it->second; };
-            e.mu = get("mu_stderr");
-            e.alpha = get("alpha_stderr");
-            e.gamma_n = get("gamma_n_stderr");
-            e.gamma_eps = get("gamma_eps_stderr");
-            e.eps_1d = get("eps_1d_stderr");
-            e.gamma_theta = get("gamma_theta_stderr");
-            e.cot_theta_1d = get("cot_theta_1d_stderr");
-            const dispersion::SummaryErrors err = dispersion::propagate_errors(params.transport, e, laws.lag_shape(), opt);
-            j.add("lambda_max_err", err.lambda_max).add("sigma_max_err", scaled(err.sigma_max)).add("c_at_lambda_max_err", scaled(err.c_at_lambda_max));
-        }
-        j.add("errors", has_errors ? "linear propagation of the params file's [fit] *_stderr (independent)"
-                                   : "none: the params file has no [fit] *_stderr (or --laws table)");
-        if (replicated) {
-            const dispersion::SummaryIntervals iv = dispersion::replicate_intervals(params.replicates, laws.lag_shape(), opt);
-            auto pair = [](const std::array<double, 2>& p, double scale) { return std::vector<double>{scale * p[0], scale * p[1]}; };
-            auto entry = [&](const std::optional<dispersion::Interval>& v, double scale) {
-                io::JsonObject o;
-                if (v) o.add("p68", pair(v->p68, scale)).add("p95", pair(v->p95, scale)).add("replicates", static_cast<long long>(v->replicates));
-                return o;
-            };
-            io::JsonObject intervals;
-            intervals.add("lambda_max", entry(iv.lambda_max, 1.0))
-                .add("sigma_max", entry(iv.sigma_max, factor))
-                .add("c_at_lambda_max", entry(iv.c_at_lambda_max, factor))
-                .add("lambda_marginal", entry(iv.lambda_marginal, 1.0))
-                .add("replicates", static_cast<long long>(iv.replicates));
-            j.add("intervals", intervals);
-        } else {
-            j.add("intervals", std::optional<io::JsonObject>());
-        }
-        j.add("intervals_from", replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
-                                           : "none: the params file has no [replicates] (Table M1 files, --laws table)")
-            .add("version", io::version());
-        std::cout << j.str() << "\n";
-    }
+    if (a.out.empty())
+        std::cout << csv.str();
+    else
+        io::write_atomically(a.out, csv.str());
+}
+
+// Linear propagation of a calibration's [fit] *_stderr, for the power laws only.
+bool add_errors(const DispersionArgs& a, const Setup& s, io::JsonObject& j) {
+    const auto& fit = s.params.fit_statistics;
+    if (a.laws != "power-law" || !fit.count("mu_stderr") || !fit.count("gamma_n_stderr")) return false;
+    auto get = [&fit](const char* key) { const auto it = fit.find(key); return it == fit.end() ? 0.0 : it->second; };
+    PowerLawTransport e;
+    e.mu = get("mu_stderr");
+    e.alpha = get("alpha_stderr");
+    e.gamma_n = get("gamma_n_stderr");
+    e.gamma_eps = get("gamma_eps_stderr");
+    e.eps_1d = get("eps_1d_stderr");
+    e.gamma_theta = get("gamma_theta_stderr");
+    e.cot_theta_1d = get("cot_theta_1d_stderr");
+    const dispersion::SummaryErrors err = dispersion::propagate_errors(s.params.transport, e, s.laws.lag_shape(), s.opt);
+    const double f = s.factor;
+    j.add("lambda_max_err", err.lambda_max).add("sigma_max_err", err.sigma_max ? std::optional(f * *err.sigma_max) : std::nullopt);
+    j.add("c_at_lambda_max_err", err.c_at_lambda_max ? std::optional(f * *err.c_at_lambda_max) : std::nullopt);
+    return true;
+}
+
+// Percentiles over a calibration's bootstrap replicates.
+io::JsonObject intervals(const Setup& s) {
+    const dispersion::SummaryIntervals iv = dispersion::replicate_intervals(s.params.replicates, s.laws.lag_shape(), s.opt);
+    auto entry = [](const std::optional<dispersion::Interval>& v, double scale) {
+        io::JsonObject o;
+        if (v)
+            o.add("p68", std::vector<double>{scale * v->p68[0], scale * v->p68[1]})
+                .add("p95", std::vector<double>{scale * v->p95[0], scale * v->p95[1]})
+                .add("replicates", static_cast<long long>(v->replicates));
+        return o;
+    };
+    io::JsonObject o;
+    o.add("lambda_max", entry(iv.lambda_max, 1.0))
+        .add("sigma_max", entry(iv.sigma_max, s.factor))
+        .add("c_at_lambda_max", entry(iv.c_at_lambda_max, s.factor))
+        .add("lambda_marginal", entry(iv.lambda_marginal, 1.0))
+        .add("replicates", static_cast<long long>(iv.replicates));
+    return o;
+}
+
+void print_summary(const DispersionArgs& a, const Setup& s) {
+    const dispersion::Summary sum = dispersion::summarize(*s.relation);
+    auto scaled = [&s](std::optional<double> v) { return v ? std::optional<double>(*v * s.factor) : v; };
+    io::JsonObject j;
+    j.add("params", a.params)
+        .add("laws", a.laws)
+        .add("lag", a.lag)
+        .add("model", a.model)
+        .add("method", method_name(s.relation->method()))
+        .add("dem_factor", s.factor)
+        .add("mean_hop", sum.mean_hop)
+        .add("lambda_max", sum.lambda_max)
+        .add("sigma_max", scaled(sum.sigma_max))
+        .add("c_at_lambda_max", scaled(sum.c_at_lambda_max))
+        .add("lambda_marginal", sum.lambda_marginal)
+        .add("eps_theta", sum.eps_theta)
+        .add("mean_lag", s.laws.moments().mean_lag)
+        .add("mean_cot_theta_n", s.laws.moments().mean_cot_theta_n);
+    const bool has_errors = add_errors(a, s, j);
+    j.add("errors", has_errors ? "linear propagation of the params file's [fit] *_stderr (independent)"
+                               : "none: the params file has no [fit] *_stderr (or --laws table)");
+    j.add("intervals", s.replicated ? std::optional<io::JsonObject>(intervals(s)) : std::nullopt)
+        .add("intervals_from", s.replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
+                                            : "none: the params file has no [replicates] (Table M1 files, --laws table)")
+        .add("version", io::version());
+    std::cout << j.str() << "\n";
+}
+
+void run(const DispersionArgs& a) {
+    const Setup s(a);
+    if (!a.summary || !a.out.empty()) write_table(a, s);
+    if (a.summary) print_summary(a, s);
 }
 
 }  // namespace
