@@ -46,21 +46,9 @@ Distribution& distribution() {
 
 namespace {
 
-void run(const SweepArgs& a) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const io::Params base = io::load_params(a.params);
-    std::vector<sweep::Axis> axes;
-    for (const std::string& v : a.vary) {
-        axes.push_back(sweep::parse_axis(v));
-        base.get_number(axes.back().key);  // unknown key -> InputError
-    }
-    const sweep::Grid grid(axes);
-    // Per point: its row text, the parsed values and the journal line (about 1 KiB in all).
-    io::require_memory("--vary", 1024.0 * static_cast<double>(grid.size()), "a sweep of " + std::to_string(grid.size()) + " points");
+sweep::EngineSpec engine_for(const SweepArgs& a) {
     if (a.engine != "analytic" && a.engine != "splash")
         throw InputError("--engine", "--engine " + a.engine + ": allowed are analytic, splash");
-    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads " + std::to_string(a.threads) + ": need 1..1024");
-
     dispersion::Options opt;
     opt.lag = dispersion::lag_model_from_string(a.lag);
     opt.model = dispersion::model_from_string(a.model);
@@ -76,17 +64,14 @@ void run(const SweepArgs& a) {
     sp.settings.resolution.quantum = a.quantum;
     sp.settings.seed = a.seed;
     if (a.members < 2) throw InputError("--members", "--members must be >= 2");
-    const sweep::EngineSpec engine = a.engine == "analytic" ? sweep::analytic_engine(form, opt, range) : sweep::splash_engine(form, sp);
+    return a.engine == "analytic" ? sweep::analytic_engine(form, opt, range) : sweep::splash_engine(form, sp);
+}
 
-    const Distribution& dist = distribution();
-    // Rank 0 owns the directory (and its lock); the other ranks of the same run write their own
-    // checkpoints beside it.
-    io::OutputLock lock;
-    if (dist.rank == 0) lock = io::prepare_output_directory(a.out);
-    else std::filesystem::create_directories(a.out);
+// The checkpoint is keyed by everything that changes a row: a resumed sweep with other settings is refused.
+sweep::RunOptions run_options(const SweepArgs& a, const Distribution& dist) {
     std::ostringstream config;
-    config << read_text_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed << "|laws=" << a.laws << "|lag=" << a.lag
-           << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
+    config << read_text_file(a.params) << "|engine=" << a.engine << "|members=" << a.members << "|q=" << a.quantum << "|seed=" << a.seed
+           << "|laws=" << a.laws << "|lag=" << a.lag << "|model=" << a.model << "|range=" << a.lambda_min << ":" << a.lambda_max;
     for (const auto& v : a.vary) config << "|vary=" << v;
     sweep::RunOptions ro;
     ro.threads = a.threads;
@@ -97,6 +82,76 @@ void run(const SweepArgs& a) {
     ro.stop_after = a.stop_after;
     ro.force = a.force;
     ro.progress = dist.rank == 0;
+    return ro;
+}
+
+void write_csv(const SweepArgs& a, const std::vector<sweep::Axis>& axes, const sweep::EngineSpec& engine, const sweep::Rows& rows,
+               const std::string& fingerprint) {
+    std::string axes_text, columns;
+    for (const auto& ax : axes) {
+        if (!axes_text.empty()) axes_text += "; ";
+        axes_text += ax.key + " from " + sweep::csv_number(ax.start) + " to " + sweep::csv_number(ax.stop) + (ax.log ? " (log, " : " (lin, ") +
+                     std::to_string(ax.count) + " points)";
+        columns += ax.key + ",";
+    }
+    for (std::size_t j = 0; j < engine.columns.size(); ++j) columns += (j ? "," : "") + engine.columns[j];
+    io::Header h("sweep");
+    h.add("units", "lengths (mean_hop, lambda_max, lambda_marginal, eps_theta) in d; sigma_max in phi0/d; c_at_lambda_max in phi0")
+        .add("params", a.params)
+        .add("axes", axes_text)
+        .add("engine", a.engine + " (laws " + a.laws + ", lag " + a.lag + ", model " + a.model + ")")
+        .add("search", "lambda in [" + sweep::csv_number(a.lambda_min) + ", " + sweep::csv_number(a.lambda_max) + "] d; nan = no interior maximum")
+        .add("seed", a.engine == "splash" ? std::to_string(a.seed) + " (splash: " + std::to_string(a.members) + " members per wavelength, quantum " +
+                                                io::format_number(a.quantum) + ")"
+                                          : std::string("none (deterministic)"))
+        .add("fingerprint", fingerprint);
+    std::string csv = h.render() + columns + "\n";
+    for (const auto& r : rows.text) csv += r + "\n";
+    io::write_atomically(a.out + "/sweep.csv", csv);
+}
+
+std::optional<io::JsonObject> fit_json(const std::optional<sweep::PowerLawFit>& f) {
+    if (!f) return std::nullopt;
+    io::JsonObject o;
+    o.add("amplitude", f->amplitude).add("mean_hop_critical", f->mean_hop_critical).add("exponent", f->exponent).add("rms", f->rms);
+    return o;
+}
+
+// Along one axis that moves <l>: where c(lambda_max) changes sign (columns 1 and 4 of every engine's rows).
+std::optional<io::JsonObject> critical_hop(const sweep::Rows& rows) {
+    std::vector<double> hop, speed;
+    for (const auto& v : rows.values) {
+        hop.push_back(v[1]);
+        speed.push_back(v[4]);
+    }
+    if (!(hop.size() > 1 && std::abs(hop.back() - hop.front()) > 1e-9 * std::abs(hop.front()))) return std::nullopt;
+    const sweep::CriticalHop ch = sweep::find_critical_hop(hop, speed);
+    io::JsonObject o;
+    o.add("mean_hop_critical", ch.mean_hop_critical).add("fit", fit_json(ch.free_exponent)).add("fit_exponent_2_5", fit_json(ch.fixed_exponent));
+    return o;
+}
+
+void run(const SweepArgs& a) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const io::Params base = io::load_params(a.params);
+    std::vector<sweep::Axis> axes;
+    for (const std::string& v : a.vary) {
+        axes.push_back(sweep::parse_axis(v));
+        base.get_number(axes.back().key);  // unknown key -> InputError
+    }
+    const sweep::Grid grid(axes);
+    // Per point: its row text, the parsed values and the journal line (about 1 KiB in all).
+    io::require_memory("--vary", 1024.0 * static_cast<double>(grid.size()), "a sweep of " + std::to_string(grid.size()) + " points");
+    const sweep::EngineSpec engine = engine_for(a);
+    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads " + std::to_string(a.threads) + ": need 1..1024");
+
+    const Distribution& dist = distribution();
+    // Rank 0 owns the directory (and its lock); the other ranks of the same run write their own
+    // checkpoints beside it.
+    io::OutputLock lock;
+    if (dist.rank == 0) lock = io::prepare_output_directory(a.out);
+    else std::filesystem::create_directories(a.out);
+    const sweep::RunOptions ro = run_options(a, dist);
     sweep::Rows rows = sweep::run(grid, base, engine.columns.size(), engine.evaluate, ro);
     if (dist.size > 1) {
         dist.gather(rows.text);
@@ -104,58 +159,13 @@ void run(const SweepArgs& a) {
         if (dist.rank != 0) return;
         sweep::parse_values(rows);
     }
-
-    std::string axes_text, columns;
-    for (const auto& ax : axes) {
-        if (!axes_text.empty()) axes_text += "; ";
-        axes_text += ax.key + " from " + sweep::csv_number(ax.start) + " to " +
-                     sweep::csv_number(ax.stop) + (ax.log ? " (log, " : " (lin, ") + std::to_string(ax.count) + " points)";
-        columns += ax.key + ",";
-    }
-    for (std::size_t j = 0; j < engine.columns.size(); ++j) {
-        if (j) columns += ',';
-        columns += engine.columns[j];
-    }
-    io::Header h("sweep");
-    h.add("units", "lengths (mean_hop, lambda_max, lambda_marginal, eps_theta) in d; sigma_max in phi0/d; c_at_lambda_max in phi0")
-        .add("params", a.params)
-        .add("axes", axes_text)
-        .add("engine", a.engine + " (laws " + a.laws + ", lag " + a.lag + ", model " + a.model + ")")
-        .add("search", "lambda in [" + sweep::csv_number(a.lambda_min) + ", " + sweep::csv_number(a.lambda_max) + "] d; nan = no interior maximum")
-        .add("seed", a.engine == "splash" ? std::to_string(a.seed) + " (splash: " + std::to_string(a.members) +
-                                                " members per wavelength, quantum " + io::format_number(a.quantum) + ")"
-                                          : std::string("none (deterministic)"))
-        .add("fingerprint", ro.fingerprint);
-    std::string csv = h.render() + columns + "\n";
-    for (const auto& r : rows.text) csv += r + "\n";
-    io::write_atomically(a.out + "/sweep.csv", csv);
+    write_csv(a, axes, engine, rows, ro.fingerprint);
 
     io::JsonObject j;
     j.add("points", static_cast<long long>(grid.size())).add("engine", a.engine).add("csv", a.out + "/sweep.csv");
-    std::optional<double> critical;
-    if (axes.size() == 1) {
-        std::vector<double> hop, speed;
-        for (const auto& v : rows.values) {
-            hop.push_back(v[1]);
-            speed.push_back(v[4]);
-        }
-        const bool moves_hop = hop.size() > 1 && std::abs(hop.back() - hop.front()) > 1e-9 * std::abs(hop.front());
-        if (moves_hop) {
-            const sweep::CriticalHop ch = sweep::find_critical_hop(hop, speed);
-            critical = ch.mean_hop_critical;
-            auto fit_json = [](const std::optional<sweep::PowerLawFit>& f) {
-                if (!f) return std::optional<io::JsonObject>();
-                io::JsonObject o;
-                o.add("amplitude", f->amplitude).add("mean_hop_critical", f->mean_hop_critical).add("exponent", f->exponent).add("rms", f->rms);
-                return std::optional<io::JsonObject>(o);
-            };
-            j.add("mean_hop_critical", critical);
-            j.add("fit", fit_json(ch.free_exponent));
-            j.add("fit_exponent_2_5", fit_json(ch.fixed_exponent));
-            io::JsonObject fits;
-            fits.add("mean_hop_critical", critical).add("fit", fit_json(ch.free_exponent)).add("fit_exponent_2_5", fit_json(ch.fixed_exponent));
-            io::write_atomically(a.out + "/critical_hop.json", fits.str() + "\n");
-        }
+    if (const auto critical = axes.size() == 1 ? critical_hop(rows) : std::nullopt) {
+        io::write_atomically(a.out + "/critical_hop.json", critical->str() + "\n");
+        j.merge(*critical);
     }
     j.add("elapsed_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     j.add("threads", static_cast<long long>(a.threads));

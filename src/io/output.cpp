@@ -185,6 +185,11 @@ JsonObject& JsonObject::add(const std::string& key, const std::vector<double>& v
     return *this;
 }
 
+JsonObject& JsonObject::merge(const JsonObject& other) {
+    for (const auto& [key, value] : other.v_->json.items()) v_->json[key] = value;
+    return *this;
+}
+
 // Invalid UTF-8 (a path in a foreign encoding) is replaced, not thrown.
 std::string JsonObject::str() const { return v_->json.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace); }
 

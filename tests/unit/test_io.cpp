@@ -139,6 +139,11 @@ TEST(Json, KeysInOrderNonFiniteAsNullNestedAndEscaped) {
     copy.add("zeta", 1e-300);  // a repeated key replaces the value in place
     EXPECT_EQ(copy.str().substr(0, 18), R"({"zeta":1e-300,"al)");
     EXPECT_EQ(j.str().substr(0, 13), R"({"zeta":0.25,)");
+    JsonObject tail;
+    tail.add("ok", false).add("last", 2.0);
+    j.merge(tail);
+    EXPECT_NE(j.str().find(R"("ok":false,"path")"), std::string::npos);
+    EXPECT_EQ(j.str().substr(j.str().size() - 23), R"("none":null,"last":2.0})");
 }
 
 }  // namespace
