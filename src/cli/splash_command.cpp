@@ -83,10 +83,8 @@ void write_fluxes(const SplashArgs& a, const splash::Settings& s, const splash::
     io::write_atomically(a.out + "/fluxes.csv", csv.str());
 }
 
-void run(const SplashArgs& a) {
+void check(const SplashArgs& a) {
     if (a.out.empty() && !a.summary) throw InputError("--out", "nothing would be written: give --out DIR, --summary, or both");
-    const io::Params params = io::load_params(a.params);
-    const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
     if (a.lambda < 0 || !std::isfinite(a.lambda))
         throw InputError("--lambda", "--lambda " + io::show_number(a.lambda) + ": lambda must be a finite wavelength > 0 (d)");
     const int modes = (a.lambda > 0) + a.flat;
@@ -101,7 +99,9 @@ void run(const SplashArgs& a) {
                                          io::show_number(a.dx) + ")");
     if (a.threads < 1 || a.threads > 1024) throw InputError("--threads", "--threads must lie in [1, 1024]");
     splash::check_bed_refresh(a.bed_refresh);  // before any member starts
+}
 
+splash::Settings settings_of(const SplashArgs& a) {
     splash::Settings s;
     s.resolution.dx = a.dx;
     s.resolution.quantum = a.quantum;
@@ -111,92 +111,122 @@ void run(const SplashArgs& a) {
     s.repose_slope = a.repose_slope;
     s.bed_refresh = a.bed_refresh;
     s.seed = a.seed;
+    return s;
+}
 
+// Keys the checkpoint: a resumed run with other settings is refused.
+std::string fingerprint_of(const SplashArgs& a) {
     std::ostringstream config;
-    config << read_text_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat
-           << "|frozen=" << a.frozen << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length
-           << "|dx=" << a.dx << "|q=" << a.quantum << "|surface=" << a.surface << "|window=" << a.window
-           << "|density=" << a.flight_density << "|members=" << a.members << "|target=" << a.target_error << "|max_members=" << a.max_members
-           << "|antithetic=" << a.antithetic << "|snapshots=" << a.snapshots
-           << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope << "|refresh=" << a.bed_refresh;
-    const std::string fingerprint = io::fnv1a_hex(config.str());
+    config << read_text_file(a.params) << "|laws=" << a.laws << "|lambda=" << a.lambda << "|flat=" << a.flat << "|frozen=" << a.frozen
+           << "|slope=" << a.slope << "|duration=" << a.duration << "|length=" << a.length << "|dx=" << a.dx << "|q=" << a.quantum
+           << "|surface=" << a.surface << "|window=" << a.window << "|density=" << a.flight_density << "|members=" << a.members
+           << "|target=" << a.target_error << "|max_members=" << a.max_members << "|antithetic=" << a.antithetic
+           << "|snapshots=" << a.snapshots << "|events=" << a.events << "|seed=" << a.seed << "|repose=" << a.repose_slope
+           << "|refresh=" << a.bed_refresh;
+    return io::fnv1a_hex(config.str());
+}
+
+// What every mode of the command needs.
+struct Context {
+    const SplashArgs& a;
+    TransportLaws laws;
+    splash::Settings settings;
+    std::string checkpoint, fingerprint;
+    dispersion::DispersionRelation theory;
+};
+
+void run_frozen(Context& c, io::JsonObject& j) {
+    const SplashArgs& a = c.a;
+    c.settings.length = a.length > 0 ? a.length : 1000;
+    const auto f = splash::measure_flux_modulation(c.laws, c.settings, a.lambda, a.slope, static_cast<std::uint64_t>(a.events));
+    const auto m = c.theory.at_wavelength(a.lambda);
+    j.add("lambda", a.lambda)
+        .add("flux_down_re", f.flux_down.real()).add("flux_down_im", f.flux_down.imag()).add("flux_down_err", f.flux_down_err)
+        .add("flux_up_re", f.flux_up.real()).add("flux_up_im", f.flux_up.imag()).add("flux_up_err", f.flux_up_err)
+        .add("theory_flux_down_re", m.flux_down.real()).add("theory_flux_down_im", m.flux_down.imag())
+        .add("theory_flux_up_re", m.flux_up.real()).add("theory_flux_up_im", m.flux_up.imag())
+        .add("events", static_cast<long long>(f.events));
+    if (!a.out.empty()) write_fluxes(a, c.settings, f, m);
+}
+
+void write_growth(const SplashArgs& a, const splash::Settings& s, const splash::GrowthResult& r) {
+    io::Header h("splash growth");
+    h.add("units", "sigma in phi0/d; c in phi0; time in d/phi0; lengths in d")
+        .add("params", a.params)
+        .add("lambda", io::format_number(a.lambda))
+        .add("resolution", describe(a, s))
+        .add("slope", io::format_number(a.slope))
+        .add("duration", io::format_number(r.duration))
+        .add("seed", std::to_string(a.seed));
+    std::ostringstream csv;
+    csv << h.render() << "member,sigma,c,final_slope,events\n";
+    for (std::size_t i = 0; i < r.members.size(); ++i)
+        csv << i << ',' << io::format_number(r.members[i].sigma) << ',' << io::format_number(r.members[i].c) << ','
+            << io::format_number(r.members[i].final_slope) << ',' << r.members[i].events << '\n';
+    io::write_atomically(a.out + "/growth.csv", csv.str());
+}
+
+void run_growth(const Context& c, io::JsonObject& j) {
+    const SplashArgs& a = c.a;
+    splash::GrowthOptions o;
+    o.lambda = a.lambda;
+    o.members = a.members;
+    o.target_error = a.target_error;
+    o.max_members = a.max_members;
+    o.slope = a.slope;
+    o.antithetic = a.antithetic;
+    o.duration = a.duration;
+    if (a.length > 0) o.min_length = a.length;
+    o.settings = c.settings;
+    o.threads = a.threads;
+    o.checkpoint = c.checkpoint;
+    o.fingerprint = c.fingerprint;
+    o.force = a.force;
+    o.progress = true;
+    const splash::GrowthResult r = splash::measure_growth(c.laws, o);
+    const auto m = c.theory.at_wavelength(a.lambda);
+    j.add("lambda", a.lambda).add("sigma", r.sigma).add("sigma_err", r.sigma_err).add("c", r.c).add("c_err", r.c_err)
+        .add("sigma_theory", m.sigma).add("c_theory", m.c)
+        .add("members", static_cast<long long>(r.members.size())).add("sigma_err_target", r.target)
+        .add("target_reached", r.target_reached).add("antithetic", a.antithetic).add("length", r.length).add("duration", r.duration)
+        .add("amplitude", r.amplitude).add("slope", a.slope).add("events", static_cast<long long>(r.events));
+    if (!a.out.empty()) write_growth(a, c.settings, r);
+}
+
+void run_flat(Context& c, io::JsonObject& j) {
+    const SplashArgs& a = c.a;
+    const auto sum = dispersion::summarize(c.theory);
+    c.settings.length = a.length > 0 ? a.length : 4096;
+    splash::EmergenceOptions o;
+    o.settings = c.settings;
+    o.duration = a.duration;
+    o.snapshots = a.snapshots;
+    o.checkpoint = c.checkpoint;
+    o.fingerprint = c.fingerprint;
+    o.force = a.force;
+    o.progress = true;
+    o.stop_after = a.stop_after;
+    splash::EmergenceResult r = splash::run_emergence(c.laws, o);
+    if (!a.out.empty()) write_emergence(a, c.settings, r);
+    j.add("lambda_emergent", r.lambda_emergent).add("c_emergent", r.c_emergent)
+        .add("lambda_max_theory", sum.lambda_max).add("c_at_lambda_max_theory", sum.c_at_lambda_max)
+        .add("length", c.settings.length).add("duration", r.duration).add("events", static_cast<long long>(r.events));
+    if (!a.out.empty()) j.add("netcdf", a.out + "/spacetime.nc");
+}
+
+void run(const SplashArgs& a) {
+    check(a);
+    const io::Params params = io::load_params(a.params);
+    const TransportLaws laws = params.laws(io::laws_form_from_string(a.laws));
     io::OutputLock lock;
     if (!a.out.empty()) lock = io::prepare_output_directory(a.out);
     const std::string checkpoint = !a.checkpoint.empty() ? a.checkpoint : (a.out.empty() ? "" : a.out + "/splash.checkpoint");
-    const auto rel = splash::matching_theory(laws);
-
+    Context c{a, laws, settings_of(a), checkpoint, fingerprint_of(a), splash::matching_theory(laws)};
     io::JsonObject j;
     j.add("params", a.params).add("seed", static_cast<long long>(a.seed)).add("version", io::version());
-
-    if (a.frozen) {
-        s.length = a.length > 0 ? a.length : 1000;
-        const auto f = splash::measure_flux_modulation(laws, s, a.lambda, a.slope, static_cast<std::uint64_t>(a.events));
-        const auto m = rel.at_wavelength(a.lambda);
-        j.add("lambda", a.lambda)
-            .add("flux_down_re", f.flux_down.real()).add("flux_down_im", f.flux_down.imag()).add("flux_down_err", f.flux_down_err)
-            .add("flux_up_re", f.flux_up.real()).add("flux_up_im", f.flux_up.imag()).add("flux_up_err", f.flux_up_err)
-            .add("theory_flux_down_re", m.flux_down.real()).add("theory_flux_down_im", m.flux_down.imag())
-            .add("theory_flux_up_re", m.flux_up.real()).add("theory_flux_up_im", m.flux_up.imag())
-            .add("events", static_cast<long long>(f.events));
-        if (!a.out.empty()) write_fluxes(a, s, f, m);
-    } else if (a.lambda > 0) {
-        splash::GrowthOptions o;
-        o.lambda = a.lambda;
-        o.members = a.members;
-        o.target_error = a.target_error;
-        o.max_members = a.max_members;
-        o.slope = a.slope;
-        o.antithetic = a.antithetic;
-        o.duration = a.duration;
-        if (a.length > 0) o.min_length = a.length;
-        o.settings = s;
-        o.threads = a.threads;
-        o.checkpoint = checkpoint;
-        o.fingerprint = fingerprint;
-        o.force = a.force;
-        o.progress = true;
-        const splash::GrowthResult r = splash::measure_growth(laws, o);
-        const auto m = rel.at_wavelength(a.lambda);
-        j.add("lambda", a.lambda).add("sigma", r.sigma).add("sigma_err", r.sigma_err).add("c", r.c).add("c_err", r.c_err)
-            .add("sigma_theory", m.sigma).add("c_theory", m.c)
-            .add("members", static_cast<long long>(r.members.size())).add("sigma_err_target", r.target)
-            .add("target_reached", r.target_reached).add("antithetic", a.antithetic).add("length", r.length).add("duration", r.duration)
-            .add("amplitude", r.amplitude).add("slope", a.slope).add("events", static_cast<long long>(r.events));
-        if (!a.out.empty()) {
-            io::Header h("splash growth");
-            h.add("units", "sigma in phi0/d; c in phi0; time in d/phi0; lengths in d")
-                .add("params", a.params)
-                .add("lambda", io::format_number(a.lambda))
-                .add("resolution", describe(a, s))
-                .add("slope", io::format_number(a.slope))
-                .add("duration", io::format_number(r.duration))
-                .add("seed", std::to_string(a.seed));
-            std::ostringstream csv;
-            csv << h.render() << "member,sigma,c,final_slope,events\n";
-            for (std::size_t i = 0; i < r.members.size(); ++i)
-                csv << i << ',' << io::format_number(r.members[i].sigma) << ',' << io::format_number(r.members[i].c) << ','
-                    << io::format_number(r.members[i].final_slope) << ',' << r.members[i].events << '\n';
-            io::write_atomically(a.out + "/growth.csv", csv.str());
-        }
-    } else {
-        const auto sum = dispersion::summarize(rel);
-        s.length = a.length > 0 ? a.length : 4096;
-        splash::EmergenceOptions o;
-        o.settings = s;
-        o.duration = a.duration;
-        o.snapshots = a.snapshots;
-        o.checkpoint = checkpoint;
-        o.fingerprint = fingerprint;
-        o.force = a.force;
-        o.progress = true;
-        o.stop_after = a.stop_after;
-        splash::EmergenceResult r = splash::run_emergence(laws, o);
-        if (!a.out.empty()) write_emergence(a, s, r);
-        j.add("lambda_emergent", r.lambda_emergent).add("c_emergent", r.c_emergent)
-            .add("lambda_max_theory", sum.lambda_max).add("c_at_lambda_max_theory", sum.c_at_lambda_max)
-            .add("length", s.length).add("duration", r.duration).add("events", static_cast<long long>(r.events));
-        if (!a.out.empty()) j.add("netcdf", a.out + "/spacetime.nc");
-    }
+    if (a.frozen) run_frozen(c, j);
+    else if (a.lambda > 0) run_growth(c, j);
+    else run_flat(c, j);
     if (a.summary) std::cout << j.str() << "\n";
 }
 
