@@ -34,110 +34,107 @@ int mode_number(const io::SpaceTime& s, double wavelength, const std::string& pa
     return static_cast<int>(std::lround(n));
 }
 
+// Every run's mode fit and, with --events, its flux modulations, in the order of --surface.
+struct Measured {
+    std::vector<dem::ModeFit> fits;
+    std::vector<dem::FluxModulations> modulations;
+    std::vector<double> impact_rate;  // impacts per d per sqrt(d/g) in the fit window
+    std::ostringstream series;        // the CSV rows of Z^(t)
+};
+
+void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
+    const double k = 2 * M_PI / a.wavelength;
+    const io::SpaceTime s = io::read_spacetime(a.surfaces[r]);
+    if (s.x.size() < 8) throw InputError("--surface", a.surfaces[r] + ": fewer than 8 cells");
+    const int n = mode_number(s, a.wavelength, a.surfaces[r]);
+    const dem::ModeSeries m = dem::mode_series(s, n);
+    const std::size_t half = s.x.size() / 2;
+    const auto harmonic = [&](int h) { return static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{}; };
+    const dem::ModeSeries m2 = harmonic(2), m3 = harmonic(3);
+    for (std::size_t j = 0; j < m.t.size(); ++j)
+        out.series << r << ',' << io::format_number(m.t[j]) << ',' << io::format_number(m.mode[j].real()) << ','
+                   << io::format_number(m.mode[j].imag()) << ',' << (m2.t.empty() ? std::string("nan") : io::format_number(std::abs(m2.mode[j])))
+                   << ',' << (m3.t.empty() ? std::string("nan") : io::format_number(std::abs(m3.mode[j]))) << '\n';
+    try {
+        out.fits.push_back(dem::fit_mode(m, k, a.window));
+    } catch (const InputError& e) {
+        throw InputError("--surface", a.surfaces[r] + ": " + e.what());
+    }
+    if (a.events.empty()) return;
+    const calibrate::EventLog log = calibrate::read_event_log(a.events[r]);
+    const dem::ModeFit& fit = out.fits.back();
+    out.modulations.push_back(dem::flux_modulations(log, m, k, fit.t_begin, fit.t_end, a.hop_bins));
+    out.impact_rate.push_back(static_cast<double>(out.modulations.back().impacts.events) /
+                              (log.length * std::max(fit.t_end - fit.t_begin, 1e-300)));
+}
+
+void write_series(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured& m) {
+    io::Header h("growth");
+    h.add("content", "complex amplitude Z^(t) of the mode lambda = " + io::format_number(a.wavelength) + " d (|Z^| of 2k and 3k) per run")
+        .add("units", "t in sqrt(d/g); Z^ in d, (2/N) sum Z_i e^{-i k x_i}")
+        .add("fit", "sigma = " + io::format_number(e.sigma) + " +- " + io::format_number(e.sigma_err) + " 1/sqrt(d/g), c = " +
+                        io::format_number(e.c) + " +- " + io::format_number(e.c_err) + " sqrt(g d), errors " +
+                        (e.errors_from_runs ? "from the scatter of the runs" : "of the single run's fit"))
+        .add("command", a.command);
+    for (std::size_t r = 0; r < a.surfaces.size(); ++r) h.add("run " + std::to_string(r), a.surfaces[r]);
+    io::write_atomically(a.out, h.render() + "run,t,re_k,im_k,abs_2k,abs_3k\n" + m.series.str());
+}
+
+void print_summary(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured& m) {
+    io::JsonObject j;
+    j.add("version", io::version()).add("lambda", a.wavelength).add("runs", static_cast<long long>(m.fits.size()))
+        .add("sigma", e.sigma).add("sigma_err", e.sigma_err).add("c", e.c).add("c_err", e.c_err)
+        .add("errors_from_runs", e.errors_from_runs)
+        .add("t_begin", m.fits.front().t_begin).add("t_end", m.fits.front().t_end).add("points", static_cast<long long>(m.fits.front().points));
+    if (a.phi0 > 0)
+        j.add("phi0", a.phi0).add("sigma_phi0", e.sigma / a.phi0).add("sigma_phi0_err", e.sigma_err / a.phi0)
+            .add("c_phi0", e.c / a.phi0).add("c_phi0_err", e.c_err / a.phi0);
+    if (!m.modulations.empty()) {
+        const dem::Modulation fd = dem::mean_modulation(m.modulations, &dem::FluxModulations::impacts);
+        const dem::Modulation fu = dem::mean_modulation(m.modulations, &dem::FluxModulations::liftoffs);
+        double rate = 0;
+        for (double v : m.impact_rate) rate += v / static_cast<double>(m.impact_rate.size());
+        j.add("F_down_re", fd.value.real()).add("F_down_im", fd.value.imag()).add("F_down_err", fd.err)
+            .add("F_up_re", fu.value.real()).add("F_up_im", fu.value.imag()).add("F_up_err", fu.err)
+            .add("impact_rate", rate);
+    }
+    std::cout << j.str() << "\n";
+}
+
+void write_modulations(const GrowthArgs& a, const std::vector<dem::FluxModulations>& modulations) {
+    std::ostringstream csv;
+    csv << io::Header("growth")
+               .add("content", "impact-flux amplification A(l) = R + iS per hop length (psi^(l) = psi0(l) A(l) k Z^), and F_down, F_up "
+                               "(phi^ = phi0 F k Z^), each run over its fit window, for lambda = " + io::format_number(a.wavelength) + " d")
+               .add("units", "l in d; A, F dimensionless; err: standard error of each component")
+               .add("command", a.command)
+               .render()
+        << "run,what,l_lo,l_hi,events,re,im,err\n";
+    for (std::size_t r = 0; r < modulations.size(); ++r) {
+        const dem::FluxModulations& f = modulations[r];
+        auto row = [&](const std::string& what, double lo, double hi, const dem::Modulation& m) {
+            csv << r << ',' << what << ',' << io::format_number(lo) << ',' << io::format_number(hi) << ',' << m.events << ','
+                << io::format_number(m.value.real()) << ',' << io::format_number(m.value.imag()) << ',' << io::format_number(m.err) << '\n';
+        };
+        row("F_down", 0, 0, f.impacts);
+        row("F_up", 0, 0, f.liftoffs);
+        for (std::size_t b = 0; b < f.by_hop.size(); ++b) row("A", f.hop_lo[b], f.hop_hi[b], f.by_hop[b]);
+    }
+    io::write_atomically(a.modulation_out, csv.str());
+}
+
 void run(GrowthArgs& a) {
     if (a.out.empty() && !a.summary) throw InputError("--out", "nothing would be written: give --out FILE, --summary, or both");
     if (!(a.phi0 >= 0) || !std::isfinite(a.phi0)) throw InputError("--phi0", "--phi0 must be >= 0 (0 = no normalisation)");
     if (!a.events.empty() && a.events.size() != a.surfaces.size())
         throw InputError("--events", "--events: give one event log per --surface (" + std::to_string(a.surfaces.size()) + "), in the same order");
     if (!a.modulation_out.empty() && a.events.empty()) throw InputError("--modulation-out", "--modulation-out needs --events");
-    const double k = 2 * M_PI / a.wavelength;
-    std::vector<dem::ModeFit> fits;
-    std::vector<dem::FluxModulations> modulations;
-    std::vector<double> impact_rate;  // impacts per d per sqrt(d/g) in the fit window
-    std::ostringstream series;
-    series << "run,t,re_k,im_k,abs_2k,abs_3k\n";
-    for (std::size_t r = 0; r < a.surfaces.size(); ++r) {
-        const io::SpaceTime s = io::read_spacetime(a.surfaces[r]);
-        if (s.x.size() < 8) throw InputError("--surface", a.surfaces[r] + ": fewer than 8 cells");
-        const int n = mode_number(s, a.wavelength, a.surfaces[r]);
-        const dem::ModeSeries m = dem::mode_series(s, n);
-        const std::size_t half = s.x.size() / 2;
-        const auto harmonic = [&](int h) { return static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{}; };
-        const dem::ModeSeries m2 = harmonic(2), m3 = harmonic(3);
-        for (std::size_t j = 0; j < m.t.size(); ++j)
-            series << r << ',' << io::format_number(m.t[j]) << ',' << io::format_number(m.mode[j].real()) << ','
-                   << io::format_number(m.mode[j].imag()) << ',' << (m2.t.empty() ? std::string("nan") : io::format_number(std::abs(m2.mode[j])))
-                   << ',' << (m3.t.empty() ? std::string("nan") : io::format_number(std::abs(m3.mode[j]))) << '\n';
-        try {
-            fits.push_back(dem::fit_mode(m, k, a.window));
-        } catch (const InputError& e) {
-            throw InputError("--surface", a.surfaces[r] + ": " + e.what());
-        }
-        if (!a.events.empty()) {
-            const calibrate::EventLog log = calibrate::read_event_log(a.events[r]);
-            modulations.push_back(dem::flux_modulations(log, m, k, fits.back().t_begin, fits.back().t_end, a.hop_bins));
-            impact_rate.push_back(static_cast<double>(modulations.back().impacts.events) /
-                                  (log.length * std::max(fits.back().t_end - fits.back().t_begin, 1e-300)));
-        }
-    }
-    const dem::EnsembleFit e = dem::combine(fits);
-    if (!a.out.empty()) {
-        std::ostringstream csv;
-        io::Header h("growth");
-        h.add("content", "complex amplitude Z^(t) of the mode lambda = " + io::format_number(a.wavelength) + " d (|Z^| of 2k and 3k) per run")
-            .add("units", "t in sqrt(d/g); Z^ in d, (2/N) sum Z_i e^{-i k x_i}")
-            .add("fit", "sigma = " + io::format_number(e.sigma) + " +- " + io::format_number(e.sigma_err) + " 1/sqrt(d/g), c = " +
-                            io::format_number(e.c) + " +- " + io::format_number(e.c_err) + " sqrt(g d), errors " +
-                            (e.errors_from_runs ? "from the scatter of the runs" : "of the single run's fit"))
-            .add("command", a.command);
-        for (std::size_t r = 0; r < a.surfaces.size(); ++r) h.add("run " + std::to_string(r), a.surfaces[r]);
-        csv << h.render() << series.str();
-        io::write_atomically(a.out, csv.str());
-    }
-    if (a.summary) {
-        io::JsonObject j;
-        j.add("version", io::version()).add("lambda", a.wavelength).add("runs", static_cast<long long>(fits.size()))
-            .add("sigma", e.sigma).add("sigma_err", e.sigma_err).add("c", e.c).add("c_err", e.c_err)
-            .add("errors_from_runs", e.errors_from_runs)
-            .add("t_begin", fits.front().t_begin).add("t_end", fits.front().t_end).add("points", static_cast<long long>(fits.front().points));
-        if (a.phi0 > 0)
-            j.add("phi0", a.phi0).add("sigma_phi0", e.sigma / a.phi0).add("sigma_phi0_err", e.sigma_err / a.phi0)
-                .add("c_phi0", e.c / a.phi0).add("c_phi0_err", e.c_err / a.phi0);
-        if (!modulations.empty()) {
-            // Mean over the runs; errors from their scatter with >= 2 runs, else the run's own.
-            auto mean_of = [&](auto member) {
-                const double n = static_cast<double>(modulations.size());
-                std::complex<double> mean = 0;
-                double err2 = 0;
-                for (const auto& f : modulations) mean += (f.*member).value / n;
-                double ss = 0;
-                for (const auto& f : modulations) {
-                    ss += std::max(std::pow((f.*member).value.real() - mean.real(), 2), std::pow((f.*member).value.imag() - mean.imag(), 2));
-                    err2 += std::pow((f.*member).err, 2) / (n * n);
-                }
-                return std::pair{mean, n >= 2 ? std::sqrt(ss / (n - 1) / n) : std::sqrt(err2)};
-            };
-            const auto [fd, fd_err] = mean_of(&dem::FluxModulations::impacts);
-            const auto [fu, fu_err] = mean_of(&dem::FluxModulations::liftoffs);
-            double rate = 0;
-            for (double v : impact_rate) rate += v / static_cast<double>(impact_rate.size());
-            j.add("F_down_re", fd.real()).add("F_down_im", fd.imag()).add("F_down_err", fd_err)
-                .add("F_up_re", fu.real()).add("F_up_im", fu.imag()).add("F_up_err", fu_err)
-                .add("impact_rate", rate);
-        }
-        std::cout << j.str() << "\n";
-    }
-    if (!a.modulation_out.empty()) {
-        std::ostringstream csv;
-        csv << io::Header("growth")
-                   .add("content", "impact-flux amplification A(l) = R + iS per hop length (psi^(l) = psi0(l) A(l) k Z^), and F_down, F_up "
-                                   "(phi^ = phi0 F k Z^), each run over its fit window, for lambda = " + io::format_number(a.wavelength) + " d")
-                   .add("units", "l in d; A, F dimensionless; err: standard error of each component")
-                   .add("command", a.command)
-                   .render()
-            << "run,what,l_lo,l_hi,events,re,im,err\n";
-        for (std::size_t r = 0; r < modulations.size(); ++r) {
-            const dem::FluxModulations& f = modulations[r];
-            auto row = [&](const std::string& what, double lo, double hi, const dem::Modulation& m) {
-                csv << r << ',' << what << ',' << io::format_number(lo) << ',' << io::format_number(hi) << ',' << m.events << ','
-                    << io::format_number(m.value.real()) << ',' << io::format_number(m.value.imag()) << ',' << io::format_number(m.err) << '\n';
-            };
-            row("F_down", 0, 0, f.impacts);
-            row("F_up", 0, 0, f.liftoffs);
-            for (std::size_t b = 0; b < f.by_hop.size(); ++b) row("A", f.hop_lo[b], f.hop_hi[b], f.by_hop[b]);
-        }
-        io::write_atomically(a.modulation_out, csv.str());
-    }
+    Measured m;
+    for (std::size_t r = 0; r < a.surfaces.size(); ++r) measure_run(a, r, m);
+    const dem::EnsembleFit e = dem::combine(m.fits);
+    if (!a.out.empty()) write_series(a, e, m);
+    if (a.summary) print_summary(a, e, m);
+    if (!a.modulation_out.empty()) write_modulations(a, m.modulations);
 }
 
 }  // namespace

@@ -203,4 +203,22 @@ EnsembleFit combine(std::vector<ModeFit> runs) {
     return e;
 }
 
+Modulation mean_modulation(const std::vector<FluxModulations>& runs, Modulation FluxModulations::*which) {
+    if (runs.empty()) throw InputError("--events", "no runs to combine");
+    const double n = static_cast<double>(runs.size());
+    Modulation m;
+    for (const auto& r : runs) {
+        m.value += (r.*which).value / n;
+        m.events += (r.*which).events;
+    }
+    double ss = 0, err2 = 0;
+    for (const auto& r : runs) {
+        const std::complex<double> d = (r.*which).value - m.value;
+        ss += std::max(d.real() * d.real(), d.imag() * d.imag());
+        err2 += std::pow((r.*which).err, 2) / (n * n);
+    }
+    m.err = runs.size() >= 2 ? std::sqrt(ss / (n - 1) / n) : std::sqrt(err2);
+    return m;
+}
+
 }  // namespace ripples::dem

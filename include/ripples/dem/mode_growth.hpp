@@ -93,4 +93,8 @@ struct FluxModulations {
 FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSeries& series, double k, double t_begin, double t_end,
                                  int hop_bins = 12);
 
+// The mean over runs of one modulation (which = &FluxModulations::impacts or ::liftoffs); its error
+// from the runs' scatter (the larger component's) / sqrt(n) with >= 2 runs, else the run's own.
+Modulation mean_modulation(const std::vector<FluxModulations>& runs, Modulation FluxModulations::*which);
+
 }  // namespace ripples::dem
