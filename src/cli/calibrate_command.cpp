@@ -30,7 +30,7 @@ struct CalibrateArgs {
     calibrate::LammpsDumpOptions lammps;
 };
 
-void run(const CalibrateArgs& a) {
+void check(const CalibrateArgs& a) {
     if (a.events.empty() == a.synthetic.empty())
         throw InputError("--events", "give exactly one of --events FILE and --synthetic PARAMS");
     if (a.format != "ripples" && a.format != "lammps")
@@ -44,50 +44,95 @@ void run(const CalibrateArgs& a) {
     require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
     require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time), ">= 0 sqrt(d/g) (0 = automatic)");
     require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
-    if (!a.synthetic.empty()) {
-        require("--impacts", a.impacts, a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts), "a whole number in [1000, 1e9]");
-        require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
-        require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100, "in (0, 100] grains per d");
-        require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3, "in [0, 1e3] sqrt(d/g)");
-        // Per impact about 2 crossings of 56 B, plus the linked impacts and bootstrap copies.
-        io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
-    }
+    if (a.synthetic.empty()) return;
+    require("--impacts", a.impacts, a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts), "a whole number in [1000, 1e9]");
+    require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
+    require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100, "in (0, 100] grains per d");
+    require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3, "in [0, 1e3] sqrt(d/g)");
+    // Per impact about 2 crossings of 56 B, plus the linked impacts and bootstrap copies.
+    io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
+}
+
+// The crossing events to calibrate on, where they came from and, for synthetic events, the
+// generator's own record of each impact's ejecta.
+struct Source {
     calibrate::EventLog log;
-    calibrate::Measurement truth;  // synthetic: the generator's own record of each impact's ejecta
-    std::string source;
-    if (!a.synthetic.empty()) {
-        const TransportLaws laws = io::load_params(a.synthetic).laws();
-        calibrate::SyntheticOptions so;
-        so.impacts = static_cast<std::uint64_t>(a.impacts);
-        so.length = a.length;
-        so.flight_density = a.flight_density;
-        so.ejection_delay = a.ejection_delay;
-        so.angle_scatter = a.angle_scatter;
-        so.burst_amplitude = a.burst_amplitude;
-        so.burst_time = a.burst_time;
-        so.seed = a.seed;
-        log = calibrate::synthesize(laws, so, &truth);
-        source = "synthetic events from " + a.synthetic;
+    calibrate::Measurement truth;
+    std::string description;
+};
+
+Source synthetic_source(const CalibrateArgs& a) {
+    const TransportLaws laws = io::load_params(a.synthetic).laws();
+    calibrate::SyntheticOptions so;
+    so.impacts = static_cast<std::uint64_t>(a.impacts);
+    so.length = a.length;
+    so.flight_density = a.flight_density;
+    so.ejection_delay = a.ejection_delay;
+    so.angle_scatter = a.angle_scatter;
+    so.burst_amplitude = a.burst_amplitude;
+    so.burst_time = a.burst_time;
+    so.seed = a.seed;
+    Source s;
+    s.log = calibrate::synthesize(laws, so, &s.truth);
+    s.description = "synthetic events from " + a.synthetic;
+    if (!a.events_out.empty())
+        calibrate::write_event_log(a.events_out, s.log,
+                                   io::Header("calibrate synthetic events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
+                                       .add("params", a.synthetic).add("seed", std::to_string(a.seed)).render());
+    return s;
+}
+
+Source read_source(const CalibrateArgs& a) {
+    if (!a.synthetic.empty()) return synthetic_source(a);
+    Source s;
+    if (a.format == "lammps") {
+        s.log = calibrate::read_lammps_dump(a.events, a.lammps);
+        s.description = a.events + " (LAMMPS dump, " + std::to_string(s.log.crossings.size()) + " crossings found)";
         if (!a.events_out.empty())
-            calibrate::write_event_log(a.events_out, log,
-                                       io::Header("calibrate synthetic events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
-                                           .add("params", a.synthetic).add("seed", std::to_string(a.seed)).render());
-    } else if (a.format == "lammps") {
-        log = calibrate::read_lammps_dump(a.events, a.lammps);
-        source = a.events + " (LAMMPS dump, " + std::to_string(log.crossings.size()) + " crossings found)";
-        if (!a.events_out.empty())
-            calibrate::write_event_log(a.events_out, log,
+            calibrate::write_event_log(a.events_out, s.log,
                                        io::Header("calibrate lammps events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
                                            .add("dump", a.events).render());
     } else {
-        log = calibrate::read_event_log(a.events);
-        source = a.events;
+        s.log = calibrate::read_event_log(a.events);
+        s.description = a.events;
     }
+    return s;
+}
+
+void print_summary(const calibrate::Calibration& c, const calibrate::Measurement& m, const Source& src, const calibrate::FitOptions& fo) {
+    io::JsonObject j;
+    j.add("impacts", static_cast<long long>(c.impacts)).add("liftoffs", static_cast<long long>(m.liftoffs))
+        .add("unlinked_liftoffs", static_cast<long long>(m.unlinked)).add("rebounds", static_cast<long long>(m.rebounds))
+        .add("mean_replacement", c.mean_replacement).add("phi0", c.phi0).add("mean_hop", c.mean_hop).add("mean_lag", c.mean_lag)
+        .add("mu", c.fit.mu).add("mu_stderr", c.stderr_.mu).add("alpha", c.fit.alpha).add("alpha_stderr", c.stderr_.alpha)
+        .add("gamma_n", c.fit.gamma_n).add("gamma_n_stderr", c.stderr_.gamma_n)
+        .add("gamma_eps", c.fit.gamma_eps).add("gamma_eps_stderr", c.stderr_.gamma_eps)
+        .add("eps_1d", c.fit.eps_1d).add("eps_1d_stderr", c.stderr_.eps_1d)
+        .add("gamma_theta", c.fit.gamma_theta).add("gamma_theta_stderr", c.stderr_.gamma_theta)
+        .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
+        .add("bootstrap_block_time", c.block_time).add("bootstrap_blocks", static_cast<long long>(c.blocks))
+        .add("rate_correlation_time", c.rate_correlation_time);
+    if (!src.truth.impacts.empty()) {
+        // The laws the synthetic events hold (perfect linking), fitted alike: in bursts they
+        // differ from the input laws (calibrate/synthetic.hpp).
+        calibrate::FitOptions exact = fo;
+        exact.bootstrap = 0;
+        const calibrate::Calibration t = calibrate::calibrate(src.truth, exact);
+        j.add("true_mean_replacement", t.mean_replacement).add("true_mu", t.fit.mu).add("true_alpha", t.fit.alpha)
+            .add("true_gamma_n", t.fit.gamma_n).add("true_gamma_eps", t.fit.gamma_eps).add("true_eps_1d", t.fit.eps_1d)
+            .add("true_gamma_theta", t.fit.gamma_theta).add("true_cot_theta_1d", t.fit.cot_theta_1d);
+    }
+    std::cout << j.str() << "\n";
+}
+
+void run(const CalibrateArgs& a) {
+    check(a);
+    const Source src = read_source(a);
     calibrate::LinkWindow w;
     w.dx = a.window_dx;
     w.dt = a.window_dt;
     w.attribution = calibrate::attribution_from_string(a.attribution);
-    const calibrate::Measurement m = calibrate::measure(log, w);
+    const calibrate::Measurement m = calibrate::measure(src.log, w);
     calibrate::FitOptions fo;
     fo.bins = a.bins;
     fo.bootstrap = a.bootstrap;
@@ -95,35 +140,11 @@ void run(const CalibrateArgs& a) {
     fo.seed = a.seed;
     fo.block_time = a.block_time;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
-    const std::string toml = calibrate::params_toml(c, source, a.command);
+    const std::string toml = calibrate::params_toml(c, src.description, a.command);
     io::parse_params(toml, a.out.empty() ? "calibration" : a.out);  // what we write must load
     if (!a.out.empty()) io::write_atomically(a.out, toml);
     else if (!a.summary) std::cout << toml;
-    if (a.summary) {
-        io::JsonObject j;
-        j.add("impacts", static_cast<long long>(c.impacts)).add("liftoffs", static_cast<long long>(m.liftoffs))
-            .add("unlinked_liftoffs", static_cast<long long>(m.unlinked)).add("rebounds", static_cast<long long>(m.rebounds))
-            .add("mean_replacement", c.mean_replacement).add("phi0", c.phi0).add("mean_hop", c.mean_hop).add("mean_lag", c.mean_lag)
-            .add("mu", c.fit.mu).add("mu_stderr", c.stderr_.mu).add("alpha", c.fit.alpha).add("alpha_stderr", c.stderr_.alpha)
-            .add("gamma_n", c.fit.gamma_n).add("gamma_n_stderr", c.stderr_.gamma_n)
-            .add("gamma_eps", c.fit.gamma_eps).add("gamma_eps_stderr", c.stderr_.gamma_eps)
-            .add("eps_1d", c.fit.eps_1d).add("eps_1d_stderr", c.stderr_.eps_1d)
-            .add("gamma_theta", c.fit.gamma_theta).add("gamma_theta_stderr", c.stderr_.gamma_theta)
-            .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
-            .add("bootstrap_block_time", c.block_time).add("bootstrap_blocks", static_cast<long long>(c.blocks))
-            .add("rate_correlation_time", c.rate_correlation_time);
-        if (!truth.impacts.empty()) {
-            // The laws the synthetic events hold (perfect linking), fitted alike: in bursts they
-            // differ from the input laws (calibrate/synthetic.hpp).
-            calibrate::FitOptions exact = fo;
-            exact.bootstrap = 0;
-            const calibrate::Calibration t = calibrate::calibrate(truth, exact);
-            j.add("true_mean_replacement", t.mean_replacement).add("true_mu", t.fit.mu).add("true_alpha", t.fit.alpha)
-                .add("true_gamma_n", t.fit.gamma_n).add("true_gamma_eps", t.fit.gamma_eps).add("true_eps_1d", t.fit.eps_1d)
-                .add("true_gamma_theta", t.fit.gamma_theta).add("true_cot_theta_1d", t.fit.cot_theta_1d);
-        }
-        std::cout << j.str() << "\n";
-    }
+    if (a.summary) print_summary(c, m, src, fo);
 }
 
 }  // namespace
