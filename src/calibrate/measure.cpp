@@ -92,6 +92,145 @@ void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vect
     }
 }
 
+// One pass over the crossings in time order: each impact ends its grain's hop, each lift-off is
+// linked to the impacts in the window before it (the rule of the attribution).
+class Linker {
+public:
+    Linker(const EventLog& log, const LinkWindow& window) : log_(log), w_(window), declustered_(window.attribution == Attribution::declustered) {
+        m_.length = log.length;
+    }
+
+    void add(const Crossing& c) {
+        while (!recent_.empty() && recent_.front().t < c.t - w_.dt) recent_.pop_front();
+        if (c.direction < 0) return impact(c);
+        ++m_.liftoffs;
+        in_flight_[c.grain] = {c.x, c.t};
+        if (declustered_) list_parents(c);
+        else link(c);
+    }
+
+    Measurement finish(double t_begin, double t_end) {
+        if (declustered_ && !impact_hop_.empty()) decluster_all(t_begin, t_end);
+        for (Impact& imp : m_.impacts) imp.censored = imp.t > t_end - w_.dt;
+        m_.duration = t_end - t_begin;
+        m_.phi0 = m_.duration > 0 ? all_impacts_ / (log_.length * m_.duration) : NAN;
+        return std::move(m_);
+    }
+
+private:
+    struct Pending {
+        double x, t;
+    };
+    struct Recent {
+        std::uint64_t grain;
+        double t, x, energy;
+        long impact;     // index into m_.impacts, -1 if the hop was incomplete
+        std::size_t id;  // its place among all impacts in time order
+    };
+
+    double periodic(double d) const { return d - log_.length * std::round(d / log_.length); }
+
+    void impact(const Crossing& c) {
+        ++all_impacts_;
+        long index = -1;
+        if (auto it = in_flight_.find(c.grain); it != in_flight_.end()) {
+            Impact imp;
+            imp.l = c.x - it->second.x;
+            imp.t = c.t;
+            imp.cot = std::abs(c.vz) > 0 ? c.vx / std::abs(c.vz) : NAN;
+            m_.impacts.push_back(imp);
+            index = static_cast<long>(m_.impacts.size()) - 1;
+            in_flight_.erase(it);
+        }
+        recent_.push_back({c.grain, c.t, c.x, c.vx * c.vx + c.vz * c.vz, index, all_impacts_ - 1});
+        if (declustered_) {
+            impact_hop_.push_back(index >= 0 ? m_.impacts[static_cast<std::size_t>(index)].l : NAN);
+            impact_index_.push_back(index);
+        }
+    }
+
+    void credit(long impact, double ejecta, double lag) {
+        if (impact < 0) return;
+        Impact& imp = m_.impacts[static_cast<std::size_t>(impact)];
+        imp.linked += ejecta;
+        imp.lag_sum += lag;
+        imp.lag_weight += ejecta;
+    }
+
+    // Declustered: a rebound keeps its known parent; other lift-offs list every impact in the window.
+    void list_parents(const Crossing& c) {
+        std::vector<Candidate> cands;
+        for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+            const double lag = periodic(c.x - it->x);
+            if (std::abs(lag) > w_.dx) continue;
+            if (it->grain == c.grain) {
+                ++m_.rebounds;
+                credit(it->impact, 1, lag);
+                return;
+            }
+            cands.push_back({it->id, lag, c.t - it->t});
+        }
+        parents_.push_back(std::move(cands));
+    }
+
+    // The paper's rules: the rebound's own impact, else the latest (or most energetic) in the window.
+    void link(const Crossing& c) {
+        const Recent* source = nullptr;
+        for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+            if (std::abs(periodic(c.x - it->x)) > w_.dx) continue;
+            if (it->grain == c.grain) {
+                source = &*it;
+                ++m_.rebounds;
+                break;
+            }
+            if (!source) source = &*it;  // the latest, as the deque is scanned backwards
+            else if (w_.attribution == Attribution::most_energetic && it->energy > source->energy) source = &*it;
+        }
+        if (!source) {
+            ++m_.unlinked;
+            return;
+        }
+        credit(source->impact, 1, periodic(c.x - source->x));
+    }
+
+    // Hop-length bins for n(l): 16 log bins over the complete hops, one more for the rest.
+    void decluster_all(double t_begin, double t_end) {
+        double lo = 1e300, hi = 0;
+        for (double l : impact_hop_)
+            if (l > 0) {
+                lo = std::min(lo, l);
+                hi = std::max(hi, l);
+            }
+        const int B = 16;
+        std::vector<int> bin_of(impact_hop_.size(), B);
+        if (hi > lo)
+            for (std::size_t i = 0; i < impact_hop_.size(); ++i)
+                if (impact_hop_[i] > 0)
+                    bin_of[i] = std::min(B - 1, static_cast<int>(B * std::log(impact_hop_[i] / lo) / std::log(hi / lo * (1 + 1e-12))));
+        std::vector<double> ejecta, lag_sum;
+        const double area = log_.length * std::max(t_end - t_begin, 1e-300);
+        decluster(bin_of, B + 1, parents_, w_, area, ejecta, lag_sum);
+        for (std::size_t i = 0; i < impact_index_.size(); ++i) {
+            if (impact_index_[i] < 0) continue;
+            Impact& imp = m_.impacts[static_cast<std::size_t>(impact_index_[i])];
+            imp.linked += ejecta[i];
+            imp.lag_sum += lag_sum[i];
+            imp.lag_weight += ejecta[i];
+        }
+    }
+
+    const EventLog& log_;
+    const LinkWindow& w_;
+    const bool declustered_;
+    Measurement m_;
+    std::unordered_map<std::uint64_t, Pending> in_flight_;  // last lift-off per grain
+    std::deque<Recent> recent_;                             // impacts within dt before now
+    std::size_t all_impacts_ = 0;
+    std::vector<double> impact_hop_;               // declustered: per impact in time order, its hop (NaN: incomplete)
+    std::vector<long> impact_index_;               // ... and its index into m_.impacts (-1: none)
+    std::vector<std::vector<Candidate>> parents_;  // ... per non-rebound lift-off, the impacts in its window
+};
+
 }  // namespace
 
 Measurement measure(const EventLog& log, const LinkWindow& window) {
@@ -99,126 +238,10 @@ Measurement measure(const EventLog& log, const LinkWindow& window) {
     std::vector<std::size_t> order(log.crossings.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return log.crossings[a].t < log.crossings[b].t; });
-
-    Measurement m;
-    m.length = log.length;
-    auto periodic = [L = log.length](double d) { return d - L * std::round(d / L); };
-    struct Pending {
-        double x, t;
-    };
-    std::unordered_map<std::uint64_t, Pending> in_flight;  // last lift-off per grain
-    struct Recent {
-        std::uint64_t grain;
-        double t, x, energy;
-        long impact;  // index into m.impacts, -1 if the hop was incomplete
-        std::size_t id;  // its place among all impacts in time order
-    };
-    std::deque<Recent> window_impacts;  // impacts within dt before now
-    std::size_t all_impacts = 0;
-    const bool declustered = window.attribution == Attribution::declustered;
-    std::vector<double> impact_hop;                  // declustered: per impact in time order, its hop (NaN: incomplete)
-    std::vector<long> impact_index;                  // ... and its index into m.impacts (-1: none)
-    std::vector<std::vector<Candidate>> parents;     // ... per non-rebound lift-off, the impacts in its window
-    for (std::size_t k : order) {
-        const Crossing& c = log.crossings[k];
-        while (!window_impacts.empty() && window_impacts.front().t < c.t - window.dt) window_impacts.pop_front();
-        if (c.direction < 0) {
-            ++all_impacts;
-            long index = -1;
-            if (auto it = in_flight.find(c.grain); it != in_flight.end()) {
-                Impact imp;
-                imp.l = c.x - it->second.x;
-                imp.t = c.t;
-                imp.cot = std::abs(c.vz) > 0 ? c.vx / std::abs(c.vz) : NAN;
-                m.impacts.push_back(imp);
-                index = static_cast<long>(m.impacts.size()) - 1;
-                in_flight.erase(it);
-            }
-            window_impacts.push_back({c.grain, c.t, c.x, c.vx * c.vx + c.vz * c.vz, index, all_impacts - 1});
-            if (declustered) {
-                impact_hop.push_back(index >= 0 ? m.impacts[static_cast<std::size_t>(index)].l : NAN);
-                impact_index.push_back(index);
-            }
-            continue;
-        }
-        ++m.liftoffs;
-        in_flight[c.grain] = {c.x, c.t};
-        if (declustered) {
-            // A rebound keeps its known parent; other lift-offs list every impact in the window.
-            std::vector<Candidate> cands;
-            bool rebound = false;
-            for (auto it = window_impacts.rbegin(); it != window_impacts.rend(); ++it) {
-                const double lag = periodic(c.x - it->x);
-                if (std::abs(lag) > window.dx) continue;
-                if (it->grain == c.grain) {
-                    rebound = true;
-                    ++m.rebounds;
-                    if (it->impact >= 0) {
-                        Impact& imp = m.impacts[static_cast<std::size_t>(it->impact)];
-                        imp.linked += 1;
-                        imp.lag_sum += lag;
-                        imp.lag_weight += 1;
-                    }
-                    break;
-                }
-                cands.push_back({it->id, lag, c.t - it->t});
-            }
-            if (!rebound) parents.push_back(std::move(cands));
-            continue;
-        }
-        const Recent* source = nullptr;
-        for (auto it = window_impacts.rbegin(); it != window_impacts.rend(); ++it) {
-            if (std::abs(periodic(c.x - it->x)) > window.dx) continue;
-            if (it->grain == c.grain) {  // a rebound
-                source = &*it;
-                ++m.rebounds;
-                break;
-            }
-            if (!source) source = &*it;  // the latest, as the deque is scanned backwards
-            else if (window.attribution == Attribution::most_energetic && it->energy > source->energy) source = &*it;
-        }
-        if (!source) {
-            ++m.unlinked;
-            continue;
-        }
-        if (source->impact >= 0) {
-            Impact& imp = m.impacts[source->impact];
-            imp.linked += 1;
-            imp.lag_sum += periodic(c.x - source->x);
-            imp.lag_weight += 1;
-        }
-    }
+    Linker linker(log, window);
+    for (std::size_t k : order) linker.add(log.crossings[k]);
     if (log.crossings.empty()) throw InputError(log.source + ": no crossing events");
-    const double t_end = log.crossings[order.back()].t;
-    if (declustered && !impact_hop.empty()) {
-        // Hop-length bins for n(l): 16 log bins over the complete hops, one more for the rest.
-        double lo = 1e300, hi = 0;
-        for (double l : impact_hop)
-            if (l > 0) {
-                lo = std::min(lo, l);
-                hi = std::max(hi, l);
-            }
-        const int B = 16;
-        std::vector<int> bin_of(impact_hop.size(), B);
-        if (hi > lo)
-            for (std::size_t i = 0; i < impact_hop.size(); ++i)
-                if (impact_hop[i] > 0)
-                    bin_of[i] = std::min(B - 1, static_cast<int>(B * std::log(impact_hop[i] / lo) / std::log(hi / lo * (1 + 1e-12))));
-        std::vector<double> ejecta, lag_sum;
-        const double area = log.length * std::max(t_end - log.crossings[order.front()].t, 1e-300);
-        decluster(bin_of, B + 1, parents, window, area, ejecta, lag_sum);
-        for (std::size_t i = 0; i < impact_index.size(); ++i)
-            if (impact_index[i] >= 0) {
-                Impact& imp = m.impacts[static_cast<std::size_t>(impact_index[i])];
-                imp.linked += ejecta[i];
-                imp.lag_sum += lag_sum[i];
-                imp.lag_weight += ejecta[i];
-            }
-    }
-    for (Impact& imp : m.impacts) imp.censored = imp.t > t_end - window.dt;
-    m.duration = t_end - log.crossings[order.front()].t;
-    m.phi0 = m.duration > 0 ? all_impacts / (log.length * m.duration) : NAN;
-    return m;
+    return linker.finish(log.crossings[order.front()].t, log.crossings[order.back()].t);
 }
 
 }  // namespace ripples::calibrate
