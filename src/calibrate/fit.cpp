@@ -139,26 +139,12 @@ double integrated_autocorrelation_time(const std::vector<double>& t, double dura
     return sum * bin;
 }
 
-Calibration calibrate(const Measurement& m, const FitOptions& o) {
-    if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
-    if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
-    if (!(o.min_hop >= 0 && o.min_hop < 1e4)) throw InputError("--min-hop", "--min-hop must lie in [0, 1e4) d");
-    Calibration c;
-    c.impacts = m.impacts.size();
-    c.phi0 = m.phi0;
-    std::vector<const Impact*> all;
-    double l_min = 1e300;
-    for (const Impact& i : m.impacts)
-        if (i.l > 0 && i.l >= o.min_hop) {
-            all.push_back(&i);
-            l_min = std::min(l_min, i.l);
-        }
-    fit_once(all, l_min, o, c.fit, &c.mean_replacement);
+namespace {
 
-    // Tables on log bins of the hop length, with counts.
+// Tables on log bins of the hop length, with counts.
+void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibration& c) {
     double hi = 0;
     for (const Impact* i : all) hi = std::max(hi, i->l);
-    const int B = o.bins;
     const BinnedImpacts bins(all, l_min, hi, B);
     c.mean_hop = bins.hop_total / all.size();
     c.mean_lag = bins.lag_total / std::max(bins.lag_count, 1.0);
@@ -178,16 +164,18 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
         c.table.cot_theta.push_back(bins.c_sum[b] / bins.c_cnt[b]);
         c.table.count.push_back(hop[b]);
     }
+}
 
-    // Block bootstrap: the record cut into blocks of block_time, as many blocks drawn with
-    // replacement, refit, standard deviation of each field.
+// The record cut into blocks of block_time (automatic: 4 rate correlation times, at most 1/20 of
+// the record), so that a resample keeps transport's bursts whole.
+std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impact*>& all, const FitOptions& o, Calibration& c) {
     double t0 = 1e300, t1 = -1e300;
-    std::vector<double> times;
-    times.reserve(all.size());
     for (const Impact* i : all) {
         t0 = std::min(t0, i->t);
         t1 = std::max(t1, i->t);
     }
+    std::vector<double> times;
+    times.reserve(all.size());
     for (const Impact* i : all) times.push_back(i->t - t0);
     const double duration = std::max(t1 - t0, 1e-9);
     c.rate_correlation_time = integrated_autocorrelation_time(times, duration, duration / 4096);
@@ -199,6 +187,12 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     for (std::size_t j = 0; j < all.size(); ++j)
         blocks[std::min(blocks.size() - 1, static_cast<std::size_t>(times[j] / c.block_time))].push_back(all[j]);
     c.blocks = blocks.size();
+    return blocks;
+}
+
+// Block bootstrap: as many blocks drawn with replacement as the record has, refit; a resample
+// whose fit fails (too few populated bins) is dropped.
+std::vector<PowerLawTransport> bootstrap_fits(const std::vector<std::vector<const Impact*>>& blocks, double l_min, const FitOptions& o) {
     const splash::Stream stream(o.seed, 0xCA11u);
     std::vector<PowerLawTransport> fits;
     std::vector<const Impact*> resampled;
@@ -219,6 +213,11 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
         } catch (const InputError&) {
         }
     }
+    return fits;
+}
+
+// The standard deviation of each fitted field over the replicates (NaN with fewer than 2).
+PowerLawTransport replicate_stderr(const std::vector<PowerLawTransport>& fits) {
     auto sd = [&](double PowerLawTransport::*field) {
         if (fits.size() < 2) return std::nan("");
         double mean = 0, ss = 0;
@@ -226,14 +225,37 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
         for (const auto& f : fits) ss += (f.*field - mean) * (f.*field - mean);
         return std::sqrt(ss / (fits.size() - 1));
     };
-    c.stderr_.mu = sd(&PowerLawTransport::mu);
-    c.stderr_.alpha = sd(&PowerLawTransport::alpha);
-    c.stderr_.gamma_n = sd(&PowerLawTransport::gamma_n);
-    c.stderr_.gamma_eps = sd(&PowerLawTransport::gamma_eps);
-    c.stderr_.eps_1d = sd(&PowerLawTransport::eps_1d);
-    c.stderr_.gamma_theta = sd(&PowerLawTransport::gamma_theta);
-    c.stderr_.cot_theta_1d = sd(&PowerLawTransport::cot_theta_1d);
-    c.replicates = std::move(fits);
+    PowerLawTransport e;
+    e.mu = sd(&PowerLawTransport::mu);
+    e.alpha = sd(&PowerLawTransport::alpha);
+    e.gamma_n = sd(&PowerLawTransport::gamma_n);
+    e.gamma_eps = sd(&PowerLawTransport::gamma_eps);
+    e.eps_1d = sd(&PowerLawTransport::eps_1d);
+    e.gamma_theta = sd(&PowerLawTransport::gamma_theta);
+    e.cot_theta_1d = sd(&PowerLawTransport::cot_theta_1d);
+    return e;
+}
+
+}  // namespace
+
+Calibration calibrate(const Measurement& m, const FitOptions& o) {
+    if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
+    if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
+    if (!(o.min_hop >= 0 && o.min_hop < 1e4)) throw InputError("--min-hop", "--min-hop must lie in [0, 1e4) d");
+    Calibration c;
+    c.impacts = m.impacts.size();
+    c.phi0 = m.phi0;
+    std::vector<const Impact*> all;
+    double l_min = 1e300;
+    for (const Impact& i : m.impacts)
+        if (i.l > 0 && i.l >= o.min_hop) {
+            all.push_back(&i);
+            l_min = std::min(l_min, i.l);
+        }
+    fit_once(all, l_min, o, c.fit, &c.mean_replacement);
+    tabulate(all, l_min, o.bins, c);
+    c.replicates = bootstrap_fits(time_blocks(all, o, c), l_min, o);
+    c.stderr_ = replicate_stderr(c.replicates);
     return c;
 }
 
