@@ -47,6 +47,28 @@ double fastest_growth_rate(const TransportLaws& laws) {
     return *s.sigma_max;
 }
 
+namespace {
+
+// sigma from the slope of ln|Z^|(t), c = -(d phase/dt)/k (least squares, GSL).
+void fit_growth(const std::vector<double>& t, const std::vector<double>& log_amp, const std::vector<double>& phase, double k,
+                MemberGrowth& out) {
+    if (t.size() < 4) throw InputError("--slope", "the mode left the linear regime before 4 samples; lower --slope or --duration");
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(t.data(), 1, log_amp.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    out.sigma = c1;
+    gsl_fit_linear(t.data(), 1, phase.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    out.c = -c1 / k;
+}
+
+void start_mode(Automaton& a, double k, double amplitude) {
+    std::vector<double> bed(a.cells());
+    for (int i = 0; i < a.cells(); ++i) bed[i] = amplitude * std::cos(k * (i + 0.5) * a.dx());
+    a.set_bed(bed);
+    a.track_mode(k);
+}
+
+}  // namespace
+
 MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std::uint32_t member, double duration,
                          std::vector<std::pair<double, std::complex<double>>>* series) {
     Settings s = o.settings;
@@ -59,33 +81,25 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
     const auto tables = std::make_shared<const LawTables>(laws);
     Automaton a(tables, s);
     std::optional<Automaton> b;
-    if (o.antithetic) b.emplace(tables, s);
     const double k = 2 * M_PI / o.lambda;
-    const double amplitude = o.slope / k;
+    start_mode(a, k, o.slope / k);
+    if (o.antithetic) start_mode(b.emplace(tables, s), k, -o.slope / k);
     const double cot_n = laws.moments().mean_cot_theta_n;
-    std::vector<double> bed(a.cells());
-    for (int i = 0; i < a.cells(); ++i) bed[i] = amplitude * std::cos(k * (i + 0.5) * a.dx());
-    a.set_bed(bed);
-    a.track_mode(k);
-    if (b) {
-        for (double& z : bed) z = -z;
-        b->set_bed(bed);
-        b->track_mode(k);
-    }
+    auto mode = [&] { return b ? 0.5 * (a.mode() - b->mode()) : a.mode(); };
 
     // Events per sample: time advances q dx / L per landing.
     const double per_event = s.resolution.quantum * a.dx() / a.length();
     const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(duration / o.samples / per_event)));
     std::vector<double> t, log_amp, phase;
     double last = std::arg(a.mode());
-    const double start = std::abs(b ? 0.5 * (a.mode() - b->mode()) : a.mode());
+    const double start = std::abs(mode());
     MemberGrowth out;
     for (int j = 0; j <= o.samples; ++j) {
         if (j > 0) {
             a.run(chunk);
             if (b) b->run(chunk);
         }
-        const std::complex<double> z = b ? 0.5 * (a.mode() - b->mode()) : a.mode();
+        const std::complex<double> z = mode();
         double ph = std::arg(z);
         while (ph - last > M_PI) { ph -= 2 * M_PI; }
         while (ph - last < -M_PI) { ph += 2 * M_PI; }
@@ -102,18 +116,14 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
         if (std::abs(z) < o.min_decay * start && t.size() >= 8) break;  // decayed into the noise
     }
     out.events = a.events() + (b ? b->events() : 0);
-    if (t.size() < 4) throw InputError("--slope", "the mode left the linear regime before 4 samples; lower --slope or --duration");
-    double c0, c1, cov00, cov01, cov11, sumsq;
-    gsl_fit_linear(t.data(), 1, log_amp.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
-    out.sigma = c1;
-    gsl_fit_linear(t.data(), 1, phase.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
-    out.c = -c1 / k;
+    fit_growth(t, log_amp, phase, k, out);
     return out;
 }
 
-GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
-    check(o);
-    GrowthResult r;
+namespace {
+
+// The run's duration (automatic: 1/sigma_max), amplitude and target error; the landings it costs checked.
+void plan(const TransportLaws& laws, const GrowthOptions& o, GrowthResult& r) {
     r.length = domain_length(o);
     double sigma_max = 0;
     if (o.duration == 0 || o.target_error > 0) {
@@ -131,88 +141,114 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
                                            " landings per member: at most 1e14 (shorten it or coarsen --quantum)");
     r.amplitude = o.slope * o.lambda / (2 * M_PI);
     r.target = o.target_error * sigma_max;
-    r.members.resize(o.max_members);
-    std::vector<char> done(o.max_members, 0);
+}
 
-    io::Journal journal(o.checkpoint, o.fingerprint, o.force);
-    for (const auto& [i, text] : journal.completed())
-        if (i < r.members.size()) {
-            MemberGrowth& m = r.members[i];
-            unsigned long long ev = 0;
-            if (std::sscanf(text.c_str(), "%la,%la,%la,%llu", &m.sigma, &m.c, &m.final_slope, &ev) == 4) {
-                m.events = ev;
-                done[i] = 1;
-            }
+// Members finished before a kill, read back exactly (hex floats).
+std::vector<char> resume(const io::Journal& journal, GrowthResult& r) {
+    std::vector<char> done(r.members.size(), 0);
+    for (const auto& [i, text] : journal.completed()) {
+        if (i >= r.members.size()) continue;
+        MemberGrowth& m = r.members[i];
+        unsigned long long ev = 0;
+        if (std::sscanf(text.c_str(), "%la,%la,%la,%llu", &m.sigma, &m.c, &m.final_slope, &ev) == 4) {
+            m.events = ev;
+            done[i] = 1;
         }
+    }
+    return done;
+}
 
-    std::mutex lock;
-    int finished = 0;
-    for (char d : done) finished += d;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::uint64_t events_run = 0;
-    // Members [begin, end) on o.threads threads; each result lands in its own slot.
-    auto run_members = [&](int begin, int end) {
+// Mean and standard error over the first n members, in member order (thread-count independent).
+void summarize_members(GrowthResult& r, int n) {
+    double ss = 0, sc = 0;
+    r.sigma = r.c = 0;
+    r.events = 0;
+    for (int i = 0; i < n; ++i) {
+        r.sigma += r.members[i].sigma / n;
+        r.c += r.members[i].c / n;
+        r.events += r.members[i].events;
+    }
+    for (int i = 0; i < n; ++i) {
+        ss += (r.members[i].sigma - r.sigma) * (r.members[i].sigma - r.sigma);
+        sc += (r.members[i].c - r.c) * (r.members[i].c - r.c);
+    }
+    r.sigma_err = std::sqrt(ss / (n - 1) / n);
+    r.c_err = std::sqrt(sc / (n - 1) / n);
+}
+
+// Members [begin, end) on o.threads threads; each result lands in its own slot and the journal.
+class MemberRunner {
+public:
+    MemberRunner(const TransportLaws& laws, const GrowthOptions& o, GrowthResult& r, io::Journal& journal)
+        : laws_(laws), o_(o), r_(r), journal_(journal), done_(resume(journal, r)) {
+        for (char d : done_) finished_ += d;
+    }
+
+    void run(int begin, int end) {
         std::atomic<int> next{begin};
         std::exception_ptr failure;
         auto worker = [&] {
             for (int i; (i = next.fetch_add(1)) < end;) {
-                if (done[i]) continue;
+                if (done_[i]) continue;
                 try {
-                    const MemberGrowth m = grow_member(laws, o, static_cast<std::uint32_t>(i), r.duration);
-                    char text[160];
-                    std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope,
-                                  static_cast<unsigned long long>(m.events));
-                    std::lock_guard<std::mutex> g(lock);
-                    r.members[i] = m;
-                    done[i] = 1;
-                    journal.append(i, text);
-                    ++finished;
-                    events_run += m.events;
-                    if (o.progress) {
-                        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                        std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished,
-                                     end, events_run * 1e-6 / std::max(secs, 1e-9),
-                                     secs / std::max(1, finished) * (end - finished));
-                    }
+                    record(i, grow_member(laws_, o_, static_cast<std::uint32_t>(i), r_.duration), end);
                 } catch (...) {
-                    std::lock_guard<std::mutex> g(lock);
+                    std::lock_guard<std::mutex> g(lock_);
                     if (!failure) failure = std::current_exception();
                     next = end;
                 }
             }
         };
-        run_on_threads(o.threads, worker);
+        run_on_threads(o_.threads, worker);
         if (failure) std::rethrow_exception(failure);
-    };
+    }
 
-    // Mean and standard error over members, in member order (thread-count independent).
-    auto summarize = [&](int n) {
-        double ss = 0, sc = 0;
-        r.sigma = r.c = 0;
-        r.events = 0;
-        for (int i = 0; i < n; ++i) {
-            r.sigma += r.members[i].sigma / n;
-            r.c += r.members[i].c / n;
-            r.events += r.members[i].events;
-        }
-        for (int i = 0; i < n; ++i) {
-            ss += (r.members[i].sigma - r.sigma) * (r.members[i].sigma - r.sigma);
-            sc += (r.members[i].c - r.c) * (r.members[i].c - r.c);
-        }
-        r.sigma_err = std::sqrt(ss / (n - 1) / n);
-        r.c_err = std::sqrt(sc / (n - 1) / n);
-    };
+private:
+    void record(int i, const MemberGrowth& m, int end) {
+        char text[160];
+        std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope, static_cast<unsigned long long>(m.events));
+        std::lock_guard<std::mutex> g(lock_);
+        r_.members[i] = m;
+        done_[i] = 1;
+        journal_.append(i, text);
+        ++finished_;
+        events_run_ += m.events;
+        if (!o_.progress) return;
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+        std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished_, end, events_run_ * 1e-6 / std::max(secs, 1e-9),
+                     secs / std::max(1, finished_) * (end - finished_));
+    }
+
+    const TransportLaws& laws_;
+    const GrowthOptions& o_;
+    GrowthResult& r_;
+    io::Journal& journal_;
+    std::vector<char> done_;
+    std::mutex lock_;
+    int finished_ = 0;
+    std::uint64_t events_run_ = 0;
+    const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
+    check(o);
+    GrowthResult r;
+    plan(laws, o, r);
+    r.members.resize(o.max_members);
+    io::Journal journal(o.checkpoint, o.fingerprint, o.force);
+    MemberRunner runner(laws, o, r, journal);
     int n = 0;
     for (;;) {
         const int end = std::min(o.max_members, n + o.members);
-        run_members(n, end);
+        runner.run(n, end);
         n = end;
-        summarize(n);
+        summarize_members(r, n);
         r.target_reached = r.target > 0 && r.sigma_err <= r.target;
         if (r.target == 0 || r.target_reached || n >= o.max_members) break;
         if (o.progress)
-            std::fprintf(stderr, "splash: sigma_err %.2g > target %.2g after %d members: another round\n", r.sigma_err,
-                         r.target, n);
+            std::fprintf(stderr, "splash: sigma_err %.2g > target %.2g after %d members: another round\n", r.sigma_err, r.target, n);
     }
     r.members.resize(n);
     journal.remove();
