@@ -161,245 +161,285 @@ void Simulation::compute_forces() {
         compute_forces_slab();
         return;
     }
-    const double k = stiffness_, mu = config_.contact.friction;
-    const double gr = config_.conditions.reduced_gravity();
-    const double dt = dt_, L = config_.bed.length, half = 0.5 * L;
-    const bool wind = config_.wind;
-    const double wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed, wake_force = config_.sleep.wake_force * gr;
-    const auto n_awake = static_cast<long>(awake_.size());
-    const double* X = g_.x.data(); const double* Z = g_.z.data();
-    const double* VX = g_.vx.data(); const double* VZ = g_.vz.data(); const double* W = g_.spin.data();
-    const double* R = g_.radius.data(); const Motion* MO = g_.motion.data();
     // Stress planes (heights fixed for this step): a contact straddling one carries x-momentum down
     // through it, F_x on the lower grain from the upper; counted by the lower grain when it is
     // integrated, else by the upper one (under --sleep, contacts between two resting grains are
     // not evaluated and carry nothing).
     const StressPlaneBand band = stress_plane_band();
-    const std::size_t planes = band.count;
-    const double planes_lo = band.lo, planes_hi = band.hi;
-    double* PLANE_CONTACT = plane_contact_.data();
-    const kernel::ContactInputs in{X, Z, VX, VZ, W, R, MO, k, mu, L, half, planes, band.z};
-    double overlap = max_overlap_;
-    if (kernel::avx512_enabled()) {
-        if (blocks_stale_) remake_blocks();
-        kernel::ForcePass p{};
-        p.contacts = in;
-        p.mass = g_.mass.data();
-        p.drag = drag_.data();
-        p.gravity = gr;
-        if (wind) {
-            p.wind = wind_.velocity().data();
-            p.wind_cells = static_cast<long>(wind_.cells());
-            p.wind_dz = wind_.dz();
-            p.wind_shift = wind_shift_.data();
-        }
-        p.wake_speed2 = wake_speed2;
-        p.wake_force = wake_force;
-        p.planes_lo = planes_lo;
-        p.planes_hi = planes_hi;
-        if (entries_stale_) lay_out_lists();
-        p.entry_partner = entry_partner_.data();
-        p.entry_owner = entry_owner_.data();
-        p.entry_position = entry_position_.data();
-        p.entry_gamma = entry_gamma_.data();
-        p.dt = dt;
-        p.fx = fx_.data();
-        p.fz = fz_.data();
-        p.torque = torque_.data();
-        p.drag_sum = drag_sum_.data();
-        p.fixed_sum = fixed_sum_.data();
-        p.resting_sum = resting_sum_.data();
-        p.plane_contact = PLANE_CONTACT;
-        p.contacts_out = contacts_.data();
-        p.wake_mask = wake_mask_.data();
-        const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
-        const long chunks = (blocks + chunk - 1) / chunk;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
-        for (long c = 0; c < chunks; ++c) {
-            const long b0 = c * chunk;
-            overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
-        }
-        max_overlap_ = overlap;
-        return;
+    const kernel::ContactInputs in{g_.x.data(),      g_.z.data(),      g_.vx.data(), g_.vz.data(),
+                                   g_.spin.data(),   g_.radius.data(), g_.motion.data(), stiffness_,
+                                   config_.contact.friction, config_.bed.length, 0.5 * config_.bed.length, band.count, band.z};
+    if (kernel::avx512_enabled()) forces_avx512(in, band);
+    else forces_portable(in, band);
+}
+
+void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+    if (blocks_stale_) remake_blocks();
+    if (entries_stale_) lay_out_lists();
+    kernel::ForcePass p{};
+    p.contacts = in;
+    p.mass = g_.mass.data();
+    p.drag = drag_.data();
+    p.gravity = config_.conditions.reduced_gravity();
+    if (config_.wind) {
+        p.wind = wind_.velocity().data();
+        p.wind_cells = static_cast<long>(wind_.cells());
+        p.wind_dz = wind_.dz();
+        p.wind_shift = wind_shift_.data();
     }
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) {
-        const int i = awake_[static_cast<std::size_t>(a)];
-        const auto si = static_cast<std::size_t>(i);
-        const double xi = X[i], zi = Z[i], vxi = VX[i], vzi = VZ[i], wi = W[i], ri = R[i], mi = g_.mass[si];
-        kernel::GrainContacts c;
-        c.xi = xi;
-        c.zi = zi;
-        c.vxi = vxi;
-        c.vzi = vzi;
-        c.spin_i = ri * wi;
-        c.ri = ri;
-        c.sums.fz = -mi * gr;
-        c.sums.overlap = overlap;
-        {  // drag; without wind the fluid is at rest
-            const double rx = (wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, rz = -vzi;
-            const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + rz * rz));
-            c.sums.fx += cd * rx;
-            c.sums.fz += cd * rz;
-            drag_sum_[si] += cd * rx;
-        }
-        c.fast = vxi * vxi + vzi * vzi > wake_speed2;
-        c.wake_force = wake_force * mi;
-        c.near_planes = planes && zi > planes_lo && zi < planes_hi;
-        for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-        const int* list = &neighbours_[si * kListCapacity];
-        const double* list_gamma = &list_gamma_[si * kListCapacity];
-        kernel::contacts_portable(in, list, list_gamma, list_count_[si], c);
-        overlap = c.sums.overlap;
-        if (c.near_planes)
-            for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;
-        fx_[si] = c.sums.fx;
-        fz_[si] = c.sums.fz;
-        torque_[si] = c.sums.torque;
-        fixed_sum_[si] += c.sums.fixed_x * dt;
-        resting_sum_[si] += c.sums.resting_x * dt;
-        contacts_[si] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
-        wake_mask_[si] = c.sums.wakes;
+    p.wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed;
+    p.wake_force = config_.sleep.wake_force * p.gravity;
+    p.planes_lo = band.lo;
+    p.planes_hi = band.hi;
+    p.entry_partner = entry_partner_.data();
+    p.entry_owner = entry_owner_.data();
+    p.entry_position = entry_position_.data();
+    p.entry_gamma = entry_gamma_.data();
+    p.dt = dt_;
+    p.fx = fx_.data();
+    p.fz = fz_.data();
+    p.torque = torque_.data();
+    p.drag_sum = drag_sum_.data();
+    p.fixed_sum = fixed_sum_.data();
+    p.resting_sum = resting_sum_.data();
+    p.plane_contact = plane_contact_.data();
+    p.contacts_out = contacts_.data();
+    p.wake_mask = wake_mask_.data();
+    const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+    const long chunks = (blocks + chunk - 1) / chunk;
+    double overlap = max_overlap_;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (awake_.size() > 512)
+    for (long c = 0; c < chunks; ++c) {
+        const long b0 = c * chunk;
+        overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
     }
     max_overlap_ = overlap;
 }
 
-void Simulation::integrate() {
-    constexpr std::uint8_t crossed = kernel::bit(kernel::StepFlag::crossed), upward = kernel::bit(kernel::StepFlag::upward);
-    constexpr std::uint8_t near_stress_plane = kernel::bit(kernel::StepFlag::near_stress_plane);
-    constexpr std::uint8_t falls_asleep = kernel::bit(kernel::StepFlag::falls_asleep);
-    const double dt = dt_, L = config_.bed.length, half = 0.5 * L, limit = 0.25 * skin_ * skin_;
-    const double h = config_.crossing_height, lo = surface_.lowest() + h, hi = surface_.highest() + h;
-    const double vs2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
-    const float sleep_time = static_cast<float>(config_.sleep.sleep_time);
-    const bool sleep = config_.sleep.enabled, planes = !config_.stress_planes.empty();
-    const double sleep_depth = config_.sleep.sleep_depth;
-    const double plane_lo = surface_.mean() + (planes ? config_.stress_planes.front() : 0.0);
-    const double plane_hi = surface_.mean() + (planes ? config_.stress_planes.back() : 0.0);
+void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     const auto n_awake = static_cast<long>(awake_.size());
+    double overlap = max_overlap_;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+    for (long a = 0; a < n_awake; ++a) overlap = grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
+    max_overlap_ = overlap;
+}
+
+// Gravity, drag (without wind the fluid is at rest) and the contacts of one grain; returns the
+// largest overlap so far.
+double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap) {
+    const double gr = config_.conditions.reduced_gravity();
+    const double vxi = g_.vx[i], vzi = g_.vz[i], zi = g_.z[i], mi = g_.mass[i];
+    kernel::GrainContacts c;
+    c.xi = g_.x[i];
+    c.zi = zi;
+    c.vxi = vxi;
+    c.vzi = vzi;
+    c.spin_i = g_.radius[i] * g_.spin[i];
+    c.ri = g_.radius[i];
+    c.sums.fz = -mi * gr;
+    c.sums.overlap = overlap;
+    const double rx = (config_.wind ? wind_.at(zi - wind_shift_[i]) : 0.0) - vxi, rz = -vzi;
+    const double cd = drag_from_constants(drag_[i], std::sqrt(rx * rx + rz * rz));
+    c.sums.fx += cd * rx;
+    c.sums.fz += cd * rz;
+    drag_sum_[i] += cd * rx;
+    c.fast = vxi * vxi + vzi * vzi > config_.sleep.wake_speed * config_.sleep.wake_speed;
+    c.wake_force = config_.sleep.wake_force * gr * mi;
+    const std::size_t planes = band.count;
+    c.near_planes = planes && zi > band.lo && zi < band.hi;
+    for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
+    kernel::contacts_portable(in, &neighbours_[i * kListCapacity], &list_gamma_[i * kListCapacity], list_count_[i], c);
+    if (c.near_planes)
+        for (std::size_t p = 0; p < planes; ++p) plane_contact_[i * planes + p] += c.carried[p] * dt_;
+    fx_[i] = c.sums.fx;
+    fz_[i] = c.sums.fz;
+    torque_[i] = c.sums.torque;
+    fixed_sum_[i] += c.sums.fixed_x * dt_;
+    resting_sum_[i] += c.sums.resting_x * dt_;
+    contacts_[i] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
+    wake_mask_[i] = c.sums.wakes;
+    return c.sums.overlap;
+}
+
+// What every grain's integration step compares against, fixed for the step.
+struct Simulation::StepBounds {
+    double dt, L, half;
+    double h, lo, hi;              // crossing plane h above the surface; the band any crossing lies in
+    bool planes;                   // stress planes asked for ...
+    double plane_lo, plane_hi;     // ... and the band a grain near one lies in
+    bool sleep;
+    double sleep_speed2, sleep_depth;
+    float sleep_time;
+};
+
+Simulation::StepBounds Simulation::step_bounds() const {
+    StepBounds b{};
+    b.dt = dt_;
+    b.L = config_.bed.length;
+    b.half = 0.5 * b.L;
+    b.h = config_.crossing_height;
+    b.lo = surface_.lowest() + b.h;
+    b.hi = surface_.highest() + b.h;
+    b.planes = !config_.stress_planes.empty();
+    b.plane_lo = surface_.mean() + (b.planes ? config_.stress_planes.front() : 0.0);
+    b.plane_hi = surface_.mean() + (b.planes ? config_.stress_planes.back() : 0.0);
+    b.sleep = config_.sleep.enabled;
+    b.sleep_speed2 = config_.sleep.sleep_speed * config_.sleep.sleep_speed;
+    b.sleep_depth = config_.sleep.sleep_depth;
+    b.sleep_time = static_cast<float>(config_.sleep.sleep_time);
+    return b;
+}
+
+void Simulation::integrate() {
+    const StepBounds b = step_bounds();
     double moved = 0;
     long bad = -1;
-    const bool slab = slab_;
-    if (kernel::avx512_enabled() && !slab) {
-        if (blocks_stale_) remake_blocks();
-        kernel::IntegratePass p{};
-        p.x = g_.x.data(); p.z = g_.z.data(); p.vx = g_.vx.data(); p.vz = g_.vz.data(); p.spin = g_.spin.data();
-        p.image = g_.image.data();
-        p.calm_time = g_.calm_time.data();
-        p.fx = fx_.data(); p.fz = fz_.data(); p.torque = torque_.data();
-        p.mass = g_.mass.data(); p.inertia = g_.inertia.data(); p.radius = g_.radius.data();
-        p.ref_x = ref_x_.data(); p.ref_z = ref_z_.data();
-        p.contacts = contacts_.data();
-        p.old_x = old_x_.data(); p.old_z = old_z_.data();
-        p.flags = flags_.data();
-        p.dt = dt;
-        p.length = L;
-        p.speed_limit = 0.25 * L / dt;
-        p.band_lo = lo;
-        p.band_hi = hi;
-        p.planes = planes;
-        p.plane_lo = plane_lo;
-        p.plane_hi = plane_hi;
-        p.sleep = sleep;
-        p.sleep_speed2 = vs2;
-        p.sleep_time = sleep_time;
-        p.sleep_depth = sleep_depth;
-        // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
-        p.deep_below = surface_.highest() - sleep_depth + 1e-9;
-        const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
-        const long chunks = (blocks + chunk - 1) / chunk;
+    if (kernel::avx512_enabled() && !slab_) {
+        integrate_avx512(b, moved, bad);
+    } else {
+        const auto n_awake = static_cast<long>(awake_.size());
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
-        for (long c = 0; c < chunks; ++c) {
-            const long b0 = c * chunk;
-            int* pending = pending_.data() + b0 * 8;
-            const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
-            moved = std::max(moved, r.moved);
-            bad = std::max(bad, r.bad);
-            for (int n = 0; n < r.pending; ++n) {  // the tests of the portable loop below
-                const auto i = static_cast<std::size_t>(pending[n]);
-                std::uint8_t f = flags_[i];
-                const double x = g_.x[i], z = g_.z[i];
-                if (kernel::has(f, kernel::StepFlag::pending_crossing)) {
-                    const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + h, above_now = z > surface_.at(x) + h;
-                    if (above_before != above_now) f |= crossed | (above_now ? upward : 0);
-                }
-                if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > sleep_depth) f |= falls_asleep;
-                flags_[i] = f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
-            }
-        }
-    } else
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) {
-        const auto i = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);
-        const double x0 = g_.x[i], z0 = g_.z[i];
-        if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
-        old_x_[i] = x0;
-        old_z_[i] = z0;
-        const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
-        const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
-        g_.vx[i] = vx;
-        g_.vz[i] = vz;
-        g_.spin[i] = w;
-        double x = x0 + vx * dt;
-        if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
-        if (x >= L) {
-            x -= L;
-            ++g_.image[i];
-        }
-        if (x < 0) {
-            x += L;
-            --g_.image[i];
-        }
-        const double z = z0 + vz * dt;
-        g_.x[i] = x;
-        g_.z[i] = z;
-        double dx = x - ref_x_[i];
-        if (dx > half) dx -= L;
-        else if (dx < -half) dx += L;
-        double dy = 0;
-        if (slab) {  // the cross-wind motion and the spins about x and z (sphere: one moment of inertia)
-            if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
-            const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
-            g_.vy[i] = vy;
-            g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
-            g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
-            double y = g_.y[i] + vy * dt;
-            y -= kSlabWidth * std::floor(y / kSlabWidth);
-            if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
-            g_.y[i] = y;
-            if (!(std::abs(vy) < 0.25 * L / dt)) bad = static_cast<long>(i);
-            dy = y - ref_y_[i];
-            dy -= kSlabWidth * std::round(dy / kSlabWidth);
-        }
-        const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
-        if (d2 > moved) moved = d2;
-        // Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run
-        // here, in parallel, so that the serial pass only visits the few grains that crossed.
-        std::uint8_t f = 0;
-        const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
-        if (zh > lo && zl < hi) {  // near the crossing plane: did it cross, from its own motion?
-            const bool above_before = z0 > surface_.at(x0) + h, above_now = z > surface_.at(x) + h;
-            if (above_before != above_now) f |= crossed | (above_now ? upward : 0);
-        }
-        if (planes && zh > plane_lo && zl < plane_hi) f |= near_stress_plane;
-        if (sleep) {
-            const double rw = g_.radius[i] * w;
-            if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < vs2) {
-                g_.calm_time[i] += static_cast<float>(dt);
-                if (g_.calm_time[i] >= sleep_time && (sleep_depth <= 0 || surface_.at(x) - z > sleep_depth)) f |= falls_asleep;
-            } else {
-                g_.calm_time[i] = 0;
-            }
-        }
-        flags_[i] = f;
+        for (long a = 0; a < n_awake; ++a) integrate_grain(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), b, moved, bad);
     }
-    if (moved > limit) lists_stale_ = true;
+    if (moved > 0.25 * skin_ * skin_) lists_stale_ = true;
     if (bad >= 0) {
         const auto i = static_cast<std::size_t>(bad);
         throw std::runtime_error("dem: non-finite force on grain " + std::to_string(bad) + " at t = " + std::to_string(time_) +
                                  " (x = " + std::to_string(g_.x[i]) + ", z = " + std::to_string(g_.z[i]) + ", v = " + std::to_string(g_.vx[i]) +
                                  ", " + std::to_string(g_.vz[i]) + ", f = " + std::to_string(fx_[i]) + ", " + std::to_string(fz_[i]) + ")");
     }
+}
+
+void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad) {
+    if (blocks_stale_) remake_blocks();
+    kernel::IntegratePass p{};
+    p.x = g_.x.data(); p.z = g_.z.data(); p.vx = g_.vx.data(); p.vz = g_.vz.data(); p.spin = g_.spin.data();
+    p.image = g_.image.data();
+    p.calm_time = g_.calm_time.data();
+    p.fx = fx_.data(); p.fz = fz_.data(); p.torque = torque_.data();
+    p.mass = g_.mass.data(); p.inertia = g_.inertia.data(); p.radius = g_.radius.data();
+    p.ref_x = ref_x_.data(); p.ref_z = ref_z_.data();
+    p.contacts = contacts_.data();
+    p.old_x = old_x_.data(); p.old_z = old_z_.data();
+    p.flags = flags_.data();
+    p.dt = b.dt;
+    p.length = b.L;
+    p.speed_limit = 0.25 * b.L / b.dt;
+    p.band_lo = b.lo;
+    p.band_hi = b.hi;
+    p.planes = b.planes;
+    p.plane_lo = b.plane_lo;
+    p.plane_hi = b.plane_hi;
+    p.sleep = b.sleep;
+    p.sleep_speed2 = b.sleep_speed2;
+    p.sleep_time = b.sleep_time;
+    p.sleep_depth = b.sleep_depth;
+    // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
+    p.deep_below = surface_.highest() - b.sleep_depth + 1e-9;
+    const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+    const long chunks = (blocks + chunk - 1) / chunk;
+    double m = moved;
+    long worst = bad;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (awake_.size() > 512)
+    for (long c = 0; c < chunks; ++c) {
+        const long b0 = c * chunk;
+        int* pending = pending_.data() + b0 * 8;
+        const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
+        m = std::max(m, r.moved);
+        worst = std::max(worst, r.bad);
+        for (int n = 0; n < r.pending; ++n) finish_pending(static_cast<std::size_t>(pending[n]), b);
+    }
+    moved = m;
+    bad = worst;
+}
+
+// The tests the AVX-512 pass leaves to the portable code: they need the surface Z(x).
+void Simulation::finish_pending(std::size_t i, const StepBounds& b) {
+    std::uint8_t f = flags_[i];
+    const double x = g_.x[i], z = g_.z[i];
+    if (kernel::has(f, kernel::StepFlag::pending_crossing)) {
+        const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + b.h, above_now = z > surface_.at(x) + b.h;
+        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
+    }
+    if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > b.sleep_depth) f |= kernel::bit(kernel::StepFlag::falls_asleep);
+    flags_[i] = f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
+}
+
+// Symplectic Euler for one grain; its squared displacement since its list was built goes into moved.
+void Simulation::integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad) {
+    const double dt = b.dt, L = b.L;
+    const double x0 = g_.x[i], z0 = g_.z[i];
+    if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
+    old_x_[i] = x0;
+    old_z_[i] = z0;
+    const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
+    const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
+    g_.vx[i] = vx;
+    g_.vz[i] = vz;
+    g_.spin[i] = w;
+    double x = x0 + vx * dt;
+    if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
+    if (x >= L) {
+        x -= L;
+        ++g_.image[i];
+    }
+    if (x < 0) {
+        x += L;
+        --g_.image[i];
+    }
+    const double z = z0 + vz * dt;
+    g_.x[i] = x;
+    g_.z[i] = z;
+    double dx = x - ref_x_[i];
+    if (dx > b.half) dx -= L;
+    else if (dx < -b.half) dx += L;
+    const double dy = slab_ ? integrate_cross_wind(i, b, bad) : 0.0;
+    const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
+    if (d2 > moved) moved = d2;
+    flags_[i] = step_flags(i, x0, z0, vx, vz, w, b);
+}
+
+// The slab's cross-wind motion and the spins about x and z (sphere: one moment of inertia);
+// returns the y displacement since the list was built.
+double Simulation::integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad) {
+    const double dt = b.dt;
+    if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
+    const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
+    g_.vy[i] = vy;
+    g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
+    g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
+    double y = g_.y[i] + vy * dt;
+    y -= kSlabWidth * std::floor(y / kSlabWidth);
+    if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
+    g_.y[i] = y;
+    if (!(std::abs(vy) < 0.25 * b.L / dt)) bad = static_cast<long>(i);
+    double dy = y - ref_y_[i];
+    dy -= kSlabWidth * std::round(dy / kSlabWidth);
+    return dy;
+}
+
+// Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run here,
+// in parallel, so that the serial pass only visits the few grains that crossed.
+std::uint8_t Simulation::step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b) {
+    const double x = g_.x[i], z = g_.z[i];
+    std::uint8_t f = 0;
+    const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
+    if (zh > b.lo && zl < b.hi) {  // near the crossing plane: did it cross, from its own motion?
+        const bool above_before = z0 > surface_.at(x0) + b.h, above_now = z > surface_.at(x) + b.h;
+        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
+    }
+    if (b.planes && zh > b.plane_lo && zl < b.plane_hi) f |= kernel::bit(kernel::StepFlag::near_stress_plane);
+    if (b.sleep) {
+        const double rw = g_.radius[i] * w;
+        if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < b.sleep_speed2) {
+            g_.calm_time[i] += static_cast<float>(b.dt);
+            if (g_.calm_time[i] >= b.sleep_time && (b.sleep_depth <= 0 || surface_.at(x) - z > b.sleep_depth))
+                f |= kernel::bit(kernel::StepFlag::falls_asleep);
+        } else {
+            g_.calm_time[i] = 0;
+        }
+    }
+    return f;
 }
 
 }  // namespace ripples::dem

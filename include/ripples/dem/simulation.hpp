@@ -29,6 +29,10 @@
 
 namespace ripples::dem {
 
+namespace kernel {
+struct ContactInputs;
+}
+
 struct SleepRule {
     // Off by default: with resting grains Earth's short hops come out flatter (cot theta at 1 d
     // -18 %, <n_up> -4 %, 2-3 standard errors over three seeds; validation/dem_resting), so the
@@ -168,7 +172,17 @@ private:
     StressPlaneBand stress_plane_band() const;
     void compute_forces();
     void compute_forces_slab();  // slab.cpp
+    void forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band);
+    void forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band);
+    double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap);
+    struct StepBounds;
+    StepBounds step_bounds() const;
     void integrate();
+    void integrate_avx512(const StepBounds& b, double& moved, long& bad);
+    void finish_pending(std::size_t i, const StepBounds& b);
+    void integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad);
+    double integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad);
+    std::uint8_t step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b);
     void bookkeeping();
     void rebuild_awake();
     void allocate_work_arrays();
