@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -99,61 +100,49 @@ void ImpactOptions::validate() const {
     config.validate();
 }
 
-ImpactResult run_impacts(const ImpactOptions& options) {
-    options.validate();
-    SimulationConfig c = options.config;
-    c.wind = false;
-    c.launch_spacing = 0;
-    c.sleep.enabled = false;  // every grain integrated: the splash of the full bed
-    c.stress_planes.clear();
-    c.threads = 1;            // shots run in parallel instead
-    c.bed.seed = options.seed;
+namespace {
 
-    Simulation settle(c);
-    settle.run(static_cast<std::uint64_t>(std::ceil(options.settle_time / settle.dt())));
-    settle.update_surface();
+// The settled bed, every grain at rest: a grain still moving after the settling would otherwise
+// rise above the plane and meet the projectile in flight.
+Grains bed_at_rest(const Simulation& settle) {
     Grains bed = settle.grains();
-    // Every shot starts from the bed at rest: a grain still moving after the settling would
-    // otherwise rise above the plane and meet the projectile in flight.
     for (std::size_t i = 0; i < bed.size(); ++i) {
         bed.image[i] = 0;
         bed.vx[i] = bed.vz[i] = bed.spin[i] = bed.vy[i] = bed.spin_x[i] = bed.spin_z[i] = 0;
     }
-    // The plane just out of the bed's reach: the highest grain centre of the settled bed plus the
-    // impactor's radius and the largest grain's (1.1 d with the default polydispersity). A grain
-    // crossing it upwards has been lifted out of the bed, and the impactor crosses it in free
-    // flight on the way in whatever it hits, even a grazing hit on the highest grain. (The
-    // calibration's plane, 0.7 d above the coarse-grained surface, lies less than 1 d above the
-    // top grains' centres: an impactor bouncing off a top grain need not cross it.)
-    const auto columns = static_cast<std::size_t>(c.bed.length / 2.0);
+    return bed;
+}
+
+// The highest grain centre (the largest of the 2 d columns' highest).
+double highest_centre(const Grains& bed, double length) {
+    const auto columns = static_cast<std::size_t>(length / 2.0);
     std::vector<double> highest(columns, 0.0);
     for (std::size_t i = 0; i < bed.size(); ++i) {
         double& h = highest[std::min(columns - 1, static_cast<std::size_t>(bed.x[i] / 2.0))];
         h = std::max(h, bed.z[i]);
     }
-    const double top = *std::max_element(highest.begin(), highest.end());
-    const double plane = top + 0.5 + *std::max_element(bed.radius.begin(), bed.radius.end());
+    return *std::max_element(highest.begin(), highest.end());
+}
 
-    ImpactResult r;
-    r.bed_grains = bed.size();
-    r.dt = settle.dt();
-    r.stiffness = c.stiffness();
-    r.surface = settle.surface().mean();
-    r.top = top;
-    r.plane = plane;
+// The shots on threads, each aimed by its own counter-based draw (thread-count independent).
+void fire(const SimulationConfig& c, const Grains& bed, const ImpactOptions& options, ImpactResult& r) {
     r.shots.resize(static_cast<std::size_t>(options.shots));
     const splash::Stream stream(options.seed, 0x1A);
     std::atomic<int> next{0}, done{0};
     std::mutex lock;
     std::exception_ptr failure;
+    const auto t0 = std::chrono::steady_clock::now();
     run_on_threads(options.threads, [&] {
         for (int i; (i = next.fetch_add(1)) < options.shots;) {
             try {
                 const auto aim = stream.block(static_cast<std::uint64_t>(i), 0);
                 const double x = c.bed.length * splash::to_unit(aim[0]), y = kSlabWidth * splash::to_unit(aim[1]);
-                r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, plane, x, y, options);
+                r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, r.plane, x, y, options);
                 const int finished = ++done;
-                if (finished % 10 == 0 || finished == options.shots) std::fprintf(stderr, "impact: %d/%d shots\n", finished, options.shots);
+                if (finished % 10 != 0 && finished != options.shots) continue;
+                const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                std::fprintf(stderr, "impact: %d/%d shots, %.2f shots/s, ETA %.0f s\n", finished, options.shots, finished / std::max(secs, 1e-9),
+                             secs / finished * (options.shots - finished));
             } catch (...) {
                 std::lock_guard<std::mutex> g(lock);
                 if (!failure) failure = std::current_exception();
@@ -162,7 +151,9 @@ ImpactResult run_impacts(const ImpactOptions& options) {
         }
     });
     if (failure) std::rethrow_exception(failure);
+}
 
+void summarize(ImpactResult& r) {
     std::vector<double> rebound, restitution, angle, ejecta, ejecta_speed, v_in;
     for (const ImpactShot& s : r.shots) {
         rebound.push_back(s.rebound ? 1.0 : 0.0);
@@ -180,6 +171,38 @@ ImpactResult run_impacts(const ImpactOptions& options) {
     r.rebound_angle = estimate(angle);
     r.ejecta_mean = estimate(ejecta);
     r.ejecta_speed_mean = estimate(ejecta_speed);
+}
+
+}  // namespace
+
+ImpactResult run_impacts(const ImpactOptions& options) {
+    options.validate();
+    SimulationConfig c = options.config;
+    c.wind = false;
+    c.launch_spacing = 0;
+    c.sleep.enabled = false;  // every grain integrated: the splash of the full bed
+    c.stress_planes.clear();
+    c.threads = 1;            // shots run in parallel instead
+    c.bed.seed = options.seed;
+    Simulation settle(c);
+    settle.run(static_cast<std::uint64_t>(std::ceil(options.settle_time / settle.dt())));
+    settle.update_surface();
+    const Grains bed = bed_at_rest(settle);
+    ImpactResult r;
+    r.bed_grains = bed.size();
+    r.dt = settle.dt();
+    r.stiffness = c.stiffness();
+    r.surface = settle.surface().mean();
+    r.top = highest_centre(bed, c.bed.length);
+    // The plane just out of the bed's reach: the highest grain centre plus the impactor's radius
+    // and the largest grain's (1.1 d with the default polydispersity). A grain crossing it upwards
+    // has been lifted out of the bed, and the impactor crosses it in free flight on the way in
+    // whatever it hits, even a grazing hit on the highest grain. (The calibration's plane, 0.7 d
+    // above the coarse-grained surface, lies less than 1 d above the top grains' centres: an
+    // impactor bouncing off a top grain need not cross it.)
+    r.plane = r.top + 0.5 + *std::max_element(bed.radius.begin(), bed.radius.end());
+    fire(c, bed, options, r);
+    summarize(r);
     return r;
 }
 
