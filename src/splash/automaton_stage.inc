@@ -18,6 +18,40 @@ struct Reciprocals {
 };
 constexpr Reciprocals kReciprocal{};
 constexpr int kUnrolled = 8;  // Poisson terms evaluated for every event; P(N >= 8) < 1e-4 at mean 1.5
+
+// Poisson by inversion, N = number of partial sums below u (they increase): the first kUnrolled
+// terms for every event, the tail only where u lies beyond them. first_term = e^-mean; tail_term
+// and tail_sum are n doubles of scratch.
+RIPPLES_STAGE_ATTRIBUTES inline void poisson_counts(const double* u_count, const double* means, const double* first_term, int* ejecta,
+                                                    double* tail_term, double* tail_sum, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) {
+        const double u = u_count[j], mean = means[j];
+        double term = first_term[j], sum = term;
+        int count = 0;
+#pragma GCC unroll 8
+        for (int k = 1; k <= kUnrolled; ++k) {
+            count += u > sum;
+            term *= mean * kReciprocal.value[k];
+            sum += term;
+        }
+        ejecta[j] = count;
+        tail_term[j] = term;
+        tail_sum[j] = sum;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+        if (ejecta[j] < kUnrolled) continue;
+        const double u = u_count[j], mean = means[j];
+        double term = tail_term[j], sum = tail_sum[j];
+        int count = kUnrolled;
+        while (u > sum && count < 1023) {
+            ++count;
+            term *= mean * kReciprocal.value[count];
+            sum += term;
+            if (term < 1e-300 && sum < u) break;  // rounding guard at the far tail
+        }
+        ejecta[j] = count;
+    }
+}
 }  // namespace
 
 RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
@@ -82,36 +116,8 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
         Array(s.lag[1], m).setOnes();
     }
 
-    // Poisson by inversion, N = number of partial sums below u (they increase): the first
-    // kUnrolled terms for every event, the tail only where u lies beyond them.
     double tail_term[kBatch], tail_sum[kBatch];
-    for (std::size_t j = 0; j < n; ++j) {
-        const double u = u_count[j], mean = s.mean[j];
-        double term = first_term[j], sum = term;
-        int count = 0;
-#pragma GCC unroll 8
-        for (int k = 1; k <= kUnrolled; ++k) {
-            count += u > sum;
-            term *= mean * kReciprocal.value[k];
-            sum += term;
-        }
-        s.ejecta[j] = count;
-        tail_term[j] = term;
-        tail_sum[j] = sum;
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-        if (s.ejecta[j] < kUnrolled) continue;
-        const double u = u_count[j], mean = s.mean[j];
-        double term = tail_term[j], sum = tail_sum[j];
-        int count = kUnrolled;
-        while (u > sum && count < 1023) {
-            ++count;
-            term *= mean * kReciprocal.value[count];
-            sum += term;
-            if (term < 1e-300 && sum < u) break;  // rounding guard at the far tail
-        }
-        s.ejecta[j] = count;
-    }
+    poisson_counts(u_count, s.mean, first_term, s.ejecta, tail_term, tail_sum, n);
 }
 
 }  // namespace ripples::splash
