@@ -216,17 +216,9 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
     max_overlap_ = overlap;
 }
 
-void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
-    const auto n_awake = static_cast<long>(awake_.size());
-    double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) overlap = grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
-    max_overlap_ = overlap;
-}
-
 // Gravity, drag (without wind the fluid is at rest) and the contacts of one grain; returns the
 // largest overlap so far.
-double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap) {
+[[gnu::always_inline]] inline double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap) {
     const double gr = config_.conditions.reduced_gravity();
     const double vxi = g_.vx[i], vzi = g_.vz[i], zi = g_.z[i], mi = g_.mass[i];
     kernel::GrainContacts c;
@@ -261,6 +253,14 @@ double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in, 
     return c.sums.overlap;
 }
 
+void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+    const auto n_awake = static_cast<long>(awake_.size());
+    double overlap = max_overlap_;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+    for (long a = 0; a < n_awake; ++a) overlap = grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
+    max_overlap_ = overlap;
+}
+
 // What every grain's integration step compares against, fixed for the step.
 struct Simulation::StepBounds {
     double dt, L, half;
@@ -288,6 +288,83 @@ Simulation::StepBounds Simulation::step_bounds() const {
     b.sleep_depth = config_.sleep.sleep_depth;
     b.sleep_time = static_cast<float>(config_.sleep.sleep_time);
     return b;
+}
+
+// The slab's cross-wind motion and the spins about x and z (sphere: one moment of inertia);
+// returns the y displacement since the list was built.
+[[gnu::always_inline]] inline double Simulation::integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad) {
+    const double dt = b.dt;
+    if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
+    const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
+    g_.vy[i] = vy;
+    g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
+    g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
+    double y = g_.y[i] + vy * dt;
+    y -= kSlabWidth * std::floor(y / kSlabWidth);
+    if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
+    g_.y[i] = y;
+    if (!(std::abs(vy) < 0.25 * b.L / dt)) bad = static_cast<long>(i);
+    double dy = y - ref_y_[i];
+    dy -= kSlabWidth * std::round(dy / kSlabWidth);
+    return dy;
+}
+
+// Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run here,
+// in parallel, so that the serial pass only visits the few grains that crossed.
+[[gnu::always_inline]] inline std::uint8_t Simulation::step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b) {
+    const double x = g_.x[i], z = g_.z[i];
+    std::uint8_t f = 0;
+    const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
+    if (zh > b.lo && zl < b.hi) {  // near the crossing plane: did it cross, from its own motion?
+        const bool above_before = z0 > surface_.at(x0) + b.h, above_now = z > surface_.at(x) + b.h;
+        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
+    }
+    if (b.planes && zh > b.plane_lo && zl < b.plane_hi) f |= kernel::bit(kernel::StepFlag::near_stress_plane);
+    if (b.sleep) {
+        const double rw = g_.radius[i] * w;
+        if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < b.sleep_speed2) {
+            g_.calm_time[i] += static_cast<float>(b.dt);
+            if (g_.calm_time[i] >= b.sleep_time && (b.sleep_depth <= 0 || surface_.at(x) - z > b.sleep_depth))
+                f |= kernel::bit(kernel::StepFlag::falls_asleep);
+        } else {
+            g_.calm_time[i] = 0;
+        }
+    }
+    return f;
+}
+
+// Symplectic Euler for one grain; its squared displacement since its list was built goes into moved.
+[[gnu::always_inline]] inline void Simulation::integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad) {
+    const double dt = b.dt, L = b.L;
+    const double x0 = g_.x[i], z0 = g_.z[i];
+    if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
+    old_x_[i] = x0;
+    old_z_[i] = z0;
+    const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
+    const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
+    g_.vx[i] = vx;
+    g_.vz[i] = vz;
+    g_.spin[i] = w;
+    double x = x0 + vx * dt;
+    if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
+    if (x >= L) {
+        x -= L;
+        ++g_.image[i];
+    }
+    if (x < 0) {
+        x += L;
+        --g_.image[i];
+    }
+    const double z = z0 + vz * dt;
+    g_.x[i] = x;
+    g_.z[i] = z;
+    double dx = x - ref_x_[i];
+    if (dx > b.half) dx -= L;
+    else if (dx < -b.half) dx += L;
+    const double dy = slab_ ? integrate_cross_wind(i, b, bad) : 0.0;
+    const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
+    if (d2 > moved) moved = d2;
+    flags_[i] = step_flags(i, x0, z0, vx, vz, w, b);
 }
 
 void Simulation::integrate() {
@@ -363,83 +440,6 @@ void Simulation::finish_pending(std::size_t i, const StepBounds& b) {
     }
     if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > b.sleep_depth) f |= kernel::bit(kernel::StepFlag::falls_asleep);
     flags_[i] = f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
-}
-
-// Symplectic Euler for one grain; its squared displacement since its list was built goes into moved.
-void Simulation::integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad) {
-    const double dt = b.dt, L = b.L;
-    const double x0 = g_.x[i], z0 = g_.z[i];
-    if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
-    old_x_[i] = x0;
-    old_z_[i] = z0;
-    const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
-    const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
-    g_.vx[i] = vx;
-    g_.vz[i] = vz;
-    g_.spin[i] = w;
-    double x = x0 + vx * dt;
-    if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
-    if (x >= L) {
-        x -= L;
-        ++g_.image[i];
-    }
-    if (x < 0) {
-        x += L;
-        --g_.image[i];
-    }
-    const double z = z0 + vz * dt;
-    g_.x[i] = x;
-    g_.z[i] = z;
-    double dx = x - ref_x_[i];
-    if (dx > b.half) dx -= L;
-    else if (dx < -b.half) dx += L;
-    const double dy = slab_ ? integrate_cross_wind(i, b, bad) : 0.0;
-    const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
-    if (d2 > moved) moved = d2;
-    flags_[i] = step_flags(i, x0, z0, vx, vz, w, b);
-}
-
-// The slab's cross-wind motion and the spins about x and z (sphere: one moment of inertia);
-// returns the y displacement since the list was built.
-double Simulation::integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad) {
-    const double dt = b.dt;
-    if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
-    const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
-    g_.vy[i] = vy;
-    g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
-    g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
-    double y = g_.y[i] + vy * dt;
-    y -= kSlabWidth * std::floor(y / kSlabWidth);
-    if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
-    g_.y[i] = y;
-    if (!(std::abs(vy) < 0.25 * b.L / dt)) bad = static_cast<long>(i);
-    double dy = y - ref_y_[i];
-    dy -= kSlabWidth * std::round(dy / kSlabWidth);
-    return dy;
-}
-
-// Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run here,
-// in parallel, so that the serial pass only visits the few grains that crossed.
-std::uint8_t Simulation::step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b) {
-    const double x = g_.x[i], z = g_.z[i];
-    std::uint8_t f = 0;
-    const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
-    if (zh > b.lo && zl < b.hi) {  // near the crossing plane: did it cross, from its own motion?
-        const bool above_before = z0 > surface_.at(x0) + b.h, above_now = z > surface_.at(x) + b.h;
-        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
-    }
-    if (b.planes && zh > b.plane_lo && zl < b.plane_hi) f |= kernel::bit(kernel::StepFlag::near_stress_plane);
-    if (b.sleep) {
-        const double rw = g_.radius[i] * w;
-        if (contacts_[i] >= 1 && vx * vx + vz * vz + rw * rw < b.sleep_speed2) {
-            g_.calm_time[i] += static_cast<float>(b.dt);
-            if (g_.calm_time[i] >= b.sleep_time && (b.sleep_depth <= 0 || surface_.at(x) - z > b.sleep_depth))
-                f |= kernel::bit(kernel::StepFlag::falls_asleep);
-        } else {
-            g_.calm_time[i] = 0;
-        }
-    }
-    return f;
 }
 
 }  // namespace ripples::dem

@@ -155,184 +155,230 @@ inline __m512d wind_at(const ForcePass& p, __m512d z, __mmask8 m) {
 // Masks of 8 grains spread to the 16 doubles of their DragConstants.
 inline __mmask8 spread(unsigned four) { return __mmask8((four & 1u) * 3u | (four & 2u) * 6u | (four & 4u) * 12u | (four & 8u) * 24u); }
 
+
+struct LaneSums {  // each lane's sums, stored together at the end of the block
+    alignas(64) double fx[8], fz[8], torque[8], fixed[8], resting[8];
+    alignas(64) int contacts[8];
+    alignas(64) std::uint32_t wakes[8];
+};
+
+struct BlockStart {  // per lane: gravity and drag, and what the contact sums need of the grain
+    alignas(64) double fx[8], fz[8], z[8], radius[8], wake[8];
+    __mmask8 fast = 0, near = 0;  // faster than the wake speed; near a stress plane
+};
+
+// Gravity and drag (drag_from_constants) of the block's awake grains m; without wind the fluid is at rest.
+[[gnu::always_inline]] inline void block_start(const ForcePass& p, int first, __mmask8 m, const BlockGrains& g, __m512d mass, BlockStart& s) {
+    const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
+    const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+    const double* constants = reinterpret_cast<const double*>(p.drag + first);
+    const __m512d c_lo = _mm512_maskz_loadu_pd(spread(m & 15u), constants), c_hi = _mm512_maskz_loadu_pd(spread(m >> 4), constants + 8);
+    const __m512d area = _mm512_permutex2var_pd(c_lo, even, c_hi), root = _mm512_permutex2var_pd(c_lo, odd, c_hi);
+    const __m512d rx = _mm512_sub_pd(p.wind ? wind_at(p, _mm512_sub_pd(g.z, _mm512_maskz_loadu_pd(m, p.wind_shift + first)), m) : zero, g.vx);
+    const __m512d rz = negate(g.vz);
+    const __m512d a = _mm512_add_pd(_mm512_sqrt_pd(_mm512_mul_pd(half, _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(rz, rz))))), root);
+    const __m512d cd = _mm512_mul_pd(_mm512_mul_pd(area, a), a);
+    const __m512d drag_x = _mm512_mul_pd(cd, rx);
+    _mm512_store_pd(s.fx, _mm512_add_pd(zero, drag_x));
+    _mm512_store_pd(s.fz, _mm512_add_pd(_mm512_mul_pd(negate(mass), _mm512_set1_pd(p.gravity)), _mm512_mul_pd(cd, rz)));
+    _mm512_mask_storeu_pd(p.drag_sum + first, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.drag_sum + first), drag_x));
+    s.fast = _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(_mm512_mul_pd(g.vx, g.vx), _mm512_mul_pd(g.vz, g.vz)), _mm512_set1_pd(p.wake_speed2), _CMP_GT_OQ);
+    s.near = 0;
+    if (p.contacts.planes)
+        s.near = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, g.z, _mm512_set1_pd(p.planes_lo), _CMP_GT_OQ), g.z, _mm512_set1_pd(p.planes_hi), _CMP_LT_OQ);
+    _mm512_store_pd(s.z, g.z);
+    _mm512_store_pd(s.radius, g.r);
+    _mm512_store_pd(s.wake, _mm512_mul_pd(_mm512_set1_pd(p.wake_force), mass));
+}
+
+// A lane near a stress plane: add_contact over its touching entries, with the planes.
+[[gnu::always_inline]] inline int lane_with_planes(const ForcePass& p, const BlockContacts& c, const BlockStart& s, int lane, int i, int t,
+                                                   LaneSums& sums) {
+    const ContactInputs& in = p.contacts;
+    const auto si = static_cast<std::size_t>(i);
+    const Grain me{s.z[lane], s.radius[lane], s.wake[lane], (s.fast >> lane & 1) != 0, true};
+    ContactSums cs;
+    cs.fx = s.fx[lane];
+    cs.fz = s.fz[lane];
+    double carried[kMaxStressPlanes];
+    for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
+    for (; t < c.touching && c.t_owner[t] == lane; ++t)
+        add_contact(in, me, cs, carried, c.t_position[t], c.t_partner[t], c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
+    for (std::size_t q = 0; q < in.planes; ++q) p.plane_contact[si * in.planes + q] += carried[q] * p.dt;
+    sums.fx[lane] = cs.fx;
+    sums.fz[lane] = cs.fz;
+    sums.torque[lane] = cs.torque;
+    sums.fixed[lane] = cs.fixed_x;
+    sums.resting[lane] = cs.resting_x;
+    sums.wakes[lane] = cs.wakes;
+    return t;
+}
+
+// Any other lane: add_contact's sums in its order; the overlap is in c.largest_overlap.
+[[gnu::always_inline]] inline int lane_sums(const ContactInputs& in, const BlockContacts& c, const BlockStart& s, int lane, int t, LaneSums& sums) {
+    double fx = s.fx[lane], fz = s.fz[lane], torque = 0, fixed = 0, resting = 0;
+    std::uint32_t wakes = 0;
+    const bool fast_i = (s.fast >> lane & 1) != 0;
+    const double wake_i = s.wake[lane];
+    for (; t < c.touching && c.t_owner[t] == lane; ++t) {
+        fx += c.fx[t];
+        fz += c.fz[t];
+        torque -= c.torque_arm[t];
+        const Motion mj = in.motion[c.t_partner[t]];
+        if (mj == Motion::fixed) fixed += c.fx[t];
+        else if (mj == Motion::asleep) {
+            resting += c.fx[t];
+            if (fast_i || c.fn[t] > wake_i) wakes |= 1u << c.t_position[t];
+        }
+    }
+    sums.fx[lane] = fx;
+    sums.fz[lane] = fz;
+    sums.torque[lane] = torque;
+    sums.fixed[lane] = fixed;
+    sums.resting[lane] = resting;
+    sums.wakes[lane] = wakes;
+    return t;
+}
+
+[[gnu::always_inline]] inline void store_sums(const ForcePass& p, int first, __mmask8 m, const LaneSums& sums) {
+    const __m512d dt = _mm512_set1_pd(p.dt);
+    _mm512_mask_storeu_pd(p.fx + first, m, _mm512_load_pd(sums.fx));
+    _mm512_mask_storeu_pd(p.fz + first, m, _mm512_load_pd(sums.fz));
+    _mm512_mask_storeu_pd(p.torque + first, m, _mm512_load_pd(sums.torque));
+    _mm512_mask_storeu_pd(p.fixed_sum + first, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.fixed_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.fixed), dt)));
+    _mm512_mask_storeu_pd(p.resting_sum + first, m,
+                          _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.resting_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.resting), dt)));
+    _mm256_mask_cvtepi32_storeu_epi8(p.contacts_out + first, m, _mm256_min_epi32(load8(sums.contacts), _mm256_set1_epi32(255)));
+    _mm256_mask_storeu_epi32(p.wake_mask + first, m, _mm256_load_si256(reinterpret_cast<const __m256i*>(sums.wakes)));
+}
+
 }  // namespace
 
 [[gnu::flatten]] double forces_avx512(const ForcePass& p, const AwakeBlock* blocks, long count, double overlap) {
     const ContactInputs& in = p.contacts;
-    const __m512d zero = _mm512_setzero_pd(), gravity = _mm512_set1_pd(p.gravity), wake_speed2 = _mm512_set1_pd(p.wake_speed2);
-    const __m512d wake_force = _mm512_set1_pd(p.wake_force), half = _mm512_set1_pd(0.5);
-    const __m512d planes_lo = _mm512_set1_pd(p.planes_lo), planes_hi = _mm512_set1_pd(p.planes_hi);
-    const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-    alignas(64) double zs[8], radii[8], fx0[8], fz0[8], wake[8];
     BlockContacts c;
-    struct {  // each lane's sums, stored together at the end of the block
-        alignas(64) double fx[8], fz[8], torque[8], fixed[8], resting[8];
-        alignas(64) int contacts[8];
-        alignas(64) std::uint32_t wakes[8];
-    } sums{};
+    BlockStart start;
+    LaneSums sums{};
     for (long b = 0; b < count; ++b) {
         const int first = blocks[b].first;
         const __mmask8 m = static_cast<__mmask8>(blocks[b].awake);
         const __m512d x = _mm512_maskz_loadu_pd(m, in.x + first), z = _mm512_maskz_loadu_pd(m, in.z + first);
         const __m512d vx = _mm512_maskz_loadu_pd(m, in.vx + first), vz = _mm512_maskz_loadu_pd(m, in.vz + first);
         const __m512d w = _mm512_maskz_loadu_pd(m, in.spin + first), r = _mm512_maskz_loadu_pd(m, in.radius + first);
-        const __m512d mass = _mm512_maskz_loadu_pd(m, p.mass + first);
-        const double* constants = reinterpret_cast<const double*>(p.drag + first);
-        const __m512d c_lo = _mm512_maskz_loadu_pd(spread(m & 15u), constants), c_hi = _mm512_maskz_loadu_pd(spread(m >> 4), constants + 8);
-        const __m512d area = _mm512_permutex2var_pd(c_lo, even, c_hi), root = _mm512_permutex2var_pd(c_lo, odd, c_hi);
-        // Drag (drag_from_constants); without wind the fluid is at rest.
-        const __m512d rx = _mm512_sub_pd(p.wind ? wind_at(p, _mm512_sub_pd(z, _mm512_maskz_loadu_pd(m, p.wind_shift + first)), m) : zero, vx), rz = negate(vz);
-        const __m512d a = _mm512_add_pd(_mm512_sqrt_pd(_mm512_mul_pd(half, _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(rz, rz))))), root);
-        const __m512d cd = _mm512_mul_pd(_mm512_mul_pd(area, a), a);
-        const __m512d drag_x = _mm512_mul_pd(cd, rx);
-        _mm512_store_pd(fx0, _mm512_add_pd(zero, drag_x));
-        _mm512_store_pd(fz0, _mm512_add_pd(_mm512_mul_pd(negate(mass), gravity), _mm512_mul_pd(cd, rz)));
-        _mm512_mask_storeu_pd(p.drag_sum + first, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.drag_sum + first), drag_x));
-        const __mmask8 fast = _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vz, vz)), wake_speed2, _CMP_GT_OQ);
-        __mmask8 near = 0;
-        if (in.planes) near = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, z, planes_lo, _CMP_GT_OQ), z, planes_hi, _CMP_LT_OQ);
         const BlockGrains grains{x, z, vx, vz, _mm512_mul_pd(r, w), r};
+        block_start(p, first, m, grains, _mm512_maskz_loadu_pd(m, p.mass + first), start);
         find_touching(p, blocks[b], grains, c);
         touching_forces(in, grains, c);
-        _mm512_store_pd(zs, z);
-        _mm512_store_pd(radii, r);
-        _mm512_store_pd(wake, _mm512_mul_pd(wake_force, mass));
         int t = 0;  // the packed touching entries, grain by grain (lane order), each grain's in list order
         for (unsigned bits = m; bits != 0; bits &= bits - 1) {
-            const int lane = __builtin_ctz(bits), i = first + lane;
-            const int t0 = t;
-            if (near >> lane & 1) {  // add_contact with the stress planes
-                const auto si = static_cast<std::size_t>(i);
-                const Grain me{zs[lane], radii[lane], wake[lane], (fast >> lane & 1) != 0, true};
-                ContactSums s;
-                s.fx = fx0[lane];
-                s.fz = fz0[lane];
-                double carried[kMaxStressPlanes];
-                for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
-                for (; t < c.touching && c.t_owner[t] == lane; ++t)
-                    add_contact(in, me, s, carried, c.t_position[t], c.t_partner[t], c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
-                for (std::size_t q = 0; q < in.planes; ++q) p.plane_contact[si * in.planes + q] += carried[q] * p.dt;
-                sums.fx[lane] = s.fx;
-                sums.fz[lane] = s.fz;
-                sums.torque[lane] = s.torque;
-                sums.fixed[lane] = s.fixed_x;
-                sums.resting[lane] = s.resting_x;
-                sums.wakes[lane] = s.wakes;
-            } else {  // add_contact's sums in its order; the overlap is in c.largest_overlap
-                double fx = fx0[lane], fz = fz0[lane], torque = 0, fixed = 0, resting = 0;
-                std::uint32_t wakes = 0;
-                const bool fast_i = (fast >> lane & 1) != 0;
-                const double wake_i = wake[lane];
-                for (; t < c.touching && c.t_owner[t] == lane; ++t) {
-                    fx += c.fx[t];
-                    fz += c.fz[t];
-                    torque -= c.torque_arm[t];
-                    const Motion mj = in.motion[c.t_partner[t]];
-                    if (mj == Motion::fixed) fixed += c.fx[t];
-                    else if (mj == Motion::asleep) {
-                        resting += c.fx[t];
-                        if (fast_i || c.fn[t] > wake_i) wakes |= 1u << c.t_position[t];
-                    }
-                }
-                sums.fx[lane] = fx;
-                sums.fz[lane] = fz;
-                sums.torque[lane] = torque;
-                sums.fixed[lane] = fixed;
-                sums.resting[lane] = resting;
-                sums.wakes[lane] = wakes;
-            }
+            const int lane = __builtin_ctz(bits), t0 = t;
+            t = (start.near >> lane & 1) ? lane_with_planes(p, c, start, lane, first + lane, t, sums) : lane_sums(in, c, start, lane, t, sums);
             sums.contacts[lane] = t - t0;
         }
         if (c.largest_overlap > overlap) overlap = c.largest_overlap;
-        const __m512d dt = _mm512_set1_pd(p.dt);
-        _mm512_mask_storeu_pd(p.fx + first, m, _mm512_load_pd(sums.fx));
-        _mm512_mask_storeu_pd(p.fz + first, m, _mm512_load_pd(sums.fz));
-        _mm512_mask_storeu_pd(p.torque + first, m, _mm512_load_pd(sums.torque));
-        _mm512_mask_storeu_pd(p.fixed_sum + first, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.fixed_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.fixed), dt)));
-        _mm512_mask_storeu_pd(p.resting_sum + first, m,
-                              _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.resting_sum + first), _mm512_mul_pd(_mm512_load_pd(sums.resting), dt)));
-        _mm256_mask_cvtepi32_storeu_epi8(p.contacts_out + first, m, _mm256_min_epi32(load8(sums.contacts), _mm256_set1_epi32(255)));
-        _mm256_mask_storeu_epi32(p.wake_mask + first, m, _mm256_load_si256(reinterpret_cast<const __m256i*>(sums.wakes)));
+        store_sums(p, first, m, sums);
     }
     return overlap;
 }
 
+namespace {
+
+struct BlockMotion {  // one block's step: before and after, and the lanes that went wrong
+    __m512d x0, z0, x, z, vx, vz, w;
+    __mmask8 bad;
+};
+
+// Symplectic Euler for the awake lanes m, as Simulation::integrate_grain: velocities, spin,
+// positions wrapped into [0, L) with their periodic images, old positions kept.
+[[gnu::always_inline]] inline BlockMotion advance(const IntegratePass& p, int first, __mmask8 m) {
+    const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), dt = _mm512_set1_pd(p.dt), L = _mm512_set1_pd(p.length);
+    BlockMotion s;
+    const __m512d fx = _mm512_maskz_loadu_pd(m, p.fx + first), fz = _mm512_maskz_loadu_pd(m, p.fz + first);
+    const __m512d torque = _mm512_maskz_loadu_pd(m, p.torque + first);
+    s.bad = _mm512_mask_cmp_pd_mask(m, absolute(_mm512_add_pd(_mm512_add_pd(fx, fz), torque)), _mm512_set1_pd(__builtin_inf()), _CMP_NLT_UQ);
+    s.bad |= _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(absolute(fx), absolute(fz)), _mm512_set1_pd(1e12), _CMP_GT_OQ);
+    s.x0 = _mm512_maskz_loadu_pd(m, p.x + first);
+    s.z0 = _mm512_maskz_loadu_pd(m, p.z + first);
+    _mm512_mask_storeu_pd(p.old_x + first, m, s.x0);
+    _mm512_mask_storeu_pd(p.old_z + first, m, s.z0);
+    const __m512d mass = _mm512_mask_loadu_pd(one, m, p.mass + first), inertia = _mm512_mask_loadu_pd(one, m, p.inertia + first);
+    s.vx = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.vx + first), _mm512_mul_pd(_mm512_div_pd(fx, mass), dt));
+    s.vz = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.vz + first), _mm512_mul_pd(_mm512_div_pd(fz, mass), dt));
+    s.w = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.spin + first), _mm512_mul_pd(_mm512_div_pd(torque, inertia), dt));
+    _mm512_mask_storeu_pd(p.vx + first, m, s.vx);
+    _mm512_mask_storeu_pd(p.vz + first, m, s.vz);
+    _mm512_mask_storeu_pd(p.spin + first, m, s.w);
+    __m512d x = _mm512_add_pd(s.x0, _mm512_mul_pd(s.vx, dt));
+    s.bad |= _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(absolute(s.vx), absolute(s.vz)), _mm512_set1_pd(p.speed_limit), _CMP_NLT_UQ);
+    const __mmask8 past_end = _mm512_mask_cmp_pd_mask(m, x, L, _CMP_GE_OQ);
+    x = _mm512_mask_sub_pd(x, past_end, x, L);
+    const __mmask8 before_start = _mm512_mask_cmp_pd_mask(m, x, zero, _CMP_LT_OQ);
+    s.x = _mm512_mask_add_pd(x, before_start, x, L);
+    if (past_end | before_start) {
+        __m256i image = _mm256_maskz_loadu_epi32(m, p.image + first);
+        image = _mm256_mask_add_epi32(image, past_end, image, _mm256_set1_epi32(1));
+        image = _mm256_mask_sub_epi32(image, before_start, image, _mm256_set1_epi32(1));
+        _mm256_mask_storeu_epi32(p.image + first, m, image);
+    }
+    s.z = _mm512_add_pd(s.z0, _mm512_mul_pd(s.vz, dt));
+    _mm512_mask_storeu_pd(p.x + first, m, s.x);
+    _mm512_mask_storeu_pd(p.z + first, m, s.z);
+    return s;
+}
+
+// The flags (Simulation::step_flags); the crossing and depth tests that need Z(x) are left
+// pending. Returns the lanes left to the portable code.
+[[gnu::always_inline]] inline __mmask8 block_flags(const IntegratePass& p, int first, __mmask8 m, const BlockMotion& s) {
+    const __mmask8 rising = _mm512_cmp_pd_mask(s.z0, s.z, _CMP_LT_OQ);
+    const __m512d low = _mm512_mask_blend_pd(rising, s.z, s.z0), high = _mm512_mask_blend_pd(rising, s.z0, s.z);
+    const __mmask8 band = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, high, _mm512_set1_pd(p.band_lo), _CMP_GT_OQ), low,
+                                                  _mm512_set1_pd(p.band_hi), _CMP_LT_OQ);
+    __mmask8 near_planes = 0, asleep = 0, deep = 0;
+    if (p.planes)
+        near_planes = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, high, _mm512_set1_pd(p.plane_lo), _CMP_GT_OQ), low,
+                                              _mm512_set1_pd(p.plane_hi), _CMP_LT_OQ);
+    if (p.sleep) {
+        const __m512d rw = _mm512_mul_pd(_mm512_maskz_loadu_pd(m, p.radius + first), s.w);
+        const __m512d speed2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(s.vx, s.vx), _mm512_mul_pd(s.vz, s.vz)), _mm512_mul_pd(rw, rw));
+        const __m256i contacts = _mm256_cvtepu8_epi32(_mm_maskz_loadu_epi8(m, p.contacts + first));
+        const __mmask8 calm = _mm512_mask_cmp_pd_mask(_mm256_mask_cmpgt_epi32_mask(m, contacts, _mm256_setzero_si256()), speed2,
+                                                      _mm512_set1_pd(p.sleep_speed2), _CMP_LT_OQ);
+        const __m256 calm_time = _mm256_maskz_add_ps(calm, _mm256_maskz_loadu_ps(m, p.calm_time + first), _mm256_set1_ps(static_cast<float>(p.dt)));
+        _mm256_mask_storeu_ps(p.calm_time + first, m, calm_time);
+        const __mmask8 ready = _mm256_mask_cmp_ps_mask(calm, calm_time, _mm256_set1_ps(p.sleep_time), _CMP_GE_OQ);
+        if (p.sleep_depth <= 0) asleep = ready;
+        else deep = _mm512_mask_cmp_pd_mask(ready, s.z, _mm512_set1_pd(p.deep_below), _CMP_LT_OQ);
+    }
+    const __m256i none = _mm256_setzero_si256();
+    __m256i f = _mm256_mask_mov_epi32(none, band, _mm256_set1_epi32(bit(StepFlag::pending_crossing)));
+    f = _mm256_mask_or_epi32(f, near_planes, f, _mm256_set1_epi32(bit(StepFlag::near_stress_plane)));
+    f = _mm256_mask_or_epi32(f, asleep, f, _mm256_set1_epi32(bit(StepFlag::falls_asleep)));
+    f = _mm256_mask_or_epi32(f, deep, f, _mm256_set1_epi32(bit(StepFlag::pending_depth)));
+    _mm256_mask_cvtepi32_storeu_epi8(p.flags + first, m, f);
+    return __mmask8(band | deep);
+}
+
+}  // namespace
+
 [[gnu::flatten]] IntegrateResult integrate_avx512(const IntegratePass& p, const AwakeBlock* blocks, long count, int* pending) {
-    const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), dt = _mm512_set1_pd(p.dt);
     const __m512d L = _mm512_set1_pd(p.length), half = _mm512_set1_pd(0.5 * p.length), minus_half = _mm512_set1_pd(-0.5 * p.length);
-    const __m512d infinity = _mm512_set1_pd(__builtin_inf()), force_limit = _mm512_set1_pd(1e12), speed_limit = _mm512_set1_pd(p.speed_limit);
-    const __m512d band_lo = _mm512_set1_pd(p.band_lo), band_hi = _mm512_set1_pd(p.band_hi);
-    const __m512d plane_lo = _mm512_set1_pd(p.plane_lo), plane_hi = _mm512_set1_pd(p.plane_hi);
-    const __m512d sleep_speed2 = _mm512_set1_pd(p.sleep_speed2), deep_below = _mm512_set1_pd(p.deep_below);
-    const __m256 calm_step = _mm256_set1_ps(static_cast<float>(p.dt)), sleep_time = _mm256_set1_ps(p.sleep_time);
     IntegrateResult out;
-    __m512d moved = zero;
+    __m512d moved = _mm512_setzero_pd();
     for (long b = 0; b < count; ++b) {
         const int first = blocks[b].first;
         const __mmask8 m = static_cast<__mmask8>(blocks[b].awake);
-        const __m512d fx = _mm512_maskz_loadu_pd(m, p.fx + first), fz = _mm512_maskz_loadu_pd(m, p.fz + first);
-        const __m512d torque = _mm512_maskz_loadu_pd(m, p.torque + first);
-        __mmask8 bad = _mm512_mask_cmp_pd_mask(m, absolute(_mm512_add_pd(_mm512_add_pd(fx, fz), torque)), infinity, _CMP_NLT_UQ);
-        bad |= _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(absolute(fx), absolute(fz)), force_limit, _CMP_GT_OQ);
-        const __m512d x0 = _mm512_maskz_loadu_pd(m, p.x + first), z0 = _mm512_maskz_loadu_pd(m, p.z + first);
-        _mm512_mask_storeu_pd(p.old_x + first, m, x0);
-        _mm512_mask_storeu_pd(p.old_z + first, m, z0);
-        const __m512d mass = _mm512_mask_loadu_pd(one, m, p.mass + first), inertia = _mm512_mask_loadu_pd(one, m, p.inertia + first);
-        const __m512d vx = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.vx + first), _mm512_mul_pd(_mm512_div_pd(fx, mass), dt));
-        const __m512d vz = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.vz + first), _mm512_mul_pd(_mm512_div_pd(fz, mass), dt));
-        const __m512d w = _mm512_add_pd(_mm512_maskz_loadu_pd(m, p.spin + first), _mm512_mul_pd(_mm512_div_pd(torque, inertia), dt));
-        _mm512_mask_storeu_pd(p.vx + first, m, vx);
-        _mm512_mask_storeu_pd(p.vz + first, m, vz);
-        _mm512_mask_storeu_pd(p.spin + first, m, w);
-        __m512d x = _mm512_add_pd(x0, _mm512_mul_pd(vx, dt));
-        bad |= _mm512_mask_cmp_pd_mask(m, _mm512_add_pd(absolute(vx), absolute(vz)), speed_limit, _CMP_NLT_UQ);
-        const __mmask8 past_end = _mm512_mask_cmp_pd_mask(m, x, L, _CMP_GE_OQ);
-        x = _mm512_mask_sub_pd(x, past_end, x, L);
-        const __mmask8 before_start = _mm512_mask_cmp_pd_mask(m, x, zero, _CMP_LT_OQ);
-        x = _mm512_mask_add_pd(x, before_start, x, L);
-        if (past_end | before_start) {
-            __m256i image = _mm256_maskz_loadu_epi32(m, p.image + first);
-            image = _mm256_mask_add_epi32(image, past_end, image, _mm256_set1_epi32(1));
-            image = _mm256_mask_sub_epi32(image, before_start, image, _mm256_set1_epi32(1));
-            _mm256_mask_storeu_epi32(p.image + first, m, image);
-        }
-        const __m512d z = _mm512_add_pd(z0, _mm512_mul_pd(vz, dt));
-        _mm512_mask_storeu_pd(p.x + first, m, x);
-        _mm512_mask_storeu_pd(p.z + first, m, z);
-        const __m512d dx = wrap(_mm512_sub_pd(x, _mm512_maskz_loadu_pd(m, p.ref_x + first)), L, half, minus_half);
-        const __m512d dz = _mm512_sub_pd(z, _mm512_maskz_loadu_pd(m, p.ref_z + first));
+        const BlockMotion s = advance(p, first, m);
+        const __m512d dx = wrap(_mm512_sub_pd(s.x, _mm512_maskz_loadu_pd(m, p.ref_x + first)), L, half, minus_half);
+        const __m512d dz = _mm512_sub_pd(s.z, _mm512_maskz_loadu_pd(m, p.ref_z + first));
         moved = _mm512_mask_max_pd(moved, m, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz)), moved);
-        // The flags (forces.cpp's integrate): the crossing and depth tests that need Z(x) are left pending.
-        const __mmask8 rising = _mm512_cmp_pd_mask(z0, z, _CMP_LT_OQ);
-        const __m512d low = _mm512_mask_blend_pd(rising, z, z0), high = _mm512_mask_blend_pd(rising, z0, z);
-        const __mmask8 band = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, high, band_lo, _CMP_GT_OQ), low, band_hi, _CMP_LT_OQ);
-        __mmask8 near_planes = 0, asleep = 0, deep = 0;
-        if (p.planes) near_planes = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(m, high, plane_lo, _CMP_GT_OQ), low, plane_hi, _CMP_LT_OQ);
-        if (p.sleep) {
-            const __m512d rw = _mm512_mul_pd(_mm512_maskz_loadu_pd(m, p.radius + first), w);
-            const __m512d speed2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vz, vz)), _mm512_mul_pd(rw, rw));
-            const __m256i contacts = _mm256_cvtepu8_epi32(_mm_maskz_loadu_epi8(m, p.contacts + first));
-            const __mmask8 calm = _mm512_mask_cmp_pd_mask(_mm256_mask_cmpgt_epi32_mask(m, contacts, _mm256_setzero_si256()), speed2, sleep_speed2, _CMP_LT_OQ);
-            const __m256 calm_time = _mm256_maskz_add_ps(calm, _mm256_maskz_loadu_ps(m, p.calm_time + first), calm_step);
-            _mm256_mask_storeu_ps(p.calm_time + first, m, calm_time);
-            const __mmask8 ready = _mm256_mask_cmp_ps_mask(calm, calm_time, sleep_time, _CMP_GE_OQ);
-            if (p.sleep_depth <= 0) asleep = ready;
-            else deep = _mm512_mask_cmp_pd_mask(ready, z, deep_below, _CMP_LT_OQ);
-        }
-        const __m256i none = _mm256_setzero_si256();
-        __m256i f = _mm256_mask_mov_epi32(none, band, _mm256_set1_epi32(bit(StepFlag::pending_crossing)));
-        f = _mm256_mask_or_epi32(f, near_planes, f, _mm256_set1_epi32(bit(StepFlag::near_stress_plane)));
-        f = _mm256_mask_or_epi32(f, asleep, f, _mm256_set1_epi32(bit(StepFlag::falls_asleep)));
-        f = _mm256_mask_or_epi32(f, deep, f, _mm256_set1_epi32(bit(StepFlag::pending_depth)));
-        _mm256_mask_cvtepi32_storeu_epi8(p.flags + first, m, f);
-        const __mmask8 left = __mmask8(band | deep);
+        const __mmask8 left = block_flags(p, first, m, s);
         if (left) {
             const int n = __builtin_popcount(left);  // (a masked store: the array has room for exactly these)
             const __m256i ids = _mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
             _mm256_mask_storeu_epi32(pending + out.pending, __mmask8((1u << n) - 1u), _mm256_maskz_compress_epi32(left, ids));
             out.pending += n;
         }
-        if (bad) out.bad = first + 31 - __builtin_clz(bad);
+        if (s.bad) out.bad = first + 31 - __builtin_clz(s.bad);
     }
     alignas(64) double lanes[8];
     _mm512_store_pd(lanes, moved);
