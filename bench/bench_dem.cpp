@@ -77,8 +77,10 @@ const Grains& settled_bed() {
         double top = 0;
         for (double z : g.z) top = std::max(top, z);
         write_lammps_data("bench_dem_bed.data", g, kBedLength, top + 50);
-        std::ofstream("bench_dem_bed.params") << "kn " << stiff.stiffness() << "\ndt " << stiff.step_length() << "\nmu " << stiff.contact.friction
-                                              << "\nzeta " << stiff.contact.damping_ratio() << "\ngrains " << g.size() << "\n";
+        std::ofstream("bench_dem_bed.params")
+            << "kn " << stiff.stiffness() << "\ndt " << stiff.step_length() << "\nmu "
+            << stiff.contact.friction << "\nzeta " << stiff.contact.damping_ratio() << "\ngrains " << g.size()
+            << "\n";
         return g;
     }();
     return bed;
@@ -121,7 +123,8 @@ void SettledBed(benchmark::State& state) {
     for (auto _ : state) sim.run(steps);
     Simulation::use_portable_contacts(false);
     state.counters["particle_steps_per_second"] =
-        benchmark::Counter(static_cast<double>(g.size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+        benchmark::Counter(static_cast<double>(g.size()) * steps * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate);
     state.counters["grains"] = static_cast<double>(g.size());
     state.counters["awake"] = static_cast<double>(sim.awake());
 }
@@ -133,13 +136,17 @@ BENCHMARK(SettledBed)
     ->Args({1, 2, 1, 1})
     ->Args({1, 4, 1, 0})
     ->Args({2, 4, 1, 0})
-    ->ArgNames({"threads", "sleep", "columns", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+    ->ArgNames({"threads", "sleep", "columns", "portable"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3);
 
 void Transport(benchmark::State& state) {
     const auto mode = static_cast<std::size_t>(state.range(1));
     const bool sleep = mode != 0;
     const double sleep_depth = mode == 4 ? 2.0 : (mode >= 2 ? 3.0 : 0.0), wake_depth = mode == 3 ? 3.0 : 0.0;
-    static std::vector<char> spun_up[5];  // per resting rule: integrating every grain from a state with resting ones would freeze them
+    static std::vector<char> spun_up[5];  // per resting rule: integrating every grain from a state with
+                                          // resting ones would freeze them
     SimulationConfig c = earth(300);
     c.launch_spacing = 20;
     c.wind_start = 1.0;
@@ -173,11 +180,20 @@ void Transport(benchmark::State& state) {
         awake += static_cast<double>(sim.awake());
     }
     Simulation::use_portable_contacts(false);
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["particle_steps_per_second"] = benchmark::Counter(
+        static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()),
+        benchmark::Counter::kIsRate);
     state.counters["awake"] = awake / static_cast<double>(state.iterations());
 }
-BENCHMARK(Transport)->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})->Args({1, 0, 1})->Args({1, 4, 0})->Args({2, 4, 0})->ArgNames({"threads", "sleep", "portable"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(Transport)
+    ->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})
+    ->Args({1, 0, 1})
+    ->Args({1, 4, 0})
+    ->Args({2, 4, 0})
+    ->ArgNames({"threads", "sleep", "portable"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5);
 
 void SlabTransport(benchmark::State& state) {
     static std::vector<char> spun_up;
@@ -198,10 +214,17 @@ void SlabTransport(benchmark::State& state) {
     sim.restore(spun_up);
     const int steps = 2000;
     for (auto _ : state) sim.run(steps);
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["particle_steps_per_second"] = benchmark::Counter(
+        static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()),
+        benchmark::Counter::kIsRate);
 }
-BENCHMARK(SlabTransport)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
+BENCHMARK(SlabTransport)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5);
 
 }  // namespace
 

@@ -18,7 +18,8 @@ using namespace ripples;
 namespace {
 
 const TransportLaws& earth() {
-    static const TransportLaws laws = io::load_params(std::string(RIPPLES_SOURCE_DIR) + "/params/earth.toml").laws();
+    static const TransportLaws laws =
+        io::load_params(std::string(RIPPLES_SOURCE_DIR) + "/params/earth.toml").laws();
     return laws;
 }
 
@@ -51,13 +52,15 @@ double curve(const dispersion::ModeIntegrator& integrator, const std::vector<dou
     return s;
 }
 
-double worst_error(const dispersion::ModeIntegrator& integrator, const std::vector<double>& ks, double cot_n) {
+double worst_error(const dispersion::ModeIntegrator& integrator, const std::vector<double>& ks,
+                   double cot_n) {
     const dispersion::ClosedFormIntegrator exact(*earth().power_law_params());
     double worst = 0;
     for (double k : ks) {
         const auto a = dispersion::combine(k, integrator.at(k), dispersion::Model::full, cot_n);
         const auto b = dispersion::combine(k, exact.at(k), dispersion::Model::full, cot_n);
-        worst = std::max(worst, std::abs(a.omega_over_kphi - b.omega_over_kphi) / std::abs(b.omega_over_kphi));
+        worst =
+            std::max(worst, std::abs(a.omega_over_kphi - b.omega_over_kphi) / std::abs(b.omega_over_kphi));
     }
     return worst;
 }
@@ -77,7 +80,8 @@ void BM_Trapezoid_Evaluation(benchmark::State& state) {
     const bench::TrapezoidIntegrator tz(earth(), 20.0);
     const double cot_n = earth().moments().mean_cot_theta_n;
     const double k = 2 * M_PI / 250;
-    for (auto _ : state) benchmark::DoNotOptimize(dispersion::combine(k, tz.at(k), dispersion::Model::full, cot_n));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(dispersion::combine(k, tz.at(k), dispersion::Model::full, cot_n));
     state.counters["grid_points"] = tz.points();
 }
 BENCHMARK(BM_Trapezoid_Evaluation);
@@ -102,7 +106,8 @@ void BM_Quadrature_Table_Curve1000(benchmark::State& state) {
     const dispersion::QuadratureIntegrator q(earth_table(), dispersion::LagModel::first_order);
     const auto ks = curve_k();
     for (auto _ : state) benchmark::DoNotOptimize(curve(q, ks, earth_table().moments().mean_cot_theta_n));
-    state.counters["max_rel_error_vs_power_law"] = worst_error(q, ks, earth_table().moments().mean_cot_theta_n);
+    state.counters["max_rel_error_vs_power_law"] =
+        worst_error(q, ks, earth_table().moments().mean_cot_theta_n);
     state.counters["panels"] = q.panels();
 }
 BENCHMARK(BM_Quadrature_Table_Curve1000)->Unit(benchmark::kMillisecond);
@@ -118,7 +123,8 @@ void BM_Trapezoid_Table_Curve1000(benchmark::State& state) {
     const bench::TrapezoidIntegrator tz(earth_table(), 20.0);
     const auto ks = curve_k();
     for (auto _ : state) benchmark::DoNotOptimize(curve(tz, ks, earth_table().moments().mean_cot_theta_n));
-    state.counters["max_rel_error_vs_power_law"] = worst_error(tz, ks, earth_table().moments().mean_cot_theta_n);
+    state.counters["max_rel_error_vs_power_law"] =
+        worst_error(tz, ks, earth_table().moments().mean_cot_theta_n);
     state.counters["grid_points"] = tz.points();
 }
 BENCHMARK(BM_Trapezoid_Table_Curve1000)->Unit(benchmark::kMillisecond);

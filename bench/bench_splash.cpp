@@ -12,11 +12,13 @@ using namespace ripples;
 
 namespace {
 const TransportLaws& earth() {
-    static const TransportLaws laws = io::load_params(std::string(RIPPLES_SOURCE_DIR) + "/params/earth.toml").laws();
+    static const TransportLaws laws =
+        io::load_params(std::string(RIPPLES_SOURCE_DIR) + "/params/earth.toml").laws();
     return laws;
 }
 
-void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64, bool portable_stage = false) {
+void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64,
+             bool portable_stage = false) {
     splash::Automaton::use_portable_stage(portable_stage);
     splash::Settings s;
     s.length = 2000;

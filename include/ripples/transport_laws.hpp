@@ -59,12 +59,12 @@ LagShape lag_shape_from_string(const std::string&);  // throws InputError
 
 // Flat-bed averages <f> = \int f P0 dl and <f>_n = \int f n_up P0 dl.
 struct FlatBedMoments {
-    double mean_hop = 0;                // <l>
-    double mean_lag = 0;                // <eps>
-    double mean_cot_theta = 0;          // <cot theta>
-    double mean_cot_theta_n = 0;        // <cot theta>_n
-    double eps_theta = 0;               // <eps_theta>_n = <eps cot theta>_n / <cot theta>_n (Methods)
-    double raw_mean_replacement = 1;    // <n_up> before normalisation (tables)
+    double mean_hop = 0;              // <l>
+    double mean_lag = 0;              // <eps>
+    double mean_cot_theta = 0;        // <cot theta>
+    double mean_cot_theta_n = 0;      // <cot theta>_n
+    double eps_theta = 0;             // <eps_theta>_n = <eps cot theta>_n / <cot theta>_n (Methods)
+    double raw_mean_replacement = 1;  // <n_up> before normalisation (tables)
 };
 
 class TransportLaws {
@@ -77,7 +77,7 @@ public:
     double replacement_capacity(double l) const;
     double replacement_capacity_slope(double l) const;  // d n_up / dl
     double mean_lag(double l) const;
-    double mean_lag_slope(double l) const;               // d eps / dl
+    double mean_lag_slope(double l) const;  // d eps / dl
     double cot_impact_angle(double l) const;
 
     LagShape lag_shape() const { return lag_; }
@@ -93,12 +93,13 @@ public:
 
     const FlatBedMoments& moments() const;
     const PowerLawTransport* power_law_params() const;  // null for tables
-    const TransportTable* table() const;                 // null for power laws
+    const TransportTable* table() const;                // null for power laws
 
     class Form;  // implementation of one form
 
 private:
-    explicit TransportLaws(std::shared_ptr<const Form> form, LagShape lag) : form_(std::move(form)), lag_(lag) {}
+    explicit TransportLaws(std::shared_ptr<const Form> form, LagShape lag)
+        : form_(std::move(form)), lag_(lag) {}
     std::shared_ptr<const Form> form_;
     LagShape lag_;
 };

@@ -59,8 +59,8 @@ double minus_log_likelihood(const gsl_vector* v, void* p) {
     return -((alpha - 1) * d.mean_log - d.mean_l / mu - std::log(z));
 }
 
-void fit_once(const std::vector<const Impact*>& impacts, double l_min, const FitOptions& o, PowerLawTransport& out,
-              double* mean_replacement) {
+void fit_once(const std::vector<const Impact*>& impacts, double l_min, const FitOptions& o,
+              PowerLawTransport& out, double* mean_replacement) {
     Likelihood d{0, 0, l_min};
     for (const Impact* i : impacts) {
         d.mean_log += std::log(i->l);
@@ -91,7 +91,8 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
     const int B = o.bins;
     const BinnedImpacts bins(impacts, lo, hi, B);
     if (mean_replacement) *mean_replacement = bins.linked / std::max(bins.counted, 1.0);
-    auto fit_power = [&](const std::vector<double>& sum, const std::vector<double>& cnt, double& prefactor, double& exponent) {
+    auto fit_power = [&](const std::vector<double>& sum, const std::vector<double>& cnt, double& prefactor,
+                         double& exponent) {
         std::vector<double> x, y, w;
         for (int b = 0; b < B; ++b)
             if (cnt[b] >= o.min_count && sum[b] / cnt[b] > 0) {
@@ -100,7 +101,9 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
                 y.push_back(std::log(sum[b] / cnt[b]));
                 w.push_back(cnt[b]);
             }
-        if (x.size() < 2) throw InputError("calibrate: fewer than two populated bins for a power-law fit; need more events");
+        if (x.size() < 2)
+            throw InputError(
+                "calibrate: fewer than two populated bins for a power-law fit; need more events");
         double c0, c1, v00, v01, v11, chi2;
         gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &v00, &v01, &v11, &chi2);
         prefactor = std::exp(c0);
@@ -156,7 +159,8 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibr
             c.omitted_hops += static_cast<std::size_t>(hop[b]);
             continue;
         }
-        const double a = l_min * std::pow(hi / l_min, double(b) / B), z = l_min * std::pow(hi / l_min, double(b + 1) / B);
+        const double a = l_min * std::pow(hi / l_min, double(b) / B),
+                     z = l_min * std::pow(hi / l_min, double(b + 1) / B);
         c.table.l.push_back(std::sqrt(a * z));
         c.table.P0.push_back(hop[b] / (all.size() * (z - a)));
         c.table.n_up.push_back(bins.n_sum[b] / bins.n_cnt[b]);
@@ -168,7 +172,8 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibr
 
 // The record cut into blocks of block_time (automatic: 4 rate correlation times, at most 1/20 of
 // the record), so that a resample keeps transport's bursts whole.
-std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impact*>& all, const FitOptions& o, Calibration& c) {
+std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impact*>& all,
+                                                    const FitOptions& o, Calibration& c) {
     double t0 = 1e300, t1 = -1e300;
     for (const Impact* i : all) {
         t0 = std::min(t0, i->t);
@@ -179,29 +184,34 @@ std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impa
     for (const Impact* i : all) times.push_back(i->t - t0);
     const double duration = std::max(t1 - t0, 1e-9);
     c.rate_correlation_time = integrated_autocorrelation_time(times, duration, duration / 4096);
-    if (!(o.block_time >= 0)) throw InputError("--block-time", "--block-time must be >= 0 sqrt(d/g) (0 = automatic)");
+    if (!(o.block_time >= 0))
+        throw InputError("--block-time", "--block-time must be >= 0 sqrt(d/g) (0 = automatic)");
     c.block_time = o.block_time > 0 ? o.block_time : std::min(4.0 * c.rate_correlation_time, duration / 20);
     c.block_time = std::max(c.block_time, duration / 1e6);
     const auto n_blocks = static_cast<std::size_t>(std::ceil(duration / c.block_time * (1 - 1e-12)));
     std::vector<std::vector<const Impact*>> blocks(std::max<std::size_t>(n_blocks, 1));
     for (std::size_t j = 0; j < all.size(); ++j)
-        blocks[std::min(blocks.size() - 1, static_cast<std::size_t>(times[j] / c.block_time))].push_back(all[j]);
+        blocks[std::min(blocks.size() - 1, static_cast<std::size_t>(times[j] / c.block_time))].push_back(
+            all[j]);
     c.blocks = blocks.size();
     return blocks;
 }
 
 // Block bootstrap: as many blocks drawn with replacement as the record has, refit; a resample
 // whose fit fails (too few populated bins) is dropped.
-std::vector<PowerLawTransport> bootstrap_fits(const std::vector<std::vector<const Impact*>>& blocks, double l_min, const FitOptions& o) {
+std::vector<PowerLawTransport> bootstrap_fits(const std::vector<std::vector<const Impact*>>& blocks,
+                                              double l_min, const FitOptions& o) {
     const splash::Stream stream(o.seed, 0xCA11u);
     std::vector<PowerLawTransport> fits;
     std::vector<const Impact*> resampled;
     for (int r = 0; r < o.bootstrap; ++r) {
         resampled.clear();
         for (std::size_t j = 0; j < blocks.size(); j += 4) {
-            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (blocks.size() / 4 + 1) + j / 4, 0);
+            const splash::Block b =
+                stream.block(static_cast<std::uint64_t>(r) * (blocks.size() / 4 + 1) + j / 4, 0);
             for (std::size_t q = 0; q < 4 && j + q < blocks.size(); ++q) {
-                const auto& pick = blocks[static_cast<std::size_t>(splash::to_unit(b[q]) * blocks.size()) % blocks.size()];
+                const auto& pick =
+                    blocks[static_cast<std::size_t>(splash::to_unit(b[q]) * blocks.size()) % blocks.size()];
                 resampled.insert(resampled.end(), pick.begin(), pick.end());
             }
         }
@@ -210,8 +220,7 @@ std::vector<PowerLawTransport> bootstrap_fits(const std::vector<std::vector<cons
         try {
             fit_once(resampled, l_min, o, f, nullptr);
             fits.push_back(f);
-        } catch (const InputError&) {
-        }
+        } catch (const InputError&) {}
     }
     return fits;
 }
@@ -239,9 +248,12 @@ PowerLawTransport replicate_stderr(const std::vector<PowerLawTransport>& fits) {
 }  // namespace
 
 Calibration calibrate(const Measurement& m, const FitOptions& o) {
-    if (m.impacts.size() < 100) throw InputError("calibrate: only " + std::to_string(m.impacts.size()) + " complete hops; need at least 100");
+    if (m.impacts.size() < 100)
+        throw InputError("calibrate: only " + std::to_string(m.impacts.size()) +
+                         " complete hops; need at least 100");
     if (o.bins < 4) throw InputError("--bins", "--bins must be >= 4");
-    if (!(o.min_hop >= 0 && o.min_hop < 1e4)) throw InputError("--min-hop", "--min-hop must lie in [0, 1e4) d");
+    if (!(o.min_hop >= 0 && o.min_hop < 1e4))
+        throw InputError("--min-hop", "--min-hop must lie in [0, 1e4) d");
     Calibration c;
     c.impacts = m.impacts.size();
     c.phi0 = m.phi0;

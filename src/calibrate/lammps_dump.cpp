@@ -35,7 +35,8 @@ public:
         const double step = number(read_line(), "timestep");
         expect(read_line(), "ITEM: NUMBER OF ATOMS");
         const double n = number(read_line(), "number of atoms");
-        if (!(n >= 1 && n < 1e9 && n == std::floor(n))) fail("number of atoms " + io::format_number(n) + ": must be a positive integer");
+        if (!(n >= 1 && n < 1e9 && n == std::floor(n)))
+            fail("number of atoms " + io::format_number(n) + ": must be a positive integer");
         const std::string bounds = read_line();
         expect(bounds, "ITEM: BOX BOUNDS");
         double lo[3], hi[3];
@@ -53,9 +54,12 @@ public:
         const std::string vz = z_vertical ? "vz" : "vy", zc = z_vertical ? "z" : "y";
         if (!at.count("x") && at.count("xu")) at["x"] = at["xu"];
         for (const std::string& need : {std::string("id"), std::string("x"), zc, std::string("vx"), vz})
-            if (!at.count(need)) fail("ITEM: ATOMS has no '" + need + "' column (need id x " + zc + " vx " + vz + ")");
-        const int c_id = at["id"], c_x = at.count("xu") ? at["xu"] : at["x"], c_z = at[zc], c_vx = at["vx"], c_vz = at[vz];
-        const int c_r = at.count("radius") ? at["radius"] : -1, c_d = at.count("diameter") ? at["diameter"] : -1;
+            if (!at.count(need))
+                fail("ITEM: ATOMS has no '" + need + "' column (need id x " + zc + " vx " + vz + ")");
+        const int c_id = at["id"], c_x = at.count("xu") ? at["xu"] : at["x"], c_z = at[zc], c_vx = at["vx"],
+                  c_vz = at[vz];
+        const int c_r = at.count("radius") ? at["radius"] : -1,
+                  c_d = at.count("diameter") ? at["diameter"] : -1;
         const double L = o_.diameter, T = o_.time_unit;
         s = Snapshot{};
         s.t = step * o_.timestep / T;
@@ -71,9 +75,11 @@ public:
             double v;
             while (r >> v) field.push_back(v);
             const int need = std::max({c_id, c_x, c_z, c_vx, c_vz, c_r, c_d});
-            if (static_cast<int>(field.size()) <= need) fail("atom line has " + std::to_string(field.size()) + " numbers, the header names more");
+            if (static_cast<int>(field.size()) <= need)
+                fail("atom line has " + std::to_string(field.size()) + " numbers, the header names more");
             const double radius = c_r >= 0 ? field[c_r] / L : (c_d >= 0 ? 0.5 * field[c_d] / L : 0.5);
-            rows[i] = {(field[c_x] - lo[0]) / L, (field[c_z] - s.bottom) / L, field[c_vx] * T / L, field[c_vz] * T / L, radius};
+            rows[i] = {(field[c_x] - lo[0]) / L, (field[c_z] - s.bottom) / L, field[c_vx] * T / L,
+                       field[c_vz] * T / L, radius};
             for (double f : rows[i])
                 if (!std::isfinite(f)) fail("non-finite position, velocity or radius");
             order.emplace_back(static_cast<std::uint64_t>(field[c_id]), i);
@@ -105,7 +111,8 @@ private:
         return line;
     }
     void expect(const std::string& line, const std::string& what) {
-        if (line.compare(0, what.size(), what) != 0) fail("expected '" + what + "', found '" + line.substr(0, 40) + "'");
+        if (line.compare(0, what.size(), what) != 0)
+            fail("expected '" + what + "', found '" + line.substr(0, 40) + "'");
     }
     double number(const std::string& line, const std::string& what) {
         std::istringstream r(line);
@@ -113,7 +120,9 @@ private:
         if (!(r >> v) || !std::isfinite(v)) fail(what + ": '" + line.substr(0, 40) + "' is not a number");
         return v;
     }
-    [[noreturn]] void fail(const std::string& what) { throw InputError("--events", path_ + ":" + std::to_string(line_no_) + ": " + what); }
+    [[noreturn]] void fail(const std::string& what) {
+        throw InputError("--events", path_ + ":" + std::to_string(line_no_) + ": " + what);
+    }
 
     std::string path_;
     LammpsDumpOptions o_;
@@ -137,8 +146,11 @@ dem::Surface surface_of(const Snapshot& s, double bin) {
 EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
     if (o.vertical != "auto" && o.vertical != "y" && o.vertical != "z")
         throw InputError("--vertical", "--vertical " + o.vertical + ": allowed are auto, y, z");
-    for (const auto& [key, v] : {std::pair{"--lammps-dt", o.timestep}, {"--lammps-time-unit", o.time_unit}, {"--diameter", o.diameter}})
-        if (!(v > 0 && std::isfinite(v))) throw InputError(key, std::string(key) + " = " + io::show_number(v) + ": must be > 0");
+    for (const auto& [key, v] : {std::pair{"--lammps-dt", o.timestep},
+                                 {"--lammps-time-unit", o.time_unit},
+                                 {"--diameter", o.diameter}})
+        if (!(v > 0 && std::isfinite(v)))
+            throw InputError(key, std::string(key) + " = " + io::show_number(v) + ": must be > 0");
     DumpReader reader(path, o);
     EventLog log;
     log.source = path;
@@ -148,12 +160,20 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
     dem::Surface s_prev = surface_of(prev, o.surface_bin);
     const double h = o.crossing_height, L = prev.length;
     while (reader.next(cur)) {
-        if (!(cur.t > prev.t)) throw InputError("--events", path + ": timesteps must increase (" + io::show_number(cur.t) + " after " + io::show_number(prev.t) + ")");
+        if (!(cur.t > prev.t))
+            throw InputError("--events", path + ": timesteps must increase (" + io::show_number(cur.t) +
+                                             " after " + io::show_number(prev.t) + ")");
         const dem::Surface s_cur = surface_of(cur, o.surface_bin);
         std::size_t a = 0, b = 0;
         while (a < prev.id.size() && b < cur.id.size()) {  // merge on the sorted ids
-            if (prev.id[a] < cur.id[b]) { ++a; continue; }
-            if (cur.id[b] < prev.id[a]) { ++b; continue; }
+            if (prev.id[a] < cur.id[b]) {
+                ++a;
+                continue;
+            }
+            if (cur.id[b] < prev.id[a]) {
+                ++b;
+                continue;
+            }
             const double x0 = prev.g.x[a], z0 = prev.g.z[a];
             double dx = cur.g.x[b] - x0;
             dx -= L * std::round(dx / L);  // snapshots closer than L/2 of travel
@@ -177,7 +197,8 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
         prev = std::move(cur);
         s_prev = s_cur;
     }
-    std::stable_sort(log.crossings.begin(), log.crossings.end(), [](const Crossing& p, const Crossing& q) { return p.t < q.t; });
+    std::stable_sort(log.crossings.begin(), log.crossings.end(),
+                     [](const Crossing& p, const Crossing& q) { return p.t < q.t; });
     return log;
 }
 

@@ -14,7 +14,8 @@ Attribution attribution_from_string(const std::string& s) {
     if (s == "most-energetic") return Attribution::most_energetic;
     if (s == "most-recent") return Attribution::most_recent;
     if (s == "declustered") return Attribution::declustered;
-    throw InputError("--attribution", "--attribution '" + s + "': allowed are most-energetic, most-recent, declustered");
+    throw InputError("--attribution",
+                     "--attribution '" + s + "': allowed are most-energetic, most-recent, declustered");
 }
 
 namespace {
@@ -29,21 +30,26 @@ struct Candidate {
 // mu; b_i the hop-length bin of the impact (one more bin for impacts that end no complete hop),
 // g_b (one per bin: the lag depends on the hop) and h histograms over the window. Returns each
 // impact's expected ejecta and lag sum.
-void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vector<std::vector<Candidate>>& parents,
-               const LinkWindow& w, double area, std::vector<double>& ejecta, std::vector<double>& lag_sum) {
+void decluster(const std::vector<int>& bin_of, std::size_t bins,
+               const std::vector<std::vector<Candidate>>& parents, const LinkWindow& w, double area,
+               std::vector<double>& ejecta, std::vector<double>& lag_sum) {
     // Lag bins uniform in asinh(lag / a): a tenth of a d wide near zero, where the ejecta land
     // (a lag density resolved more coarsely than eps(l) varies cannot tell an impact's own ejecta
     // from a neighbour's, and shares them out, flattening eps(l)), wider towards the window's edge.
     const int nx = 40, nt = 20;
     const double a = 0.25, u_max = std::asinh(w.dx / a), du = 2 * u_max / nx;
     std::vector<double> width(nx);
-    for (int i = 0; i < nx; ++i) width[static_cast<std::size_t>(i)] = a * (std::sinh(-u_max + (i + 1) * du) - std::sinh(-u_max + i * du));
+    for (int i = 0; i < nx; ++i)
+        width[static_cast<std::size_t>(i)] =
+            a * (std::sinh(-u_max + (i + 1) * du) - std::sinh(-u_max + i * du));
     std::vector<double> n(bins, 1.0), h(nt, 1.0 / w.dt);
     std::vector<std::vector<double>> g(bins, std::vector<double>(nx, 1.0 / (2 * w.dx)));
     std::vector<double> per_bin(bins, 0.0);
     for (const int b : bin_of) per_bin[static_cast<std::size_t>(b)] += 1;
     double mu = static_cast<double>(parents.size()) / area;
-    auto gx = [&](double lag) { return std::clamp(static_cast<int>((std::asinh(lag / a) + u_max) / du), 0, nx - 1); };
+    auto gx = [&](double lag) {
+        return std::clamp(static_cast<int>((std::asinh(lag / a) + u_max) / du), 0, nx - 1);
+    };
     auto ht = [&](double delay) { return std::min(nt - 1, static_cast<int>(delay / w.dt * nt)); };
     std::vector<double> prob;
     for (int iteration = 0; iteration < 60; ++iteration) {
@@ -61,7 +67,8 @@ void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vect
             for (std::size_t c = 0; c < cands.size(); ++c) {
                 const Candidate& k = cands[c];
                 const auto b = static_cast<std::size_t>(bin_of[k.impact]);
-                prob[c] = n[b] * g[b][static_cast<std::size_t>(gx(k.lag))] * h[static_cast<std::size_t>(ht(k.delay))];
+                prob[c] = n[b] * g[b][static_cast<std::size_t>(gx(k.lag))] *
+                          h[static_cast<std::size_t>(ht(k.delay))];
                 total += prob[c];
             }
             background += mu / total;
@@ -85,9 +92,13 @@ void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vect
             double gs = 0;
             for (double v : g_new[b]) gs += v;
             for (int i = 0; i < nx; ++i)
-                g[b][static_cast<std::size_t>(i)] = gs > 0 ? g_new[b][static_cast<std::size_t>(i)] / gs / width[static_cast<std::size_t>(i)] : 0.0;
+                g[b][static_cast<std::size_t>(i)] =
+                    gs > 0 ? g_new[b][static_cast<std::size_t>(i)] / gs / width[static_cast<std::size_t>(i)]
+                           : 0.0;
         }
-        for (int i = 0; i < nt; ++i) h[static_cast<std::size_t>(i)] = hs > 0 ? h_new[static_cast<std::size_t>(i)] / hs * nt / w.dt : 0.0;
+        for (int i = 0; i < nt; ++i)
+            h[static_cast<std::size_t>(i)] =
+                hs > 0 ? h_new[static_cast<std::size_t>(i)] / hs * nt / w.dt : 0.0;
         mu = std::max(background, 1e-9) / area;
     }
 }
@@ -96,7 +107,8 @@ void decluster(const std::vector<int>& bin_of, std::size_t bins, const std::vect
 // linked to the impacts in the window before it (the rule of the attribution).
 class Linker {
 public:
-    Linker(const EventLog& log, const LinkWindow& window) : log_(log), w_(window), declustered_(window.attribution == Attribution::declustered) {
+    Linker(const EventLog& log, const LinkWindow& window)
+        : log_(log), w_(window), declustered_(window.attribution == Attribution::declustered) {
         m_.length = log.length;
     }
 
@@ -105,8 +117,10 @@ public:
         if (c.direction < 0) return impact(c);
         ++m_.liftoffs;
         in_flight_[c.grain] = {c.x, c.t};
-        if (declustered_) list_parents(c);
-        else link(c);
+        if (declustered_)
+            list_parents(c);
+        else
+            link(c);
     }
 
     Measurement finish(double t_begin, double t_end) {
@@ -183,8 +197,10 @@ private:
                 ++m_.rebounds;
                 break;
             }
-            if (!source) source = &*it;  // the latest, as the deque is scanned backwards
-            else if (w_.attribution == Attribution::most_energetic && it->energy > source->energy) source = &*it;
+            if (!source)
+                source = &*it;  // the latest, as the deque is scanned backwards
+            else if (w_.attribution == Attribution::most_energetic && it->energy > source->energy)
+                source = &*it;
         }
         if (!source) {
             ++m_.unlinked;
@@ -206,7 +222,8 @@ private:
         if (hi > lo)
             for (std::size_t i = 0; i < impact_hop_.size(); ++i)
                 if (impact_hop_[i] > 0)
-                    bin_of[i] = std::min(B - 1, static_cast<int>(B * std::log(impact_hop_[i] / lo) / std::log(hi / lo * (1 + 1e-12))));
+                    bin_of[i] = std::min(B - 1, static_cast<int>(B * std::log(impact_hop_[i] / lo) /
+                                                                 std::log(hi / lo * (1 + 1e-12))));
         std::vector<double> ejecta, lag_sum;
         const double area = log_.length * std::max(t_end - t_begin, 1e-300);
         decluster(bin_of, B + 1, parents_, w_, area, ejecta, lag_sum);
@@ -226,18 +243,20 @@ private:
     std::unordered_map<std::uint64_t, Pending> in_flight_;  // last lift-off per grain
     std::deque<Recent> recent_;                             // impacts within dt before now
     std::size_t all_impacts_ = 0;
-    std::vector<double> impact_hop_;               // declustered: per impact in time order, its hop (NaN: incomplete)
-    std::vector<long> impact_index_;               // ... and its index into m_.impacts (-1: none)
+    std::vector<double> impact_hop_;  // declustered: per impact in time order, its hop (NaN: incomplete)
+    std::vector<long> impact_index_;  // ... and its index into m_.impacts (-1: none)
     std::vector<std::vector<Candidate>> parents_;  // ... per non-rebound lift-off, the impacts in its window
 };
 
 }  // namespace
 
 Measurement measure(const EventLog& log, const LinkWindow& window) {
-    if (!(window.dx > 0) || !(window.dt > 0)) throw InputError("--window", "the linking window needs dx > 0 and dt > 0");
+    if (!(window.dx > 0) || !(window.dt > 0))
+        throw InputError("--window", "the linking window needs dx > 0 and dt > 0");
     std::vector<std::size_t> order(log.crossings.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return log.crossings[a].t < log.crossings[b].t; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return log.crossings[a].t < log.crossings[b].t; });
     Linker linker(log, window);
     for (std::size_t k : order) linker.add(log.crossings[k]);
     if (log.crossings.empty()) throw InputError(log.source + ": no crossing events");

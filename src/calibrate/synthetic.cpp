@@ -16,18 +16,22 @@ namespace {
 void check(const SyntheticOptions& o) {
     if (!(o.length > 0) || o.impacts < 1) throw InputError("synthetic: need length > 0 and impacts >= 1");
     if (!(o.burst_amplitude >= 0 && o.burst_amplitude <= 3))
-        throw InputError("--burst-amplitude", "--burst-amplitude " + std::to_string(o.burst_amplitude) + ": must lie in [0, 3]");
+        throw InputError("--burst-amplitude",
+                         "--burst-amplitude " + std::to_string(o.burst_amplitude) + ": must lie in [0, 3]");
     if (!(o.burst_time > 0 && o.burst_time <= 1e6))
-        throw InputError("--burst-time", "--burst-time " + std::to_string(o.burst_time) + ": must lie in (0, 1e6] sqrt(d/g)");
+        throw InputError("--burst-time",
+                         "--burst-time " + std::to_string(o.burst_time) + ": must lie in (0, 1e6] sqrt(d/g)");
     if (!(o.angle_scatter >= 0 && o.angle_scatter < 3))
-        throw InputError("--angle-scatter", "--angle-scatter " + std::to_string(o.angle_scatter) + ": must lie in [0, 3)");
+        throw InputError("--angle-scatter",
+                         "--angle-scatter " + std::to_string(o.angle_scatter) + ": must lie in [0, 3)");
 }
 
 // Grains in flight, landed in time order; every random number from one counter-based stream
 // (draw index, purpose).
 class Generator {
 public:
-    Generator(const TransportLaws& laws, const SyntheticOptions& o) : laws_(laws), o_(o), tables_(laws), stream_(o.seed, 0x5Eu) {
+    Generator(const TransportLaws& laws, const SyntheticOptions& o)
+        : laws_(laws), o_(o), tables_(laws), stream_(o.seed, 0x5Eu) {
         log_.length = o.length;
         log_.source = "synthetic";
         target_ = static_cast<std::size_t>(std::max(16.0, o.flight_density * o.length));
@@ -60,12 +64,16 @@ public:
         record.lag_weight = ejecta;
         for (int j = 0; j < ejecta; ++j) {
             const splash::Block e = stream_.block(draw_++, 4);
-            const double eps = laws_.lag_shape() == LagShape::exponential ? -eps_mean * std::log(splash::to_unit(e[0])) : eps_mean;
+            const double eps = laws_.lag_shape() == LagShape::exponential
+                                   ? -eps_mean * std::log(splash::to_unit(e[0]))
+                                   : eps_mean;
             const bool rebound = j == 0 && splash::to_unit(e[1]) < o_.rebound;
-            launch(rebound ? f.grain : next_id_++, f.t_land + o_.ejection_delay * splash::to_unit(e[2]), x + eps);
+            launch(rebound ? f.grain : next_id_++, f.t_land + o_.ejection_delay * splash::to_unit(e[2]),
+                   x + eps);
             record.lag_sum += eps;
         }
-        if (flights_.empty()) launch(next_id_++, f.t_land, splash::to_unit(stream_.block(draw_++, 5)[0]) * o_.length);
+        if (flights_.empty())
+            launch(next_id_++, f.t_land, splash::to_unit(stream_.block(draw_++, 5)[0]) * o_.length);
         return record;
     }
 
@@ -82,7 +90,8 @@ private:
         const splash::Block b = stream_.block(draw_++, 1);
         const splash::Hop hop = tables_.sample_hop(splash::to_unit(b[0]));
         const double s = o_.angle_scatter;
-        const double cot = hop.cot_theta * std::exp(s * gsl_cdf_ugaussian_Pinv(splash::to_unit(b[1])) - 0.5 * s * s);
+        const double cot =
+            hop.cot_theta * std::exp(s * gsl_cdf_ugaussian_Pinv(splash::to_unit(b[1])) - 0.5 * s * s);
         const double t_f = std::sqrt(2 * hop.length / cot);  // tan theta = 1 / cot theta
         const double vx = hop.length / t_f, vz = vx / cot;
         log_.crossings.push_back({grain, t, x, 0.7, vx, vz, +1});
@@ -138,7 +147,9 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o, Measur
     if (truth && !truth->impacts.empty()) {
         truth->length = o.length;
         truth->duration = truth->impacts.back().t - truth->impacts.front().t;
-        truth->phi0 = truth->duration > 0 ? static_cast<double>(truth->impacts.size()) / (o.length * truth->duration) : 0.0;
+        truth->phi0 = truth->duration > 0
+                          ? static_cast<double>(truth->impacts.size()) / (o.length * truth->duration)
+                          : 0.0;
     }
     return g.take_log();
 }

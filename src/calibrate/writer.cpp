@@ -37,17 +37,22 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
     std::ostringstream t;
     t << "# Transport laws calibrated by `ripples calibrate` from " << source << "\n"
       << "# Lengths in d; [table] holds the measured functions (count = hops per bin).\n"
-      << "# Standard errors (*_stderr): block bootstrap over " << c.blocks << " blocks of " << number(c.block_time)
-      << " sqrt(d/g) (impact rate correlation time " << number(c.rate_correlation_time) << ").\n"
-      << (c.omitted_bins ? "# " + std::to_string(c.omitted_bins) + " bin(s) with mean cot theta <= 0 (" + std::to_string(c.omitted_hops) +
+      << "# Standard errors (*_stderr): block bootstrap over " << c.blocks << " blocks of "
+      << number(c.block_time) << " sqrt(d/g) (impact rate correlation time "
+      << number(c.rate_correlation_time) << ").\n"
+      << (c.omitted_bins ? "# " + std::to_string(c.omitted_bins) + " bin(s) with mean cot theta <= 0 (" +
+                               std::to_string(c.omitted_hops) +
                                " hops) are left out of [table]; the fits use every hop.\n"
                          : std::string())
       << "\n"
-      << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha) << "\nl_min = " << number(f.l_min)
-      << "\ngamma_n = " << number(f.gamma_n) << "\ngamma_eps = " << number(f.gamma_eps) << "\neps_1d = " << number(f.eps_1d)
-      << "\ngamma_theta = " << number(f.gamma_theta) << "\ncot_theta_1d = " << number(f.cot_theta_1d) << "\n\n"
+      << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha)
+      << "\nl_min = " << number(f.l_min) << "\ngamma_n = " << number(f.gamma_n)
+      << "\ngamma_eps = " << number(f.gamma_eps) << "\neps_1d = " << number(f.eps_1d)
+      << "\ngamma_theta = " << number(f.gamma_theta) << "\ncot_theta_1d = " << number(f.cot_theta_1d)
+      << "\n\n"
       << "[fit]\n";
-    // Non-finite statistics (e.g. a bootstrap that could not refit) are left out: params files hold finite numbers.
+    // Non-finite statistics (e.g. a bootstrap that could not refit) are left out: params files hold finite
+    // numbers.
     auto line = [&t](const char* key, double v, const char* comment = "") {
         if (std::isfinite(v)) t << key << " = " << number(v) << comment << "\n";
     };
@@ -64,14 +69,21 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
     line("mean_hop", c.mean_hop);
     line("mean_lag", c.mean_lag);
     t << "\n"
-      << "[table]\nl = " << array(c.table.l) << "\nP0 = " << array(c.table.P0) << "\nn_up = " << array(c.table.n_up)
-      << "\neps = " << array(c.table.eps) << "\ncot_theta = " << array(c.table.cot_theta) << "\ncount = " << array(c.table.count) << "\n";
+      << "[table]\nl = " << array(c.table.l) << "\nP0 = " << array(c.table.P0)
+      << "\nn_up = " << array(c.table.n_up) << "\neps = " << array(c.table.eps)
+      << "\ncot_theta = " << array(c.table.cot_theta) << "\ncount = " << array(c.table.count) << "\n";
     if (!c.replicates.empty()) {
-        t << "\n# The " << c.replicates.size() << " bootstrap refits of [transport] (the same blocks as *_stderr): the intervals of `ripples dispersion`.\n"
+        t << "\n# The " << c.replicates.size()
+          << " bootstrap refits of [transport] (the same blocks as *_stderr): the intervals of `ripples "
+             "dispersion`.\n"
           << "[replicates]\n";
         const std::pair<const char*, double PowerLawTransport::*> fields[] = {
-            {"mu", &PowerLawTransport::mu},         {"alpha", &PowerLawTransport::alpha},   {"gamma_n", &PowerLawTransport::gamma_n},
-            {"gamma_eps", &PowerLawTransport::gamma_eps}, {"eps_1d", &PowerLawTransport::eps_1d}, {"gamma_theta", &PowerLawTransport::gamma_theta},
+            {"mu", &PowerLawTransport::mu},
+            {"alpha", &PowerLawTransport::alpha},
+            {"gamma_n", &PowerLawTransport::gamma_n},
+            {"gamma_eps", &PowerLawTransport::gamma_eps},
+            {"eps_1d", &PowerLawTransport::eps_1d},
+            {"gamma_theta", &PowerLawTransport::gamma_theta},
             {"cot_theta_1d", &PowerLawTransport::cot_theta_1d}};
         for (const auto& [key, field] : fields) {
             std::vector<double> v;
@@ -79,8 +91,8 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
             t << key << " = " << array(v) << "\n";
         }
     }
-    t << "\n[provenance]\nsource = " << quoted(source) << "\ncommand = " << quoted(command) << "\nversion = "
-      << quoted(io::version()) << "\ndate = " << quoted(date) << "\n";
+    t << "\n[provenance]\nsource = " << quoted(source) << "\ncommand = " << quoted(command)
+      << "\nversion = " << quoted(io::version()) << "\ndate = " << quoted(date) << "\n";
     return t.str();
 }
 

@@ -18,10 +18,14 @@ namespace {
 struct CalibrateArgs {
     std::string events, format = "ripples", out, synthetic, events_out, attribution = "declustered";
     double window_dx = calibrate::LinkWindow{}.dx, window_dt = calibrate::LinkWindow{}.dt;
-    double impacts = static_cast<double>(calibrate::SyntheticOptions{}.impacts), length = calibrate::SyntheticOptions{}.length;
-    double min_hop = calibrate::FitOptions{}.min_hop, flight_density = calibrate::SyntheticOptions{}.flight_density;
-    double ejection_delay = calibrate::SyntheticOptions{}.ejection_delay, angle_scatter = calibrate::SyntheticOptions{}.angle_scatter;
-    double burst_amplitude = calibrate::SyntheticOptions{}.burst_amplitude, burst_time = calibrate::SyntheticOptions{}.burst_time;
+    double impacts = static_cast<double>(calibrate::SyntheticOptions{}.impacts),
+           length = calibrate::SyntheticOptions{}.length;
+    double min_hop = calibrate::FitOptions{}.min_hop,
+           flight_density = calibrate::SyntheticOptions{}.flight_density;
+    double ejection_delay = calibrate::SyntheticOptions{}.ejection_delay,
+           angle_scatter = calibrate::SyntheticOptions{}.angle_scatter;
+    double burst_amplitude = calibrate::SyntheticOptions{}.burst_amplitude,
+           burst_time = calibrate::SyntheticOptions{}.burst_time;
     double block_time = calibrate::FitOptions{}.block_time;
     int bins = calibrate::FitOptions{}.bins, bootstrap = calibrate::FitOptions{}.bootstrap;
     std::uint64_t seed = 1;
@@ -34,21 +38,28 @@ void check(const CalibrateArgs& a) {
     if (a.events.empty() == a.synthetic.empty())
         throw InputError("--events", "give exactly one of --events FILE and --synthetic PARAMS");
     if (a.format != "ripples" && a.format != "lammps")
-        throw InputError("--format", "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
+        throw InputError("--format",
+                         "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
     auto require = [](const char* key, double v, bool ok, const char* allowed) {
         if (!ok) throw InputError(key, std::string(key) + " " + io::show_number(v) + ": must be " + allowed);
     };
     require("--bins", a.bins, a.bins >= 4 && a.bins <= 10000, "in [4, 10000]");
-    require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000, "in [0, 100000] (0 = no errors)");
+    require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000,
+            "in [0, 100000] (0 = no errors)");
     require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
     require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
-    require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time), ">= 0 sqrt(d/g) (0 = automatic)");
+    require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time),
+            ">= 0 sqrt(d/g) (0 = automatic)");
     require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
     if (a.synthetic.empty()) return;
-    require("--impacts", a.impacts, a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts), "a whole number in [1000, 1e9]");
+    require("--impacts", a.impacts,
+            a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts),
+            "a whole number in [1000, 1e9]");
     require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
-    require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100, "in (0, 100] grains per d");
-    require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3, "in [0, 1e3] sqrt(d/g)");
+    require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100,
+            "in (0, 100] grains per d");
+    require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3,
+            "in [0, 1e3] sqrt(d/g)");
     // Per impact about 2 crossings of 56 B, plus the linked impacts and bootstrap copies.
     io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
 }
@@ -77,8 +88,11 @@ Source synthetic_source(const CalibrateArgs& a) {
     s.description = "synthetic events from " + a.synthetic;
     if (!a.events_out.empty())
         calibrate::write_event_log(a.events_out, s.log,
-                                   io::Header("calibrate synthetic events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
-                                       .add("params", a.synthetic).add("seed", std::to_string(a.seed)).render());
+                                   io::Header("calibrate synthetic events")
+                                       .add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
+                                       .add("params", a.synthetic)
+                                       .add("seed", std::to_string(a.seed))
+                                       .render());
     return s;
 }
 
@@ -87,11 +101,14 @@ Source read_source(const CalibrateArgs& a) {
     Source s;
     if (a.format == "lammps") {
         s.log = calibrate::read_lammps_dump(a.events, a.lammps);
-        s.description = a.events + " (LAMMPS dump, " + std::to_string(s.log.crossings.size()) + " crossings found)";
+        s.description =
+            a.events + " (LAMMPS dump, " + std::to_string(s.log.crossings.size()) + " crossings found)";
         if (!a.events_out.empty())
             calibrate::write_event_log(a.events_out, s.log,
-                                       io::Header("calibrate lammps events").add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
-                                           .add("dump", a.events).render());
+                                       io::Header("calibrate lammps events")
+                                           .add("units", "t in sqrt(d/g); x, z in d; v in sqrt(g d)")
+                                           .add("dump", a.events)
+                                           .render());
     } else {
         s.log = calibrate::read_event_log(a.events);
         s.description = a.events;
@@ -99,18 +116,33 @@ Source read_source(const CalibrateArgs& a) {
     return s;
 }
 
-void print_summary(const calibrate::Calibration& c, const calibrate::Measurement& m, const Source& src, const calibrate::FitOptions& fo) {
+void print_summary(const calibrate::Calibration& c, const calibrate::Measurement& m, const Source& src,
+                   const calibrate::FitOptions& fo) {
     io::JsonObject j;
-    j.add("impacts", static_cast<long long>(c.impacts)).add("liftoffs", static_cast<long long>(m.liftoffs))
-        .add("unlinked_liftoffs", static_cast<long long>(m.unlinked)).add("rebounds", static_cast<long long>(m.rebounds))
-        .add("mean_replacement", c.mean_replacement).add("phi0", c.phi0).add("mean_hop", c.mean_hop).add("mean_lag", c.mean_lag)
-        .add("mu", c.fit.mu).add("mu_stderr", c.stderr_.mu).add("alpha", c.fit.alpha).add("alpha_stderr", c.stderr_.alpha)
-        .add("gamma_n", c.fit.gamma_n).add("gamma_n_stderr", c.stderr_.gamma_n)
-        .add("gamma_eps", c.fit.gamma_eps).add("gamma_eps_stderr", c.stderr_.gamma_eps)
-        .add("eps_1d", c.fit.eps_1d).add("eps_1d_stderr", c.stderr_.eps_1d)
-        .add("gamma_theta", c.fit.gamma_theta).add("gamma_theta_stderr", c.stderr_.gamma_theta)
-        .add("cot_theta_1d", c.fit.cot_theta_1d).add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
-        .add("bootstrap_block_time", c.block_time).add("bootstrap_blocks", static_cast<long long>(c.blocks))
+    j.add("impacts", static_cast<long long>(c.impacts))
+        .add("liftoffs", static_cast<long long>(m.liftoffs))
+        .add("unlinked_liftoffs", static_cast<long long>(m.unlinked))
+        .add("rebounds", static_cast<long long>(m.rebounds))
+        .add("mean_replacement", c.mean_replacement)
+        .add("phi0", c.phi0)
+        .add("mean_hop", c.mean_hop)
+        .add("mean_lag", c.mean_lag)
+        .add("mu", c.fit.mu)
+        .add("mu_stderr", c.stderr_.mu)
+        .add("alpha", c.fit.alpha)
+        .add("alpha_stderr", c.stderr_.alpha)
+        .add("gamma_n", c.fit.gamma_n)
+        .add("gamma_n_stderr", c.stderr_.gamma_n)
+        .add("gamma_eps", c.fit.gamma_eps)
+        .add("gamma_eps_stderr", c.stderr_.gamma_eps)
+        .add("eps_1d", c.fit.eps_1d)
+        .add("eps_1d_stderr", c.stderr_.eps_1d)
+        .add("gamma_theta", c.fit.gamma_theta)
+        .add("gamma_theta_stderr", c.stderr_.gamma_theta)
+        .add("cot_theta_1d", c.fit.cot_theta_1d)
+        .add("cot_theta_1d_stderr", c.stderr_.cot_theta_1d)
+        .add("bootstrap_block_time", c.block_time)
+        .add("bootstrap_blocks", static_cast<long long>(c.blocks))
         .add("rate_correlation_time", c.rate_correlation_time);
     if (!src.truth.impacts.empty()) {
         // The laws the synthetic events hold (perfect linking), fitted alike: in bursts they
@@ -118,9 +150,14 @@ void print_summary(const calibrate::Calibration& c, const calibrate::Measurement
         calibrate::FitOptions exact = fo;
         exact.bootstrap = 0;
         const calibrate::Calibration t = calibrate::calibrate(src.truth, exact);
-        j.add("true_mean_replacement", t.mean_replacement).add("true_mu", t.fit.mu).add("true_alpha", t.fit.alpha)
-            .add("true_gamma_n", t.fit.gamma_n).add("true_gamma_eps", t.fit.gamma_eps).add("true_eps_1d", t.fit.eps_1d)
-            .add("true_gamma_theta", t.fit.gamma_theta).add("true_cot_theta_1d", t.fit.cot_theta_1d);
+        j.add("true_mean_replacement", t.mean_replacement)
+            .add("true_mu", t.fit.mu)
+            .add("true_alpha", t.fit.alpha)
+            .add("true_gamma_n", t.fit.gamma_n)
+            .add("true_gamma_eps", t.fit.gamma_eps)
+            .add("true_eps_1d", t.fit.eps_1d)
+            .add("true_gamma_theta", t.fit.gamma_theta)
+            .add("true_cot_theta_1d", t.fit.cot_theta_1d);
     }
     std::cout << j.str() << "\n";
 }
@@ -142,8 +179,10 @@ void run(const CalibrateArgs& a) {
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const std::string toml = calibrate::params_toml(c, src.description, a.command);
     io::parse_params(toml, a.out.empty() ? "calibration" : a.out);  // what we write must load
-    if (!a.out.empty()) io::write_atomically(a.out, toml);
-    else if (!a.summary) std::cout << toml;
+    if (!a.out.empty())
+        io::write_atomically(a.out, toml);
+    else if (!a.summary)
+        std::cout << toml;
     if (a.summary) print_summary(c, m, src, fo);
 }
 
@@ -152,41 +191,75 @@ void run(const CalibrateArgs& a) {
 void add_calibrate_command(CLI::App& app, int argc, char** argv) {
     auto args = std::make_shared<CalibrateArgs>();
     for (int i = 0; i < argc; ++i) args->command += (i ? " " : "") + std::string(argv[i]);
-    CLI::App* c = app.add_subcommand(
-        "calibrate",
-        "Flat-bed transport statistics from crossing events (0.7 d above the surface) -> fitted power laws and tables "
-        "in a params file (lengths in d, time in sqrt(d/g)). Hops give P0(l), cot theta(l); lift-offs linked to impacts "
-        "within the window give n_up(l), eps(l).");
-    c->add_option("--events", args->events, "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
-    c->add_option("--format", args->format, "ripples: event log (ripples dem); lammps: text dump 'id x y z vx vy vz [radius]', crossings interpolated between snapshots")->capture_default_str();
-    c->add_option("--lammps-dt", args->lammps.timestep, "lammps: LAMMPS time per timestep (LAMMPS time units)")->capture_default_str();
-    c->add_option("--lammps-time-unit", args->lammps.time_unit, "lammps: sqrt(d/g) in LAMMPS time units")->capture_default_str();
-    c->add_option("--diameter", args->lammps.diameter, "lammps: the grain diameter d in LAMMPS length units")->capture_default_str();
-    c->add_option("--vertical", args->lammps.vertical, "lammps: vertical axis y, z or auto (y when the box is thinner than d in z)")->capture_default_str();
-    c->add_option("--synthetic", args->synthetic, "instead of --events: synthesise events from the laws of this params file");
+    CLI::App* c = app.add_subcommand("calibrate",
+                                     "Flat-bed transport statistics from crossing events (0.7 d above the "
+                                     "surface) -> fitted power laws and tables "
+                                     "in a params file (lengths in d, time in sqrt(d/g)). Hops give P0(l), "
+                                     "cot theta(l); lift-offs linked to impacts "
+                                     "within the window give n_up(l), eps(l).");
+    c->add_option("--events", args->events,
+                  "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
+    c->add_option("--format", args->format,
+                  "ripples: event log (ripples dem); lammps: text dump 'id x y z vx vy vz [radius]', "
+                  "crossings interpolated between snapshots")
+        ->capture_default_str();
+    c->add_option("--lammps-dt", args->lammps.timestep,
+                  "lammps: LAMMPS time per timestep (LAMMPS time units)")
+        ->capture_default_str();
+    c->add_option("--lammps-time-unit", args->lammps.time_unit, "lammps: sqrt(d/g) in LAMMPS time units")
+        ->capture_default_str();
+    c->add_option("--diameter", args->lammps.diameter, "lammps: the grain diameter d in LAMMPS length units")
+        ->capture_default_str();
+    c->add_option("--vertical", args->lammps.vertical,
+                  "lammps: vertical axis y, z or auto (y when the box is thinner than d in z)")
+        ->capture_default_str();
+    c->add_option("--synthetic", args->synthetic,
+                  "instead of --events: synthesise events from the laws of this params file");
     c->add_option("--impacts", args->impacts, "synthetic: number of impacts")->capture_default_str();
     c->add_option("--length", args->length, "synthetic: domain length (d)")->capture_default_str();
-    c->add_option("--ejection-delay", args->ejection_delay, "synthetic: ejecta leave within this time after the impact (sqrt(d/g))")->capture_default_str();
-    c->add_option("--angle-scatter", args->angle_scatter, "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")->capture_default_str();
-    c->add_option("--burst-amplitude", args->burst_amplitude,
-                  "synthetic: log standard deviation of the slowly drifting number in flight (transport in bursts; 0 = steady)")
+    c->add_option("--ejection-delay", args->ejection_delay,
+                  "synthetic: ejecta leave within this time after the impact (sqrt(d/g))")
         ->capture_default_str();
-    c->add_option("--burst-time", args->burst_time, "synthetic: correlation time of that drift (sqrt(d/g))")->capture_default_str();
-    c->add_option("--flight-density", args->flight_density, "synthetic: grains in flight per d (overlapping linking windows grow with it)")->capture_default_str();
+    c->add_option("--angle-scatter", args->angle_scatter,
+                  "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")
+        ->capture_default_str();
+    c->add_option("--burst-amplitude", args->burst_amplitude,
+                  "synthetic: log standard deviation of the slowly drifting number in flight (transport in "
+                  "bursts; 0 = steady)")
+        ->capture_default_str();
+    c->add_option("--burst-time", args->burst_time, "synthetic: correlation time of that drift (sqrt(d/g))")
+        ->capture_default_str();
+    c->add_option("--flight-density", args->flight_density,
+                  "synthetic: grains in flight per d (overlapping linking windows grow with it)")
+        ->capture_default_str();
     c->add_option("--events-out", args->events_out, "synthetic or lammps: also write the event log here");
     c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();
-    c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
-    c->add_option("--attribution", args->attribution, "declustered: each lift-off shared among the impacts in the window with the probabilities of a fitted branching model (no rule); most-energetic (the paper's rule) or most-recent impactor in the window, for comparison (biased where windows overlap: validation/calibration_coverage)")->capture_default_str();
+    c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")
+        ->capture_default_str();
+    c->add_option(
+         "--attribution", args->attribution,
+         "declustered: each lift-off shared among the impacts in the window with the probabilities of a "
+         "fitted branching model (no rule); most-energetic (the paper's rule) or most-recent impactor in the "
+         "window, for comparison (biased where windows overlap: validation/calibration_coverage)")
+        ->capture_default_str();
     c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
     c->add_option("--block-time", args->block_time,
-                  "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport comes in bursts; 0 = 4 integrated "
+                  "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport "
+                  "comes in bursts; 0 = 4 integrated "
                   "autocorrelation times of the impact rate, at most a twentieth of the record")
         ->capture_default_str();
-    c->add_option("--min-hop", args->min_hop, "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws start at 0.1 d")->capture_default_str();
-    c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")->capture_default_str();
+    c->add_option("--min-hop", args->min_hop,
+                  "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws "
+                  "start at 0.1 d")
+        ->capture_default_str();
+    c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")
+        ->capture_default_str();
     add_seed_option(c, args->seed, "seed (bootstrap, synthetic events)");
     c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
-    c->add_flag("--summary", args->summary, "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with --synthetic the laws its events hold fitted alike from the generator's own record (true_*), bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
+    c->add_flag("--summary", args->summary,
+                "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with "
+                "--synthetic the laws its events hold fitted alike from the generator's own record (true_*), "
+                "bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
     c->callback([args] { run(*args); });
 }
 

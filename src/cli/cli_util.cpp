@@ -27,18 +27,21 @@ std::string scripts_directory() {
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-        const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "ripples" / "scripts";
+        const std::filesystem::path installed =
+            exe.parent_path().parent_path() / "share" / "ripples" / "scripts";
         if (std::filesystem::is_directory(installed, ec)) return installed.string();
     }
     return RIPPLES_SCRIPTS_DIR;
 }
 
-void run_plot_script(const std::string& script, const std::vector<std::string>& args, const std::string& who) {
+void run_plot_script(const std::string& script, const std::vector<std::string>& args,
+                     const std::string& who) {
     const char* env_python = std::getenv("RIPPLES_PYTHON");
     const std::string path = scripts_directory() + "/" + script;
     const std::string python = env_python ? env_python : "/usr/bin/python3";
     if (!std::filesystem::exists(path) || !std::filesystem::exists(python)) {
-        std::cerr << who << ": no PNG (" << python << " or " << path << " not found; set RIPPLES_PYTHON / RIPPLES_SCRIPTS_DIR)\n";
+        std::cerr << who << ": no PNG (" << python << " or " << path
+                  << " not found; set RIPPLES_PYTHON / RIPPLES_SCRIPTS_DIR)\n";
         return;
     }
     // An argument vector, no shell: paths given by the user are never parsed as commands.
@@ -51,11 +54,11 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
     const int failed = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
     int status = 0;
     if (failed != 0) {
-        std::cerr << who << ": could not start " << python << ": " << std::strerror(failed) << "; the data files are complete\n";
+        std::cerr << who << ": could not start " << python << ": " << std::strerror(failed)
+                  << "; the data files are complete\n";
         return;
     }
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         std::cerr << who << ": the plotting script failed; the data files are complete\n";
 }
@@ -63,7 +66,8 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
 CLI::Option* add_seed_option(CLI::App* app, std::uint64_t& seed, const std::string& help) {
     const CLI::Validator whole_seed(
         [](std::string& text) -> std::string {
-            const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+            const bool digits = !text.empty() && text.size() <= 19 &&
+                                text.find_first_not_of("0123456789") == std::string::npos;
             if (digits && (text.size() < 19 || text <= "9223372036854775807")) return "";
             return "seed " + text + ": must be a whole number in [0, 9223372036854775807]";
         },

@@ -40,82 +40,150 @@ void run(DemArgs& a) {
 void add_bed_options(CLI::App* cmd, DemArgs& a) {
     dem::RunOptions& o = a.run;
     dem::SimulationConfig& c = o.config;
-    cmd->add_option("--params", a.params, "params TOML with a [planet] table")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--params", a.params, "params TOML with a [planet] table")
+        ->required()
+        ->check(CLI::ExistingFile);
     cmd->add_option("--out", o.out, "output directory")->required();
     cmd->add_option("--length", c.bed.length, "periodic length L (d)")->capture_default_str();
     cmd->add_option("--geometry", a.geometry,
-                    "plane: sphere centres in the x-z plane, spin about y only; slab: quasi-3-D, periodic in y over 1 d, 3-D translation "
+                    "plane: sphere centres in the x-z plane, spin about y only; slab: quasi-3-D, periodic in "
+                    "y over 1 d, 3-D translation "
                     "and rotation (the paper's DEM; every grain integrated, the portable kernel)")
         ->check(CLI::IsMember({"plane", "slab"}))
         ->capture_default_str();
-    cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")->capture_default_str();
+    cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")
+        ->capture_default_str();
     cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
-    cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")->capture_default_str();
-    cmd->add_option("--wavelength", c.bed.wavelength, "sinusoidal initial bed: wavelength (d, a divisor of L; 0 = flat)")->capture_default_str();
-    cmd->add_option("--amplitude", c.bed.amplitude, "sinusoidal initial bed: amplitude of the settled bed (d); settling relaxes short modes (about 20 % at 60 d, 3 % at 150 d): mode.csv gives the actual one")->capture_default_str();
+    cmd->add_option("--polydispersity", c.bed.polydispersity, "diameters uniform in [1-p, 1+p] d")
+        ->capture_default_str();
+    cmd->add_option("--wavelength", c.bed.wavelength,
+                    "sinusoidal initial bed: wavelength (d, a divisor of L; 0 = flat)")
+        ->capture_default_str();
+    cmd->add_option("--amplitude", c.bed.amplitude,
+                    "sinusoidal initial bed: amplitude of the settled bed (d); settling relaxes short modes "
+                    "(about 20 % at 60 d, 3 % at 150 d): mode.csv gives the actual one")
+        ->capture_default_str();
     add_seed_option(cmd, c.bed.seed, "seed of the bed's sizes and roughness");
 }
 
 void add_contact_options(CLI::App* cmd, DemArgs& a) {
     dem::SimulationConfig& c = a.run.config;
     cmd->add_option("--shields", a.shields, "override [planet] shields (Theta)");
-    cmd->add_option("--stiffness", c.contact.stiffness, "k_n (rho_p d^2 g); 0 = automatic: overlap <= --max-overlap at 6 u*")->capture_default_str();
-    cmd->add_option("--max-overlap", c.max_overlap, "target largest overlap for the automatic stiffness (d)")->capture_default_str();
+    cmd->add_option("--stiffness", c.contact.stiffness,
+                    "k_n (rho_p d^2 g); 0 = automatic: overlap <= --max-overlap at 6 u*")
+        ->capture_default_str();
+    cmd->add_option("--max-overlap", c.max_overlap, "target largest overlap for the automatic stiffness (d)")
+        ->capture_default_str();
     cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();
     cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
-    cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")->capture_default_str();
+    cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")
+        ->capture_default_str();
 }
 
 void add_wind_options(CLI::App* cmd, DemArgs& a) {
     dem::SimulationConfig& c = a.run.config;
-    cmd->add_option("--wind-height", c.wind_height, "height of the wind column (d); 0 = 100 d (300 d if Ga < 5); grains above see u(top)")->capture_default_str();
-    cmd->add_option("--wind-start", c.wind_start, "initial wind: clear-fluid profile at this fraction of u* (transport that dies is not restarted: "
-                    "surface grains are not lifted by the fluid)")->capture_default_str();
-    cmd->add_option("--mixing-length", a.mixing_length,
-                    "mixing-length closure of the wind: local (damped by the local Reynolds number u l/nu, R_c = 7, l = 0 at the "
-                    "surface) or van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d below the surface)")
+    cmd->add_option("--wind-height", c.wind_height,
+                    "height of the wind column (d); 0 = 100 d (300 d if Ga < 5); grains above see u(top)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--wind-start", c.wind_start,
+           "initial wind: clear-fluid profile at this fraction of u* (transport that dies is not restarted: "
+           "surface grains are not lifted by the fluid)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--mixing-length", a.mixing_length,
+           "mixing-length closure of the wind: local (damped by the local Reynolds number u l/nu, R_c = 7, l "
+           "= 0 at the "
+           "surface) or van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d below the surface)")
         ->capture_default_str();
     cmd->add_option("--wind-frame", a.wind_frame,
-                    "heights in the wind column: surface (above the local surface coarse-grained over --surface-bin: the column "
-                    "follows a wavy bed, as in the linear theory) or level (above the mean surface: crests reach into the near-bed wind)")
+                    "heights in the wind column: surface (above the local surface coarse-grained over "
+                    "--surface-bin: the column "
+                    "follows a wavy bed, as in the linear theory) or level (above the mean surface: crests "
+                    "reach into the near-bed wind)")
         ->check(CLI::IsMember({"surface", "level"}))
         ->capture_default_str();
     cmd->add_option("--wind-dz", c.wind_dz, "wind cell size (d)")->capture_default_str();
-    cmd->add_option("--wind-interval", c.wind_interval, "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake grains in the bed make the explicit drag coupling stiff")->capture_default_str();
+    cmd->add_option("--wind-interval", c.wind_interval,
+                    "longest time between wind updates (sqrt(d/g)); shortened automatically while many awake "
+                    "grains in the bed make the explicit drag coupling stiff")
+        ->capture_default_str();
     cmd->add_flag("--no-wind", a.no_wind, "no wind (settling, collisions)");
 }
 
 void add_resting_options(CLI::App* cmd, DemArgs& a) {
     dem::SimulationConfig& c = a.run.config;
     cmd->add_flag("--sleep,!--no-sleep", a.sleep,
-                  "let calm grains rest (not integrated until woken): faster (bench/RESULTS.md), but Earth's short hops come out flatter "
-                  "(cot theta at 1 d -18 %, <n_up> -4 %) than with every grain integrated (the default, --no-sleep); see validation/dem_resting")
+                  "let calm grains rest (not integrated until woken): faster (bench/RESULTS.md), but Earth's "
+                  "short hops come out flatter "
+                  "(cot theta at 1 d -18 %, <n_up> -4 %) than with every grain integrated (the default, "
+                  "--no-sleep); see validation/dem_resting")
         ->capture_default_str();
-    cmd->add_option("--sleep-speed", c.sleep.sleep_speed, "a supported grain slower than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) falls asleep")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--wake-speed", c.sleep.wake_speed, "a resting grain wakes when touched faster than this (sqrt(g d)) ...")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--wake-force", c.sleep.wake_force, "... or pressed harder than this (weights of the pressing grain) ...")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--wake-drag", c.sleep.wake_drag, "... or when the wind's drag on it exceeds this (its weights)")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--wake-depth", c.sleep.wake_depth, "touches and pushes wake resting grains only this close below the coarse-grained surface (d; 0 = no limit). Faster, but the rigid deep bed biases the splash (Earth: mean hop -28 %, impacts +23 % even with --sleep-depth 3): see validation/dem_resting")->capture_default_str()->group("Resting grains");
-    cmd->add_option("--sleep-depth", c.sleep.sleep_depth, "only grains deeper than this below the coarse-grained surface fall asleep (d; 0 = any depth): the grains impacts hit and eject are always integrated. Earth with --sleep --sleep-depth 3: transport and splash statistics as with every grain integrated (within 1.3 standard errors, validation/dem_resting); speed in bench/RESULTS.md")->capture_default_str()->group("Resting grains");
+    cmd->add_option("--sleep-speed", c.sleep.sleep_speed,
+                    "a supported grain slower than this (sqrt(g d)) ...")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--sleep-time", c.sleep.sleep_time, "... for this long (sqrt(d/g)) falls asleep")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--wake-speed", c.sleep.wake_speed,
+                    "a resting grain wakes when touched faster than this (sqrt(g d)) ...")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--wake-force", c.sleep.wake_force,
+                    "... or pressed harder than this (weights of the pressing grain) ...")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--wake-drag", c.sleep.wake_drag,
+                    "... or when the wind's drag on it exceeds this (its weights)")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--wake-depth", c.sleep.wake_depth,
+                    "touches and pushes wake resting grains only this close below the coarse-grained surface "
+                    "(d; 0 = no limit). Faster, but the rigid deep bed biases the splash (Earth: mean hop "
+                    "-28 %, impacts +23 % even with --sleep-depth 3): see validation/dem_resting")
+        ->capture_default_str()
+        ->group("Resting grains");
+    cmd->add_option("--sleep-depth", c.sleep.sleep_depth,
+                    "only grains deeper than this below the coarse-grained surface fall asleep (d; 0 = any "
+                    "depth): the grains impacts hit and eject are always integrated. Earth with --sleep "
+                    "--sleep-depth 3: transport and splash statistics as with every grain integrated (within "
+                    "1.3 standard errors, validation/dem_resting); speed in bench/RESULTS.md")
+        ->capture_default_str()
+        ->group("Resting grains");
 }
 
 void add_run_options(CLI::App* cmd, DemArgs& a) {
     dem::RunOptions& o = a.run;
     dem::SimulationConfig& c = o.config;
-    cmd->add_option("--launch-spacing", c.launch_spacing, "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")->capture_default_str();
-    cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")->capture_default_str();
-    cmd->add_option("--average-after", o.average_after, "start of the time averages (sqrt(d/g); negative = time/2)")->capture_default_str();
-    cmd->add_option("--snapshot-interval", o.snapshot_interval, "surface snapshots for surface.nc (sqrt(d/g))")->capture_default_str();
-    cmd->add_option("--surface-bin", c.surface_bin, "coarse-graining length of the surface (d)")->capture_default_str();
-    cmd->add_option("--stress-planes", a.planes, "heights above the mean surface for the stress balance (d)")->capture_default_str();
-    cmd->add_option("--threads", c.threads, "threads of the force loop (results do not depend on it)")->capture_default_str();
-    cmd->add_option("--checkpoint-interval", o.checkpoint_seconds, "wall-clock seconds between checkpoints")->capture_default_str();
-    cmd->add_flag("--force", o.force, "discard a checkpoint in --out left by another command (otherwise refused)");
-    cmd->add_option("--stop-after", o.stop_after_steps, "testing: stop after this many steps as if killed")->group("");
+    cmd->add_option("--launch-spacing", c.launch_spacing,
+                    "at t = 0 one surface grain per this length is thrown to start transport (d; 0 = none)")
+        ->capture_default_str();
+    cmd->add_option("--settle-time", o.settle_time, "settling without wind before transport (sqrt(d/g))")
+        ->capture_default_str();
+    cmd->add_option("--average-after", o.average_after,
+                    "start of the time averages (sqrt(d/g); negative = time/2)")
+        ->capture_default_str();
+    cmd->add_option("--snapshot-interval", o.snapshot_interval,
+                    "surface snapshots for surface.nc (sqrt(d/g))")
+        ->capture_default_str();
+    cmd->add_option("--surface-bin", c.surface_bin, "coarse-graining length of the surface (d)")
+        ->capture_default_str();
+    cmd->add_option("--stress-planes", a.planes, "heights above the mean surface for the stress balance (d)")
+        ->capture_default_str();
+    cmd->add_option("--threads", c.threads, "threads of the force loop (results do not depend on it)")
+        ->capture_default_str();
+    cmd->add_option("--checkpoint-interval", o.checkpoint_seconds, "wall-clock seconds between checkpoints")
+        ->capture_default_str();
+    cmd->add_flag("--force", o.force,
+                  "discard a checkpoint in --out left by another command (otherwise refused)");
+    cmd->add_option("--stop-after", o.stop_after_steps, "testing: stop after this many steps as if killed")
+        ->group("");
     cmd->add_flag("--summary", a.summary,
-                  "JSON on stdout: grains, steps, particle_steps_per_second (loop only), max_overlap (d), moving_grains_per_area (1/d^2), mean_surface (d), "
-                  "mass_flux (rho_p d sqrt(g d)), impact_flux and impact_flux_err (phi0: impacts' bed height per d per sqrt(d/g), "
+                  "JSON on stdout: grains, steps, particle_steps_per_second (loop only), max_overlap (d), "
+                  "moving_grains_per_area (1/d^2), mean_surface (d), "
+                  "mass_flux (rho_p d sqrt(g d)), impact_flux and impact_flux_err (phi0: impacts' bed height "
+                  "per d per sqrt(d/g), "
                   "over the averaging window), stress balance, momentum bookkeeping");
 }
 
@@ -124,14 +192,16 @@ void add_run_options(CLI::App* cmd, DemArgs& a) {
 void add_dem_command(CLI::App& app, int argc, char** argv) {
     auto a = std::make_shared<DemArgs>();
     for (int i = 0; i < argc; ++i) a->run.command += (i ? " " : "") + std::string(argv[i]);
-    dem::RunOptions& o = a->run;
-    dem::SimulationConfig& c = o.config;
     CLI::App* cmd = app.add_subcommand(
         "dem",
-        "Discrete element model of wind-blown grains with two-way wind coupling (periodic in x; grains in the x-z plane, or in the quasi-3-D slab 1 d wide of --geometry slab). Units: lengths in "
-        "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's [planet] "
-        "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), surface.nc, wind.csv, "
-        "stress.csv, summary.json, with --wavelength mode.csv (the bed mode and the fluxes' components at k per snapshot, for "
+        "Discrete element model of wind-blown grains with two-way wind coupling (periodic in x; grains in "
+        "the x-z plane, or in the quasi-3-D slab 1 d wide of --geometry slab). Units: lengths in "
+        "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's "
+        "[planet] "
+        "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), "
+        "surface.nc, wind.csv, "
+        "stress.csv, summary.json, with --wavelength mode.csv (the bed mode and the fluxes' components at k "
+        "per snapshot, for "
         "`ripples growth`), and checkpoint.bin in --out; rerunning the same command resumes.");
     add_bed_options(cmd, *a);
     add_contact_options(cmd, *a);

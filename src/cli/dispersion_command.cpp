@@ -31,19 +31,23 @@ dispersion::Method method_from_string(const std::string& s) {
     throw InputError("--method", "--method " + s + ": allowed are auto, closed-form, quadrature");
 }
 std::string method_name(dispersion::Method m) {
-    return m == dispersion::Method::closed_form ? "closed-form" : m == dispersion::Method::quadrature ? "quadrature" : "auto";
+    return m == dispersion::Method::closed_form  ? "closed-form"
+           : m == dispersion::Method::quadrature ? "quadrature"
+                                                 : "auto";
 }
 
 std::vector<double> wavelengths(const DispersionArgs& a) {
     if (!a.lambdas.empty()) {
         for (double l : a.lambdas)
             if (!(l > 0) || !std::isfinite(l))
-                throw InputError("--lambda", "--lambda " + io::show_number(l) + ": wavelengths must be finite and > 0 (in d)");
+                throw InputError("--lambda", "--lambda " + io::show_number(l) +
+                                                 ": wavelengths must be finite and > 0 (in d)");
         return a.lambdas;
     }
     if (!(a.lambda_min > 0) || !std::isfinite(a.lambda_max) || !(a.lambda_max > a.lambda_min))
         throw InputError("--lambda-min", "--lambda-min " + io::show_number(a.lambda_min) + " --lambda-max " +
-                                             io::format_number(a.lambda_max) + ": need 0 < lambda-min < lambda-max (in d)");
+                                             io::format_number(a.lambda_max) +
+                                             ": need 0 < lambda-min < lambda-max (in d)");
     if (a.points < 2 || a.points > 10000000)
         throw InputError("--points", "--points " + std::to_string(a.points) + ": need 2 <= points <= 1e7");
     std::vector<double> v(a.points);
@@ -65,13 +69,16 @@ struct Setup {
 };
 
 Setup::Setup(const DispersionArgs& a)
-    : params(io::load_params(a.params)), laws(params.laws(io::laws_form_from_string(a.laws))), lambdas(wavelengths(a)) {
+    : params(io::load_params(a.params)),
+      laws(params.laws(io::laws_form_from_string(a.laws))),
+      lambdas(wavelengths(a)) {
     opt.lag = dispersion::lag_model_from_string(a.lag);
     opt.model = dispersion::model_from_string(a.model);
     opt.method = method_from_string(a.method);
     relation = std::make_unique<dispersion::DispersionRelation>(laws, opt);
     if (a.dem_factor) {
-        if (!params.sigma_dem_over_pred) throw InputError(a.params + ": --dem-factor needs [fit] sigma_dem_over_pred in the params file");
+        if (!params.sigma_dem_over_pred)
+            throw InputError(a.params + ": --dem-factor needs [fit] sigma_dem_over_pred in the params file");
         factor = *params.sigma_dem_over_pred;
     }
     replicated = a.laws == "power-law" && !params.replicates.empty();
@@ -80,28 +87,33 @@ Setup::Setup(const DispersionArgs& a)
 io::Header table_header(const DispersionArgs& a, const Setup& s, std::size_t band_replicates) {
     const PowerLawTransport& p = s.params.transport;
     std::ostringstream pl;
-    pl << "mu=" << p.mu << " alpha=" << p.alpha << " l_min=" << p.l_min << " gamma_n=" << p.gamma_n << " gamma_eps=" << p.gamma_eps
-       << " eps_1d=" << p.eps_1d << " gamma_theta=" << p.gamma_theta << " cot_theta_1d=" << p.cot_theta_1d;
+    pl << "mu=" << p.mu << " alpha=" << p.alpha << " l_min=" << p.l_min << " gamma_n=" << p.gamma_n
+       << " gamma_eps=" << p.gamma_eps << " eps_1d=" << p.eps_1d << " gamma_theta=" << p.gamma_theta
+       << " cot_theta_1d=" << p.cot_theta_1d;
     io::Header h("dispersion");
-    h.add("units", "lambda in d; k in 1/d; sigma in phi0/d; c in phi0 (positive downwind); F = phi^/(phi0 k Z^)")
+    h.add("units",
+          "lambda in d; k in 1/d; sigma in phi0/d; c in phi0 (positive downwind); F = phi^/(phi0 k Z^)")
         .add("params", a.params)
         .add("laws", a.laws + (a.laws == "power-law" ? " (" + pl.str() + ")" : ""))
         .add("lag", a.lag)
         .add("model", a.model)
         .add("method", method_name(s.relation->method()))
-        .add("dem_factor", a.dem_factor ? io::format_number(s.factor) + " (sigma and c multiplied by sigma_DEM/sigma_pred)" : "none")
+        .add("dem_factor",
+             a.dem_factor ? io::format_number(s.factor) + " (sigma and c multiplied by sigma_DEM/sigma_pred)"
+                          : "none")
         .add("mean_hop", io::format_number(s.laws.moments().mean_hop))
         .add("eps_theta", io::format_number(s.laws.moments().eps_theta))
         .add("seed", "none (deterministic)");
     if (band_replicates)
-        h.add("band", "sigma_p*, c_p*: percentiles 2.5, 16, 84, 97.5 over the " + std::to_string(band_replicates) +
-                          " bootstrap replicates of [replicates]");
+        h.add("band", "sigma_p*, c_p*: percentiles 2.5, 16, 84, 97.5 over the " +
+                          std::to_string(band_replicates) + " bootstrap replicates of [replicates]");
     return h;
 }
 
 void write_table(const DispersionArgs& a, const Setup& s) {
     const dispersion::Band band =
-        s.replicated ? dispersion::replicate_band(s.params.replicates, s.laws.lag_shape(), s.opt, s.lambdas) : dispersion::Band{};
+        s.replicated ? dispersion::replicate_band(s.params.replicates, s.laws.lag_shape(), s.opt, s.lambdas)
+                     : dispersion::Band{};
     const bool banded = !band.sigma.empty();
     std::ostringstream csv;
     csv << table_header(a, s, banded ? s.params.replicates.size() : 0).render()
@@ -111,8 +123,8 @@ void write_table(const DispersionArgs& a, const Setup& s) {
         const double lambda = s.lambdas[i];
         const dispersion::Mode m = s.relation->at_wavelength(lambda);
         csv << io::format_number(lambda);
-        for (double v : {s.factor * m.sigma, s.factor * m.c, m.k, lambda / s.laws.moments().mean_hop, m.flux_up.real(), m.flux_up.imag(),
-                         m.flux_down.real(), m.flux_down.imag()})
+        for (double v : {s.factor * m.sigma, s.factor * m.c, m.k, lambda / s.laws.moments().mean_hop,
+                         m.flux_up.real(), m.flux_up.imag(), m.flux_down.real(), m.flux_down.imag()})
             csv << ',' << io::format_number(v);
         if (banded)
             for (const auto* q : {&band.sigma[i], &band.c[i]})
@@ -129,7 +141,10 @@ void write_table(const DispersionArgs& a, const Setup& s) {
 bool add_errors(const DispersionArgs& a, const Setup& s, io::JsonObject& j) {
     const auto& fit = s.params.fit_statistics;
     if (a.laws != "power-law" || !fit.count("mu_stderr") || !fit.count("gamma_n_stderr")) return false;
-    auto get = [&fit](const char* key) { const auto it = fit.find(key); return it == fit.end() ? 0.0 : it->second; };
+    auto get = [&fit](const char* key) {
+        const auto it = fit.find(key);
+        return it == fit.end() ? 0.0 : it->second;
+    };
     PowerLawTransport e;
     e.mu = get("mu_stderr");
     e.alpha = get("alpha_stderr");
@@ -138,16 +153,20 @@ bool add_errors(const DispersionArgs& a, const Setup& s, io::JsonObject& j) {
     e.eps_1d = get("eps_1d_stderr");
     e.gamma_theta = get("gamma_theta_stderr");
     e.cot_theta_1d = get("cot_theta_1d_stderr");
-    const dispersion::SummaryErrors err = dispersion::propagate_errors(s.params.transport, e, s.laws.lag_shape(), s.opt);
+    const dispersion::SummaryErrors err =
+        dispersion::propagate_errors(s.params.transport, e, s.laws.lag_shape(), s.opt);
     const double f = s.factor;
-    j.add("lambda_max_err", err.lambda_max).add("sigma_max_err", err.sigma_max ? std::optional(f * *err.sigma_max) : std::nullopt);
-    j.add("c_at_lambda_max_err", err.c_at_lambda_max ? std::optional(f * *err.c_at_lambda_max) : std::nullopt);
+    j.add("lambda_max_err", err.lambda_max)
+        .add("sigma_max_err", err.sigma_max ? std::optional(f * *err.sigma_max) : std::nullopt);
+    j.add("c_at_lambda_max_err",
+          err.c_at_lambda_max ? std::optional(f * *err.c_at_lambda_max) : std::nullopt);
     return true;
 }
 
 // Percentiles over a calibration's bootstrap replicates.
 io::JsonObject intervals(const Setup& s) {
-    const dispersion::SummaryIntervals iv = dispersion::replicate_intervals(s.params.replicates, s.laws.lag_shape(), s.opt);
+    const dispersion::SummaryIntervals iv =
+        dispersion::replicate_intervals(s.params.replicates, s.laws.lag_shape(), s.opt);
     auto entry = [](const std::optional<dispersion::Interval>& v, double scale) {
         io::JsonObject o;
         if (v)
@@ -187,8 +206,9 @@ void print_summary(const DispersionArgs& a, const Setup& s) {
     j.add("errors", has_errors ? "linear propagation of the params file's [fit] *_stderr (independent)"
                                : "none: the params file has no [fit] *_stderr (or --laws table)");
     j.add("intervals", s.replicated ? std::optional<io::JsonObject>(intervals(s)) : std::nullopt)
-        .add("intervals_from", s.replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
-                                            : "none: the params file has no [replicates] (Table M1 files, --laws table)")
+        .add("intervals_from",
+             s.replicated ? "percentiles over the params file's [replicates] (bootstrap refits)"
+                          : "none: the params file has no [replicates] (Table M1 files, --laws table)")
         .add("version", io::version());
     std::cout << j.str() << "\n";
 }
@@ -203,33 +223,45 @@ void run(const DispersionArgs& a) {
 
 void add_dispersion_command(CLI::App& app) {
     auto args = std::make_shared<DispersionArgs>();
-    CLI::App* c = app.add_subcommand(
-        "dispersion",
-        "Growth rate sigma(k) and speed c(k) of bed modes (SI eq. Omega(k), Fup). "
-        "CSV on stdout or --out: lambda (d), sigma (phi0/d), c (phi0, > 0 downwind).");
+    CLI::App* c =
+        app.add_subcommand("dispersion",
+                           "Growth rate sigma(k) and speed c(k) of bed modes (SI eq. Omega(k), Fup). "
+                           "CSV on stdout or --out: lambda (d), sigma (phi0/d), c (phi0, > 0 downwind).");
     c->add_option("--params", args->params, "params TOML file ([transport] power laws, optional [table])")
         ->required()
         ->check(CLI::ExistingFile);
     c->add_option("--laws", args->laws, "which laws of the file: power-law ([transport]) or table ([table])")
         ->capture_default_str();
-    c->add_option("--lambda", args->lambdas, "comma-separated wavelengths (d); overrides the range")->delimiter(',');
-    c->add_option("--lambda-min", args->lambda_min, "smallest wavelength of the log-spaced range (d)")->capture_default_str();
-    c->add_option("--lambda-max", args->lambda_max, "largest wavelength of the log-spaced range (d)")->capture_default_str();
-    c->add_option("--points", args->points, "number of log-spaced wavelengths")->capture_default_str();
-    c->add_option("--lag", args->lag,
-                  "lag transform: first-order (n_up (1 - i k eps), the paper's), exponential or fixed (exact)")
+    c->add_option("--lambda", args->lambdas, "comma-separated wavelengths (d); overrides the range")
+        ->delimiter(',');
+    c->add_option("--lambda-min", args->lambda_min, "smallest wavelength of the log-spaced range (d)")
         ->capture_default_str();
-    c->add_option("--model", args->model, "full (Lester et al.) or salton-repton (Anderson 1987)")->capture_default_str();
+    c->add_option("--lambda-max", args->lambda_max, "largest wavelength of the log-spaced range (d)")
+        ->capture_default_str();
+    c->add_option("--points", args->points, "number of log-spaced wavelengths")->capture_default_str();
+    c->add_option(
+         "--lag", args->lag,
+         "lag transform: first-order (n_up (1 - i k eps), the paper's), exponential or fixed (exact)")
+        ->capture_default_str();
+    c->add_option("--model", args->model, "full (Lester et al.) or salton-repton (Anderson 1987)")
+        ->capture_default_str();
     c->add_option("--method", args->method, "auto, closed-form (power laws, first-order lag) or quadrature")
         ->capture_default_str();
-    c->add_flag("--dem-factor", args->dem_factor,
-                "multiply sigma and c by [fit] sigma_dem_over_pred (the paper's fit to its DEM; default off)");
+    c->add_flag(
+        "--dem-factor", args->dem_factor,
+        "multiply sigma and c by [fit] sigma_dem_over_pred (the paper's fit to its DEM; default off)");
     c->add_option("--out", args->out, "write the CSV here (atomically) instead of stdout");
-    c->add_flag("--summary", args->summary,
-                "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), with _err standard errors when the params file is a calibration's (its [fit] *_stderr propagated linearly, taken as independent; none for Table M1 files or --laws table, as 'errors' says), "
-                "lambda_marginal (d, smallest unstable wavelength), eps_theta (d), intervals (for lambda_max, sigma_max, c_at_lambda_max, "
-                "lambda_marginal: {p68: [lo, hi], p95: [lo, hi]}, percentiles over a calibration's [replicates]; null for files without "
-                "them, e.g. Table M1's, or --laws table, as intervals_from says; the CSV then gains the band sigma_p*, c_p*); the CSV then goes to --out only");
+    c->add_flag(
+        "--summary", args->summary,
+        "print JSON on stdout: mean_hop (d), lambda_max (d), sigma_max (phi0/d), c_at_lambda_max (phi0), "
+        "with _err standard errors when the params file is a calibration's (its [fit] *_stderr propagated "
+        "linearly, taken as independent; none for Table M1 files or --laws table, as 'errors' says), "
+        "lambda_marginal (d, smallest unstable wavelength), eps_theta (d), intervals (for lambda_max, "
+        "sigma_max, c_at_lambda_max, "
+        "lambda_marginal: {p68: [lo, hi], p95: [lo, hi]}, percentiles over a calibration's [replicates]; "
+        "null for files without "
+        "them, e.g. Table M1's, or --laws table, as intervals_from says; the CSV then gains the band "
+        "sigma_p*, c_p*); the CSV then goes to --out only");
     c->callback([args] { run(*args); });
 }
 

@@ -29,7 +29,8 @@ int mode_number(const io::SpaceTime& s, double wavelength, const std::string& pa
     const double length = (s.x[1] - s.x[0]) * static_cast<double>(s.x.size());
     const double n = length / wavelength;
     if (!(wavelength > 0) || !(std::abs(n - std::round(n)) <= 1e-6 * n) || std::round(n) < 1)
-        throw InputError("--wavelength", "--wavelength " + io::show_number(wavelength) + " d is not a whole fraction of the bed length " +
+        throw InputError("--wavelength", "--wavelength " + io::show_number(wavelength) +
+                                             " d is not a whole fraction of the bed length " +
                                              io::show_number(length) + " d of " + path);
     return static_cast<int>(std::lround(n));
 }
@@ -49,12 +50,15 @@ void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
     const int n = mode_number(s, a.wavelength, a.surfaces[r]);
     const dem::ModeSeries m = dem::mode_series(s, n);
     const std::size_t half = s.x.size() / 2;
-    const auto harmonic = [&](int h) { return static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{}; };
+    const auto harmonic = [&](int h) {
+        return static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{};
+    };
     const dem::ModeSeries m2 = harmonic(2), m3 = harmonic(3);
     for (std::size_t j = 0; j < m.t.size(); ++j)
-        out.series << r << ',' << io::format_number(m.t[j]) << ',' << io::format_number(m.mode[j].real()) << ','
-                   << io::format_number(m.mode[j].imag()) << ',' << (m2.t.empty() ? std::string("nan") : io::format_number(std::abs(m2.mode[j])))
-                   << ',' << (m3.t.empty() ? std::string("nan") : io::format_number(std::abs(m3.mode[j]))) << '\n';
+        out.series << r << ',' << io::format_number(m.t[j]) << ',' << io::format_number(m.mode[j].real())
+                   << ',' << io::format_number(m.mode[j].imag()) << ','
+                   << (m2.t.empty() ? std::string("nan") : io::format_number(std::abs(m2.mode[j]))) << ','
+                   << (m3.t.empty() ? std::string("nan") : io::format_number(std::abs(m3.mode[j]))) << '\n';
     try {
         out.fits.push_back(dem::fit_mode(m, k, a.window));
     } catch (const InputError& e) {
@@ -70,10 +74,12 @@ void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
 
 void write_series(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured& m) {
     io::Header h("growth");
-    h.add("content", "complex amplitude Z^(t) of the mode lambda = " + io::format_number(a.wavelength) + " d (|Z^| of 2k and 3k) per run")
+    h.add("content", "complex amplitude Z^(t) of the mode lambda = " + io::format_number(a.wavelength) +
+                         " d (|Z^| of 2k and 3k) per run")
         .add("units", "t in sqrt(d/g); Z^ in d, (2/N) sum Z_i e^{-i k x_i}")
-        .add("fit", "sigma = " + io::format_number(e.sigma) + " +- " + io::format_number(e.sigma_err) + " 1/sqrt(d/g), c = " +
-                        io::format_number(e.c) + " +- " + io::format_number(e.c_err) + " sqrt(g d), errors " +
+        .add("fit", "sigma = " + io::format_number(e.sigma) + " +- " + io::format_number(e.sigma_err) +
+                        " 1/sqrt(d/g), c = " + io::format_number(e.c) + " +- " + io::format_number(e.c_err) +
+                        " sqrt(g d), errors " +
                         (e.errors_from_runs ? "from the scatter of the runs" : "of the single run's fit"))
         .add("command", a.command);
     for (std::size_t r = 0; r < a.surfaces.size(); ++r) h.add("run " + std::to_string(r), a.surfaces[r]);
@@ -82,20 +88,34 @@ void write_series(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured
 
 void print_summary(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured& m) {
     io::JsonObject j;
-    j.add("version", io::version()).add("lambda", a.wavelength).add("runs", static_cast<long long>(m.fits.size()))
-        .add("sigma", e.sigma).add("sigma_err", e.sigma_err).add("c", e.c).add("c_err", e.c_err)
+    j.add("version", io::version())
+        .add("lambda", a.wavelength)
+        .add("runs", static_cast<long long>(m.fits.size()))
+        .add("sigma", e.sigma)
+        .add("sigma_err", e.sigma_err)
+        .add("c", e.c)
+        .add("c_err", e.c_err)
         .add("errors_from_runs", e.errors_from_runs)
-        .add("t_begin", m.fits.front().t_begin).add("t_end", m.fits.front().t_end).add("points", static_cast<long long>(m.fits.front().points));
+        .add("t_begin", m.fits.front().t_begin)
+        .add("t_end", m.fits.front().t_end)
+        .add("points", static_cast<long long>(m.fits.front().points));
     if (a.phi0 > 0)
-        j.add("phi0", a.phi0).add("sigma_phi0", e.sigma / a.phi0).add("sigma_phi0_err", e.sigma_err / a.phi0)
-            .add("c_phi0", e.c / a.phi0).add("c_phi0_err", e.c_err / a.phi0);
+        j.add("phi0", a.phi0)
+            .add("sigma_phi0", e.sigma / a.phi0)
+            .add("sigma_phi0_err", e.sigma_err / a.phi0)
+            .add("c_phi0", e.c / a.phi0)
+            .add("c_phi0_err", e.c_err / a.phi0);
     if (!m.modulations.empty()) {
         const dem::Modulation fd = dem::mean_modulation(m.modulations, &dem::FluxModulations::impacts);
         const dem::Modulation fu = dem::mean_modulation(m.modulations, &dem::FluxModulations::liftoffs);
         double rate = 0;
         for (double v : m.impact_rate) rate += v / static_cast<double>(m.impact_rate.size());
-        j.add("F_down_re", fd.value.real()).add("F_down_im", fd.value.imag()).add("F_down_err", fd.err)
-            .add("F_up_re", fu.value.real()).add("F_up_im", fu.value.imag()).add("F_up_err", fu.err)
+        j.add("F_down_re", fd.value.real())
+            .add("F_down_im", fd.value.imag())
+            .add("F_down_err", fd.err)
+            .add("F_up_re", fu.value.real())
+            .add("F_up_im", fu.value.imag())
+            .add("F_up_err", fu.err)
             .add("impact_rate", rate);
     }
     std::cout << j.str() << "\n";
@@ -104,8 +124,11 @@ void print_summary(const GrowthArgs& a, const dem::EnsembleFit& e, const Measure
 void write_modulations(const GrowthArgs& a, const std::vector<dem::FluxModulations>& modulations) {
     std::ostringstream csv;
     csv << io::Header("growth")
-               .add("content", "impact-flux amplification A(l) = R + iS per hop length (psi^(l) = psi0(l) A(l) k Z^), and F_down, F_up "
-                               "(phi^ = phi0 F k Z^), each run over its fit window, for lambda = " + io::format_number(a.wavelength) + " d")
+               .add("content",
+                    "impact-flux amplification A(l) = R + iS per hop length (psi^(l) = psi0(l) A(l) k Z^), "
+                    "and F_down, F_up "
+                    "(phi^ = phi0 F k Z^), each run over its fit window, for lambda = " +
+                        io::format_number(a.wavelength) + " d")
                .add("units", "l in d; A, F dimensionless; err: standard error of each component")
                .add("command", a.command)
                .render()
@@ -113,8 +136,9 @@ void write_modulations(const GrowthArgs& a, const std::vector<dem::FluxModulatio
     for (std::size_t r = 0; r < modulations.size(); ++r) {
         const dem::FluxModulations& f = modulations[r];
         auto row = [&](const std::string& what, double lo, double hi, const dem::Modulation& m) {
-            csv << r << ',' << what << ',' << io::format_number(lo) << ',' << io::format_number(hi) << ',' << m.events << ','
-                << io::format_number(m.value.real()) << ',' << io::format_number(m.value.imag()) << ',' << io::format_number(m.err) << '\n';
+            csv << r << ',' << what << ',' << io::format_number(lo) << ',' << io::format_number(hi) << ','
+                << m.events << ',' << io::format_number(m.value.real()) << ','
+                << io::format_number(m.value.imag()) << ',' << io::format_number(m.err) << '\n';
         };
         row("F_down", 0, 0, f.impacts);
         row("F_up", 0, 0, f.liftoffs);
@@ -124,11 +148,15 @@ void write_modulations(const GrowthArgs& a, const std::vector<dem::FluxModulatio
 }
 
 void run(GrowthArgs& a) {
-    if (a.out.empty() && !a.summary) throw InputError("--out", "nothing would be written: give --out FILE, --summary, or both");
-    if (!(a.phi0 >= 0) || !std::isfinite(a.phi0)) throw InputError("--phi0", "--phi0 must be >= 0 (0 = no normalisation)");
+    if (a.out.empty() && !a.summary)
+        throw InputError("--out", "nothing would be written: give --out FILE, --summary, or both");
+    if (!(a.phi0 >= 0) || !std::isfinite(a.phi0))
+        throw InputError("--phi0", "--phi0 must be >= 0 (0 = no normalisation)");
     if (!a.events.empty() && a.events.size() != a.surfaces.size())
-        throw InputError("--events", "--events: give one event log per --surface (" + std::to_string(a.surfaces.size()) + "), in the same order");
-    if (!a.modulation_out.empty() && a.events.empty()) throw InputError("--modulation-out", "--modulation-out needs --events");
+        throw InputError("--events", "--events: give one event log per --surface (" +
+                                         std::to_string(a.surfaces.size()) + "), in the same order");
+    if (!a.modulation_out.empty() && a.events.empty())
+        throw InputError("--modulation-out", "--modulation-out needs --events");
     Measured m;
     for (std::size_t r = 0; r < a.surfaces.size(); ++r) measure_run(a, r, m);
     const dem::EnsembleFit e = dem::combine(m.fits);
@@ -144,28 +172,43 @@ void add_growth_command(CLI::App& app, int argc, char** argv) {
     for (int i = 0; i < argc; ++i) a->command += (i ? " " : "") + std::string(argv[i]);
     CLI::App* cmd = app.add_subcommand(
         "growth",
-        "Growth rate sigma and speed c of one bed mode from DEM runs started on a sinusoidal bed (ripples dem --wavelength "
-        "--amplitude): the mode's complex amplitude Z^(t) from each run's surface.nc (FFTW), ln|Z^| and arg Z^ fitted linearly "
-        "from --skip to the end of the linear regime; with several runs (independent seeds) the errors are the standard error "
+        "Growth rate sigma and speed c of one bed mode from DEM runs started on a sinusoidal bed (ripples "
+        "dem --wavelength "
+        "--amplitude): the mode's complex amplitude Z^(t) from each run's surface.nc (FFTW), ln|Z^| and arg "
+        "Z^ fitted linearly "
+        "from --skip to the end of the linear regime; with several runs (independent seeds) the errors are "
+        "the standard error "
         "of their mean. Units: sigma in 1/sqrt(d/g), c in sqrt(g d); with --phi0, also in phi0/d and phi0.");
-    cmd->add_option("--surface", a->surfaces, "surface.nc of each run (one or more)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("--wavelength", a->wavelength, "wavelength of the mode (d); a whole fraction of the bed length")->required();
+    cmd->add_option("--surface", a->surfaces, "surface.nc of each run (one or more)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--wavelength", a->wavelength,
+                    "wavelength of the mode (d); a whole fraction of the bed length")
+        ->required();
     cmd->add_option("--skip", a->window.skip_time,
-                    "start-up transient left out (sqrt(d/g)); negative: the larger of 20 sqrt(d/g) and 10 % of the series")
+                    "start-up transient left out (sqrt(d/g)); negative: the larger of 20 sqrt(d/g) and 10 % "
+                    "of the series")
         ->capture_default_str();
-    cmd->add_option("--max-slope", a->window.max_slope, "the fit ends where the slope k|Z^| first exceeds this")->capture_default_str();
+    cmd->add_option("--max-slope", a->window.max_slope,
+                    "the fit ends where the slope k|Z^| first exceeds this")
+        ->capture_default_str();
     cmd->add_option("--phi0", a->phi0,
-                    "flat-bed vertical flux phi0 in bed height per time (d/sqrt(d/g)) for the normalised results; 0 = none")
+                    "flat-bed vertical flux phi0 in bed height per time (d/sqrt(d/g)) for the normalised "
+                    "results; 0 = none")
         ->capture_default_str();
     cmd->add_option("--events", a->events,
-                    "events.csv of each run, in the order of --surface: the flux modulation rates F_down, F_up (phi^ = phi0 F k Z^) "
+                    "events.csv of each run, in the order of --surface: the flux modulation rates F_down, "
+                    "F_up (phi^ = phi0 F k Z^) "
                     "and A(l) = R + iS per hop length over the fit window");
     cmd->add_option("--hop-bins", a->hop_bins, "log bins of the hop length for A(l)")->capture_default_str();
-    cmd->add_option("--modulation-out", a->modulation_out, "CSV of F_down, F_up and A(l) per run (needs --events)");
+    cmd->add_option("--modulation-out", a->modulation_out,
+                    "CSV of F_down, F_up and A(l) per run (needs --events)");
     cmd->add_option("--out", a->out, "CSV of the mode series Z^(t) of every run (optional with --summary)");
     cmd->add_flag("--summary", a->summary,
-                  "JSON on stdout: sigma, sigma_err (1/sqrt(d/g)), c, c_err (sqrt(g d)), the window of the first run; with --phi0, "
-                  "sigma_phi0 (phi0/d) and c_phi0 (phi0); with --events, F_down_re/_im/_err, F_up_re/_im/_err and impact_rate "
+                  "JSON on stdout: sigma, sigma_err (1/sqrt(d/g)), c, c_err (sqrt(g d)), the window of the "
+                  "first run; with --phi0, "
+                  "sigma_phi0 (phi0/d) and c_phi0 (phi0); with --events, F_down_re/_im/_err, "
+                  "F_up_re/_im/_err and impact_rate "
                   "(impacts per d per sqrt(d/g))");
     cmd->callback([a] { run(*a); });
 }

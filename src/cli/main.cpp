@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
     ripples::cli::add_dem_command(app, argc, argv);
     ripples::cli::add_impact_command(app, argc, argv);
     ripples::cli::add_growth_command(app, argc, argv);
-    if (argc > 1 && argv[1][0] != '-') {  // name an unknown subcommand instead of CLI11's "a subcommand is required"
+    if (argc > 1 &&
+        argv[1][0] != '-') {  // name an unknown subcommand instead of CLI11's "a subcommand is required"
         bool found = false;
         std::string names;
         for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
         std::cerr << "ripples: error: " << e.what() << "\n";
         return 2;
     } catch (const std::bad_alloc&) {
-        std::cerr << "ripples: error: out of memory: the request needs more memory than this process may use\n";
+        std::cerr
+            << "ripples: error: out of memory: the request needs more memory than this process may use\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "ripples: internal error: " << e.what() << "\n";

@@ -33,7 +33,8 @@ void gather(std::vector<std::string>& rows) {
         }
         all.resize(total);
     }
-    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0,
+                MPI_COMM_WORLD);
     if (rank != 0) return;
     std::istringstream in(all);
     for (std::string line; std::getline(in, line);) {

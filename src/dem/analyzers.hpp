@@ -25,7 +25,8 @@ struct RunContext {
     const RunOptions& options;
     const Simulation& sim;
     std::string stage;
-    io::Header header(const std::string& what) const;  // units, conditions, bed, contacts, wind, seed, command
+    io::Header header(
+        const std::string& what) const;  // units, conditions, bed, contacts, wind, seed, command
 };
 
 // Fires on the steps that are multiples of `period` (the loop stops at each of them).
@@ -40,7 +41,10 @@ class CrossingLog {
 public:
     void collect(Simulation& sim);
     const std::vector<calibrate::Crossing>& events() const { return events_; }
-    template <class IO> void fields(IO& io) { io.array(events_); }
+    template <class IO>
+    void fields(IO& io) {
+        io.array(events_);
+    }
     void write(const RunContext& run) const;
 
 private:
@@ -52,7 +56,11 @@ public:
     explicit SurfaceSnapshots(Every trigger) : trigger_(trigger) {}
     Every trigger() const { return trigger_; }
     void sample(const Simulation& sim);
-    template <class IO> void fields(IO& io) { io.array(t_); io.array(z_); }
+    template <class IO>
+    void fields(IO& io) {
+        io.array(t_);
+        io.array(z_);
+    }
     void write(const RunContext& run) const;
 
 private:
@@ -67,10 +75,22 @@ public:
     Every trigger() const { return trigger_; }
     bool due(std::uint64_t step) const { return step >= first_step_ && trigger_(step); }
     void sample(const Simulation& sim, const RunOptions& o);
-    template <class IO> void fields(IO& io) {
-        io.scalar(samples_); io.scalar(in_flight_); io.scalar(flux_); io.scalar(start_);
-        io.array(u_); io.array(tau_); io.array(phi_); io.array(plane_start_); io.array(contact_start_);
-        io.array(weight_above_); io.scalar(surface_sum_); io.array(u_start_); io.array(phi_start_); io.array(grains_start_);
+    template <class IO>
+    void fields(IO& io) {
+        io.scalar(samples_);
+        io.scalar(in_flight_);
+        io.scalar(flux_);
+        io.scalar(start_);
+        io.array(u_);
+        io.array(tau_);
+        io.array(phi_);
+        io.array(plane_start_);
+        io.array(contact_start_);
+        io.array(weight_above_);
+        io.scalar(surface_sum_);
+        io.array(u_start_);
+        io.array(phi_start_);
+        io.array(grains_start_);
     }
     void summarise(RunSummary& s, double length) const;  // moving grains, mass flux, mean surface
     void write_wind(const RunContext& run) const;
@@ -81,10 +101,13 @@ private:
     Every trigger_;
     std::uint64_t first_step_;
     double samples_ = 0, in_flight_ = 0, flux_ = 0, start_ = -1, surface_sum_ = 0;
-    std::vector<double> u_, tau_, phi_, plane_start_, contact_start_;  // *_start: plane momenta when averaging began
-    std::vector<double> weight_above_;  // per stress plane: buoyant weight of the grains above it, summed over samples
-    std::vector<double> u_start_, phi_start_;  // the wind column when averaging began: the fluid's momentum storage above each plane
-    std::vector<double> grains_start_;         // per stress plane: x-momentum per area of the grains above it then
+    std::vector<double> u_, tau_, phi_, plane_start_,
+        contact_start_;  // *_start: plane momenta when averaging began
+    std::vector<double>
+        weight_above_;  // per stress plane: buoyant weight of the grains above it, summed over samples
+    std::vector<double> u_start_,
+        phi_start_;  // the wind column when averaging began: the fluid's momentum storage above each plane
+    std::vector<double> grains_start_;  // per stress plane: x-momentum per area of the grains above it then
 };
 
 // Bed-height fluxes through the crossing plane: a grain of volume V counts V / (phi_b W) d per d of
@@ -93,7 +116,8 @@ private:
 struct ImpactFlux {
     double value = 0, err = 0;  // d per sqrt(d/g); err: batch means over 10 equal time blocks
 };
-ImpactFlux impact_flux(const std::vector<calibrate::Crossing>& events, const Simulation& sim, double t_begin, double t_end);
+ImpactFlux impact_flux(const std::vector<calibrate::Crossing>& events, const Simulation& sim, double t_begin,
+                       double t_end);
 
 // On a bed started as A cos(k x) (k = 2 pi / lambda): per snapshot the mode Z^(t) = (2/N) sum Z_i
 // e^{-i k x_i} of the coarse-grained surface, |Z^| at 2k and 3k, and over the interval since the
@@ -104,9 +128,15 @@ public:
     ModeMeasurement(Every trigger, double length, double wavelength);
     bool active() const { return k_ > 0; }
     Every trigger() const { return trigger_; }
-    void count(const std::vector<calibrate::Crossing>& fresh, const Simulation& sim);  // before CrossingLog::collect
+    void count(const std::vector<calibrate::Crossing>& fresh,
+               const Simulation& sim);  // before CrossingLog::collect
     void sample(const Simulation& sim);
-    template <class IO> void fields(IO& io) { io.array(rows_); io.array(pending_); io.scalar(since_); }
+    template <class IO>
+    void fields(IO& io) {
+        io.array(rows_);
+        io.array(pending_);
+        io.scalar(since_);
+    }
     void write(const RunContext& run, const ImpactFlux& phi0, double t_begin) const;
     static constexpr std::size_t kColumns = 14;
 
@@ -120,7 +150,8 @@ private:
 
 class ProgressReport {
 public:
-    ProgressReport(bool on, double time, std::uint64_t first_step) : on_(on), time_(time), first_(first_step) {}
+    ProgressReport(bool on, double time, std::uint64_t first_step)
+        : on_(on), time_(time), first_(first_step) {}
     void maybe_report(const Simulation& sim, std::uint64_t total, std::size_t events);
 
 private:

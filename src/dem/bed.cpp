@@ -12,7 +12,8 @@
 namespace ripples::dem {
 
 void Grains::resize(std::size_t n) {
-    for (auto* v : {&x, &z, &vx, &vz, &spin, &y, &vy, &spin_x, &spin_z, &radius, &mass, &inertia}) v->resize(n, 0.0);
+    for (auto* v : {&x, &z, &vx, &vz, &spin, &y, &vy, &spin_x, &spin_z, &radius, &mass, &inertia})
+        v->resize(n, 0.0);
     motion.resize(n, Motion::awake);
     image.resize(n, 0);
     calm_time.resize(n, 0.0f);
@@ -35,19 +36,25 @@ const char* to_string(Geometry g) { return g == Geometry::slab ? "slab" : "plane
 Geometry parse_geometry(const std::string& name) {
     if (name == "plane") return Geometry::plane;
     if (name == "slab") return Geometry::slab;
-    throw InputError("geometry", "geometry = '" + name + "': expected plane (x-z only) or slab (quasi-3-D, periodic in y over 1 d)");
+    throw InputError(
+        "geometry",
+        "geometry = '" + name + "': expected plane (x-z only) or slab (quasi-3-D, periodic in y over 1 d)");
 }
 
 void BedSpec::validate() const {
     if (!(length >= 20 && length <= 1e6)) io::reject("length", length, "in [20, 1e6] d");
     if (!(depth >= 2 && depth <= 200)) io::reject("bed-depth", depth, "in [2, 200] d");
-    if (!(polydispersity >= 0 && polydispersity <= 0.3)) io::reject("polydispersity", polydispersity, "in [0, 0.3] d");
-    if (!(wavelength == 0 || (wavelength >= 10 && wavelength <= length))) io::reject("wavelength", wavelength, "0 (flat) or in [10 d, length]");
+    if (!(polydispersity >= 0 && polydispersity <= 0.3))
+        io::reject("polydispersity", polydispersity, "in [0, 0.3] d");
+    if (!(wavelength == 0 || (wavelength >= 10 && wavelength <= length)))
+        io::reject("wavelength", wavelength, "0 (flat) or in [10 d, length]");
     if (wavelength > 0) {
         const double n = length / wavelength;
-        if (std::abs(n - std::round(n)) > 1e-9) io::reject("wavelength", wavelength, "a divisor of the length (periodic bed)");
+        if (std::abs(n - std::round(n)) > 1e-9)
+            io::reject("wavelength", wavelength, "a divisor of the length (periodic bed)");
     }
-    if (!(amplitude >= 0 && amplitude < depth - 1)) io::reject("amplitude", amplitude, "in [0, bed depth - 1) d");
+    if (!(amplitude >= 0 && amplitude < depth - 1))
+        io::reject("amplitude", amplitude, "in [0, bed depth - 1) d");
 }
 
 double bed_top(const BedSpec& s, double x) {
@@ -71,7 +78,8 @@ Grains make_bed(const BedSpec& s) {
     for (int i = 0; i < n_fixed; ++i) {
         const double r = 0.5 * (1.0 + s.polydispersity * (2.0 * uniform() - 1.0));
         const double z = 0.5 + 0.1 * (2.0 * uniform() - 1.0);
-        const double y = slab ? std::fmod(0.5 * (i % 2) + 0.1 * (2.0 * uniform() - 1.0) + kSlabWidth, kSlabWidth) : 0.0;
+        const double y =
+            slab ? std::fmod(0.5 * (i % 2) + 0.1 * (2.0 * uniform() - 1.0) + kSlabWidth, kSlabWidth) : 0.0;
         g.add((i + 0.5) * s.length / n_fixed, z, r, Motion::fixed, y);
     }
     // Loose grains on a staggered lattice with spacing dmax: no overlaps whatever the sizes.

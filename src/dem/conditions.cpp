@@ -15,18 +15,27 @@ double Conditions::shear_velocity() const { return std::sqrt(shields * (density_
 
 void Conditions::validate() const {
     auto check = [](const char* key, double v, bool ok, const char* allowed) {
-        if (!ok) throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " + io::show_number(v) + ": must be " + allowed);
+        if (!ok)
+            throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " +
+                                                               io::show_number(v) + ": must be " + allowed);
     };
-    check("density_ratio", density_ratio, density_ratio > 1.0 && density_ratio <= 1e15, "> 1 and at most 1e15 (rho_p/rho_f)");
+    check("density_ratio", density_ratio, density_ratio > 1.0 && density_ratio <= 1e15,
+          "> 1 and at most 1e15 (rho_p/rho_f)");
     check("galileo", galileo, galileo > 0 && galileo <= 1e7, "> 0 and at most 1e7");
-    check("shields", shields, std::isfinite(shields) && shields > 0 && shields < 10, "in (0, 10) (no wind: --no-wind)");
+    check("shields", shields, std::isfinite(shields) && shields > 0 && shields < 10,
+          "in (0, 10) (no wind: --no-wind)");
 }
 
 Conditions conditions_from_params(const io::Params& p) {
-    if (!p.planet) throw InputError("planet", p.source + ": the DEM needs a [planet] table with density_ratio, galileo, shields");
+    if (!p.planet)
+        throw InputError("planet",
+                         p.source + ": the DEM needs a [planet] table with density_ratio, galileo, shields");
     Conditions c;
     auto need = [&](const char* key, const std::optional<double>& v) {
-        if (!v) throw InputError(std::string("planet.") + key, p.source + ": [planet] has no " + key + " (the DEM needs density_ratio, galileo, shields)");
+        if (!v)
+            throw InputError(
+                std::string("planet.") + key,
+                p.source + ": [planet] has no " + key + " (the DEM needs density_ratio, galileo, shields)");
         return *v;
     };
     c.density_ratio = need("density_ratio", p.planet->density_ratio);
@@ -49,8 +58,12 @@ namespace {
 // in (pi/2w, pi/w] for zeta < 1/sqrt(2) (Schwager & Poschel 2007, Granular Matter 9, 465).
 double restitution_without_tension(double zeta) {
     const double w = std::sqrt(1.0 - zeta * zeta);
-    auto velocity = [&](double t) { return std::exp(-zeta * t) * (std::cos(w * t) - zeta / w * std::sin(w * t)); };
-    auto force = [&](double t) { return std::exp(-zeta * t) * std::sin(w * t) / w + 2.0 * zeta * velocity(t); };
+    auto velocity = [&](double t) {
+        return std::exp(-zeta * t) * (std::cos(w * t) - zeta / w * std::sin(w * t));
+    };
+    auto force = [&](double t) {
+        return std::exp(-zeta * t) * std::sin(w * t) / w + 2.0 * zeta * velocity(t);
+    };
     double lo = 0.5 * std::numbers::pi / w, hi = std::numbers::pi / w;
     for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -84,9 +97,11 @@ double ContactLaw::contact_time(double reduced_mass) const {
 }
 
 void ContactLaw::validate() const {
-    if (!(std::isfinite(stiffness) && stiffness >= 0)) io::reject("stiffness", stiffness, ">= 0 (0 = automatic)");
+    if (!(std::isfinite(stiffness) && stiffness >= 0))
+        io::reject("stiffness", stiffness, ">= 0 (0 = automatic)");
     if (!(restitution >= lowest_restitution() && restitution <= 1))
-        io::reject("restitution", restitution, "in [0.21, 1] (a spring-dashpot without tension restitutes no less)");
+        io::reject("restitution", restitution,
+                   "in [0.21, 1] (a spring-dashpot without tension restitutes no less)");
     if (!(friction >= 0 && std::isfinite(friction))) io::reject("friction", friction, ">= 0");
 }
 

@@ -30,15 +30,17 @@ std::atomic<bool> portable_requested{[] {
     return isa != nullptr && std::strcmp(isa, "portable") == 0;
 }()};
 // Blocks per parallel work item: at most 32, and four items per thread at least (small beds).
-long chunk_size(long blocks, int threads) { return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L); }
+long chunk_size(long blocks, int threads) {
+    return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L);
+}
 }  // namespace
 
 void use_portable(bool portable) { portable_requested = portable; }
 
 bool avx512_enabled() {
 #ifdef RIPPLES_HAVE_AVX512_CONTACTS
-    static const bool cpu = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-                            __builtin_cpu_supports("avx512dq");
+    static const bool cpu = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
     return cpu && !portable_requested;
 #else
     return false;
@@ -46,8 +48,12 @@ bool avx512_enabled() {
 }
 
 #ifndef RIPPLES_HAVE_AVX512_CONTACTS
-double forces_avx512(const ForcePass&, const AwakeBlock*, long, double) { throw std::logic_error("dem: no AVX-512 kernel in this build"); }
-IntegrateResult integrate_avx512(const IntegratePass&, const AwakeBlock*, long, int*) { throw std::logic_error("dem: no AVX-512 kernel in this build"); }
+double forces_avx512(const ForcePass&, const AwakeBlock*, long, double) {
+    throw std::logic_error("dem: no AVX-512 kernel in this build");
+}
+IntegrateResult integrate_avx512(const IntegratePass&, const AwakeBlock*, long, int*) {
+    throw std::logic_error("dem: no AVX-512 kernel in this build");
+}
 #endif
 }  // namespace kernel
 
@@ -70,7 +76,9 @@ void Simulation::lay_out_lists() {
     std::size_t total = 0;
     for (auto& b : blocks_) {
         b.entry_begin = static_cast<std::int32_t>(total);
-        for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) total += static_cast<std::size_t>(list_count_[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
+        for (unsigned bits = b.awake; bits != 0; bits &= bits - 1)
+            total += static_cast<std::size_t>(
+                list_count_[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
         b.entry_count = static_cast<std::int32_t>(total) - b.entry_begin;
     }
     // Every entry below total is written next; the eight of slack are only read into masked lanes.
@@ -95,7 +103,8 @@ void Simulation::lay_out_lists() {
 
 void Simulation::build_list(int i) {
     const auto si = static_cast<std::size_t>(i);
-    const double xi = g_.x[si], yi = g_.y[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length, half = 0.5 * L;
+    const double xi = g_.x[si], yi = g_.y[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length,
+                 half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
     int* out = &neighbours_[si * kListCapacity];
     double* out_gamma = &list_gamma_[si * kListCapacity];
@@ -107,18 +116,24 @@ void Simulation::build_list(int i) {
             if (j == i) continue;
             const auto sj = static_cast<std::size_t>(j);
             double dx = xi - g_.x[sj];
-            if (dx > half) dx -= L;
-            else if (dx < -half) dx += L;
+            if (dx > half)
+                dx -= L;
+            else if (dx < -half)
+                dx += L;
             // (r_i + r_j) + skin: the same sum from either side, so two lists made at once are symmetric.
             const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + skin_;
             double dy = 0;  // the slab: the nearest image in y (contacts_slab also tries the next)
             if (slab_) {
                 dy = yi - g_.y[sj];  // both in [0, kSlabWidth)
-                if (dy > 0.5 * kSlabWidth) dy -= kSlabWidth;
-                else if (dy < -0.5 * kSlabWidth) dy += kSlabWidth;
+                if (dy > 0.5 * kSlabWidth)
+                    dy -= kSlabWidth;
+                else if (dy < -0.5 * kSlabWidth)
+                    dy += kSlabWidth;
             }
             if (dx * dx + dz * dz + dy * dy >= r * r) continue;
-            if (count == kListCapacity) throw std::runtime_error("dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
+            if (count == kListCapacity)
+                throw std::runtime_error(
+                    "dem: more than 24 neighbours within the skin (grains overlapping deeply?)");
             // The pair's dashpot is fixed for the list's life: gamma = 2 zeta sqrt(k m_eff).
             const double meff = g_.motion[sj] == Motion::fixed ? mi : mi * g_.mass[sj] / (mi + g_.mass[sj]);
             out_gamma[count] = two_zeta_sqrt_k * std::sqrt(meff);
@@ -166,11 +181,23 @@ void Simulation::compute_forces() {
     // integrated, else by the upper one (under --sleep, contacts between two resting grains are
     // not evaluated and carry nothing).
     const StressPlaneBand band = stress_plane_band();
-    const kernel::ContactInputs in{g_.x.data(),      g_.z.data(),      g_.vx.data(), g_.vz.data(),
-                                   g_.spin.data(),   g_.radius.data(), g_.motion.data(), stiffness_,
-                                   config_.contact.friction, config_.bed.length, 0.5 * config_.bed.length, band.count, band.z};
-    if (kernel::avx512_enabled()) forces_avx512(in, band);
-    else forces_portable(in, band);
+    const kernel::ContactInputs in{g_.x.data(),
+                                   g_.z.data(),
+                                   g_.vx.data(),
+                                   g_.vz.data(),
+                                   g_.spin.data(),
+                                   g_.radius.data(),
+                                   g_.motion.data(),
+                                   stiffness_,
+                                   config_.contact.friction,
+                                   config_.bed.length,
+                                   0.5 * config_.bed.length,
+                                   band.count,
+                                   band.z};
+    if (kernel::avx512_enabled())
+        forces_avx512(in, band);
+    else
+        forces_portable(in, band);
 }
 
 void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band) {
@@ -205,10 +232,13 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
     p.plane_contact = plane_contact_.data();
     p.contacts_out = contacts_.data();
     p.wake_mask = wake_mask_.data();
-    const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+    const auto blocks = static_cast<long>(blocks_.size()),
+               chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (awake_.size() > 512)
+#pragma omp parallel for schedule(static) num_threads(config_.threads) \
+    reduction(max                                                      \
+              : overlap) if (awake_.size() > 512)
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
@@ -218,7 +248,8 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
 
 // Gravity, drag (without wind the fluid is at rest) and the contacts of one grain; returns the
 // largest overlap so far.
-[[gnu::always_inline]] inline double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap) {
+[[gnu::always_inline]] inline double Simulation::grain_forces(std::size_t i, const kernel::ContactInputs& in,
+                                                              const StressPlaneBand& band, double overlap) {
     const double gr = config_.conditions.reduced_gravity();
     const double vxi = g_.vx[i], vzi = g_.vz[i], zi = g_.z[i], mi = g_.mass[i];
     kernel::GrainContacts c;
@@ -240,7 +271,8 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
     const std::size_t planes = band.count;
     c.near_planes = planes && zi > band.lo && zi < band.hi;
     for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-    kernel::contacts_portable(in, &neighbours_[i * kListCapacity], &list_gamma_[i * kListCapacity], list_count_[i], c);
+    kernel::contacts_portable(in, &neighbours_[i * kListCapacity], &list_gamma_[i * kListCapacity],
+                              list_count_[i], c);
     if (c.near_planes)
         for (std::size_t p = 0; p < planes; ++p) plane_contact_[i * planes + p] += c.carried[p] * dt_;
     fx_[i] = c.sums.fx;
@@ -256,17 +288,21 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
 void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     const auto n_awake = static_cast<long>(awake_.size());
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) overlap = grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
+#pragma omp parallel for schedule(static) num_threads(config_.threads) \
+    reduction(max                                                      \
+              : overlap) if (n_awake > 512)
+    for (long a = 0; a < n_awake; ++a)
+        overlap =
+            grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
     max_overlap_ = overlap;
 }
 
 // What every grain's integration step compares against, fixed for the step.
 struct Simulation::StepBounds {
     double dt, L, half;
-    double h, lo, hi;              // crossing plane h above the surface; the band any crossing lies in
-    bool planes;                   // stress planes asked for ...
-    double plane_lo, plane_hi;     // ... and the band a grain near one lies in
+    double h, lo, hi;           // crossing plane h above the surface; the band any crossing lies in
+    bool planes;                // stress planes asked for ...
+    double plane_lo, plane_hi;  // ... and the band a grain near one lies in
     bool sleep;
     double sleep_speed2, sleep_depth;
     float sleep_time;
@@ -292,7 +328,8 @@ Simulation::StepBounds Simulation::step_bounds() const {
 
 // The slab's cross-wind motion and the spins about x and z (sphere: one moment of inertia);
 // returns the y displacement since the list was built.
-[[gnu::always_inline]] inline double Simulation::integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad) {
+[[gnu::always_inline]] inline double Simulation::integrate_cross_wind(std::size_t i, const StepBounds& b,
+                                                                      long& bad) {
     const double dt = b.dt;
     if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
     const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
@@ -311,13 +348,17 @@ Simulation::StepBounds Simulation::step_bounds() const {
 
 // Flags (kernel::StepFlag) for the serial pass, which records in grain order. The tests run here,
 // in parallel, so that the serial pass only visits the few grains that crossed.
-[[gnu::always_inline]] inline std::uint8_t Simulation::step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b) {
+[[gnu::always_inline]] inline std::uint8_t Simulation::step_flags(std::size_t i, double x0, double z0,
+                                                                  double vx, double vz, double w,
+                                                                  const StepBounds& b) {
     const double x = g_.x[i], z = g_.z[i];
     std::uint8_t f = 0;
     const double zl = z0 < z ? z0 : z, zh = z0 < z ? z : z0;
     if (zh > b.lo && zl < b.hi) {  // near the crossing plane: did it cross, from its own motion?
         const bool above_before = z0 > surface_.at(x0) + b.h, above_now = z > surface_.at(x) + b.h;
-        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
+        if (above_before != above_now)
+            f |= kernel::bit(kernel::StepFlag::crossed) |
+                 (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
     }
     if (b.planes && zh > b.plane_lo && zl < b.plane_hi) f |= kernel::bit(kernel::StepFlag::near_stress_plane);
     if (b.sleep) {
@@ -334,10 +375,12 @@ Simulation::StepBounds Simulation::step_bounds() const {
 }
 
 // Symplectic Euler for one grain; its squared displacement since its list was built goes into moved.
-[[gnu::always_inline]] inline void Simulation::integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad) {
+[[gnu::always_inline]] inline void Simulation::integrate_grain(std::size_t i, const StepBounds& b,
+                                                               double& moved, long& bad) {
     const double dt = b.dt, L = b.L;
     const double x0 = g_.x[i], z0 = g_.z[i];
-    if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12) bad = static_cast<long>(i);
+    if (!std::isfinite(fx_[i] + fz_[i] + torque_[i]) || std::abs(fx_[i]) + std::abs(fz_[i]) > 1e12)
+        bad = static_cast<long>(i);
     old_x_[i] = x0;
     old_z_[i] = z0;
     const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
@@ -359,8 +402,10 @@ Simulation::StepBounds Simulation::step_bounds() const {
     g_.x[i] = x;
     g_.z[i] = z;
     double dx = x - ref_x_[i];
-    if (dx > b.half) dx -= L;
-    else if (dx < -b.half) dx += L;
+    if (dx > b.half)
+        dx -= L;
+    else if (dx < -b.half)
+        dx += L;
     const double dy = slab_ ? integrate_cross_wind(i, b, bad) : 0.0;
     const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
     if (d2 > moved) moved = d2;
@@ -375,29 +420,44 @@ void Simulation::integrate() {
         integrate_avx512(b, moved, bad);
     } else {
         const auto n_awake = static_cast<long>(awake_.size());
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
-        for (long a = 0; a < n_awake; ++a) integrate_grain(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), b, moved, bad);
+#pragma omp parallel for schedule(static) num_threads(config_.threads) \
+    reduction(max                                                      \
+              : moved, bad) if (n_awake > 512)
+        for (long a = 0; a < n_awake; ++a)
+            integrate_grain(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), b, moved, bad);
     }
     if (moved > 0.25 * skin_ * skin_) lists_stale_ = true;
     if (bad >= 0) {
         const auto i = static_cast<std::size_t>(bad);
-        throw std::runtime_error("dem: non-finite force on grain " + std::to_string(bad) + " at t = " + std::to_string(time_) +
-                                 " (x = " + std::to_string(g_.x[i]) + ", z = " + std::to_string(g_.z[i]) + ", v = " + std::to_string(g_.vx[i]) +
-                                 ", " + std::to_string(g_.vz[i]) + ", f = " + std::to_string(fx_[i]) + ", " + std::to_string(fz_[i]) + ")");
+        throw std::runtime_error("dem: non-finite force on grain " + std::to_string(bad) +
+                                 " at t = " + std::to_string(time_) + " (x = " + std::to_string(g_.x[i]) +
+                                 ", z = " + std::to_string(g_.z[i]) + ", v = " + std::to_string(g_.vx[i]) +
+                                 ", " + std::to_string(g_.vz[i]) + ", f = " + std::to_string(fx_[i]) + ", " +
+                                 std::to_string(fz_[i]) + ")");
     }
 }
 
 void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad) {
     if (blocks_stale_) remake_blocks();
     kernel::IntegratePass p{};
-    p.x = g_.x.data(); p.z = g_.z.data(); p.vx = g_.vx.data(); p.vz = g_.vz.data(); p.spin = g_.spin.data();
+    p.x = g_.x.data();
+    p.z = g_.z.data();
+    p.vx = g_.vx.data();
+    p.vz = g_.vz.data();
+    p.spin = g_.spin.data();
     p.image = g_.image.data();
     p.calm_time = g_.calm_time.data();
-    p.fx = fx_.data(); p.fz = fz_.data(); p.torque = torque_.data();
-    p.mass = g_.mass.data(); p.inertia = g_.inertia.data(); p.radius = g_.radius.data();
-    p.ref_x = ref_x_.data(); p.ref_z = ref_z_.data();
+    p.fx = fx_.data();
+    p.fz = fz_.data();
+    p.torque = torque_.data();
+    p.mass = g_.mass.data();
+    p.inertia = g_.inertia.data();
+    p.radius = g_.radius.data();
+    p.ref_x = ref_x_.data();
+    p.ref_z = ref_z_.data();
     p.contacts = contacts_.data();
-    p.old_x = old_x_.data(); p.old_z = old_z_.data();
+    p.old_x = old_x_.data();
+    p.old_z = old_z_.data();
     p.flags = flags_.data();
     p.dt = b.dt;
     p.length = b.L;
@@ -413,15 +473,19 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     p.sleep_depth = b.sleep_depth;
     // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
     p.deep_below = surface_.highest() - b.sleep_depth + 1e-9;
-    const auto blocks = static_cast<long>(blocks_.size()), chunk = kernel::chunk_size(blocks, config_.threads);
+    const auto blocks = static_cast<long>(blocks_.size()),
+               chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double m = moved;
     long worst = bad;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (awake_.size() > 512)
+#pragma omp parallel for schedule(static) num_threads(config_.threads) \
+    reduction(max                                                      \
+              : m, worst) if (awake_.size() > 512)
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         int* pending = pending_.data() + b0 * 8;
-        const kernel::IntegrateResult r = kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
+        const kernel::IntegrateResult r =
+            kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
         m = std::max(m, r.moved);
         worst = std::max(worst, r.bad);
         for (int n = 0; n < r.pending; ++n) finish_pending(static_cast<std::size_t>(pending[n]), b);
@@ -435,11 +499,16 @@ void Simulation::finish_pending(std::size_t i, const StepBounds& b) {
     std::uint8_t f = flags_[i];
     const double x = g_.x[i], z = g_.z[i];
     if (kernel::has(f, kernel::StepFlag::pending_crossing)) {
-        const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + b.h, above_now = z > surface_.at(x) + b.h;
-        if (above_before != above_now) f |= kernel::bit(kernel::StepFlag::crossed) | (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
+        const bool above_before = old_z_[i] > surface_.at(old_x_[i]) + b.h,
+                   above_now = z > surface_.at(x) + b.h;
+        if (above_before != above_now)
+            f |= kernel::bit(kernel::StepFlag::crossed) |
+                 (above_now ? kernel::bit(kernel::StepFlag::upward) : 0);
     }
-    if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > b.sleep_depth) f |= kernel::bit(kernel::StepFlag::falls_asleep);
-    flags_[i] = f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
+    if (kernel::has(f, kernel::StepFlag::pending_depth) && surface_.at(x) - z > b.sleep_depth)
+        f |= kernel::bit(kernel::StepFlag::falls_asleep);
+    flags_[i] =
+        f & ~(kernel::bit(kernel::StepFlag::pending_crossing) | kernel::bit(kernel::StepFlag::pending_depth));
 }
 
 }  // namespace ripples::dem

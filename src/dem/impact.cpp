@@ -28,7 +28,8 @@ Estimate estimate(const std::vector<double>& values) {
     e.mean /= static_cast<double>(values.size());
     double ss = 0;
     for (double v : values) ss += (v - e.mean) * (v - e.mean);
-    if (values.size() > 1) e.err = std::sqrt(ss / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
+    if (values.size() > 1)
+        e.err = std::sqrt(ss / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
     return e;
 }
 
@@ -36,11 +37,13 @@ Estimate estimate(const std::vector<double>& values) {
 // flat plane z = plane: the projectile's first crossing down, its next crossing up (the rebound),
 // and each bed grain's first crossing up (ejecta; looked for every few steps, at speeds where a
 // grain moves far less than a diameter in between).
-ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, double x_aim, double y_aim, const ImpactOptions& o) {
+ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, double x_aim, double y_aim,
+                 const ImpactOptions& o) {
     const double L = c.bed.length, theta = o.angle * kDegree;
     Grains g = bed;
     const double start = plane + 1.5;
-    double x0 = std::fmod(x_aim - (start - plane + 1.0) / std::tan(theta), L);  // aimed 1 d below the plane at x_aim
+    double x0 =
+        std::fmod(x_aim - (start - plane + 1.0) / std::tan(theta), L);  // aimed 1 d below the plane at x_aim
     if (x0 < 0) x0 += L;
     g.add(x0, start, 0.5, Motion::awake, c.bed.geometry == Geometry::slab ? y_aim : 0.0);
     const std::size_t me = g.size() - 1;
@@ -83,7 +86,10 @@ ImpactShot shoot(const SimulationConfig& c, const Grains& bed, double plane, dou
         }
     }
     if (!in)
-        throw std::runtime_error("impact: the projectile aimed at x = " + io::show_number(x_aim) + " d never reached the plane above the bed (it ended at z = " + io::show_number(now.z[me]) + " d, the plane at " + io::show_number(plane) + " d)");
+        throw std::runtime_error(
+            "impact: the projectile aimed at x = " + io::show_number(x_aim) +
+            " d never reached the plane above the bed (it ended at z = " + io::show_number(now.z[me]) +
+            " d, the plane at " + io::show_number(plane) + " d)");
     if (s.ejecta > 0) s.ejecta_speed = speed_sum / s.ejecta;
     return s;
 }
@@ -94,8 +100,10 @@ void ImpactOptions::validate() const {
     if (!(speed > 0 && speed <= 200)) io::reject("speed", speed, "in (0, 200] sqrt(g d)");
     if (!(angle > 1 && angle <= 90)) io::reject("angle", angle, "in (1, 90] degrees below the horizontal");
     if (!(shots >= 2 && shots <= 1000000)) io::reject("shots", shots, "in [2, 1e6]");
-    if (!(settle_time >= 0 && settle_time <= 1e3)) io::reject("settle-time", settle_time, "in [0, 1e3] sqrt(d/g)");
-    if (!(follow_time > 0 && follow_time <= 100)) io::reject("follow-time", follow_time, "in (0, 100] sqrt(d/g)");
+    if (!(settle_time >= 0 && settle_time <= 1e3))
+        io::reject("settle-time", settle_time, "in [0, 1e3] sqrt(d/g)");
+    if (!(follow_time > 0 && follow_time <= 100))
+        io::reject("follow-time", follow_time, "in (0, 100] sqrt(d/g)");
     if (!(threads >= 1 && threads <= 256)) io::reject("threads", threads, "in [1, 256]");
     config.validate();
 }
@@ -136,12 +144,15 @@ void fire(const SimulationConfig& c, const Grains& bed, const ImpactOptions& opt
         for (int i; (i = next.fetch_add(1)) < options.shots;) {
             try {
                 const auto aim = stream.block(static_cast<std::uint64_t>(i), 0);
-                const double x = c.bed.length * splash::to_unit(aim[0]), y = kSlabWidth * splash::to_unit(aim[1]);
+                const double x = c.bed.length * splash::to_unit(aim[0]),
+                             y = kSlabWidth * splash::to_unit(aim[1]);
                 r.shots[static_cast<std::size_t>(i)] = shoot(c, bed, r.plane, x, y, options);
                 const int finished = ++done;
                 if (finished % 10 != 0 && finished != options.shots) continue;
-                const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                std::fprintf(stderr, "impact: %d/%d shots, %.2f shots/s, ETA %.0f s\n", finished, options.shots, finished / std::max(secs, 1e-9),
+                const double secs =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                std::fprintf(stderr, "impact: %d/%d shots, %.2f shots/s, ETA %.0f s\n", finished,
+                             options.shots, finished / std::max(secs, 1e-9),
                              secs / finished * (options.shots - finished));
             } catch (...) {
                 std::lock_guard<std::mutex> g(lock);
@@ -182,7 +193,7 @@ ImpactResult run_impacts(const ImpactOptions& options) {
     c.launch_spacing = 0;
     c.sleep.enabled = false;  // every grain integrated: the splash of the full bed
     c.stress_planes.clear();
-    c.threads = 1;            // shots run in parallel instead
+    c.threads = 1;  // shots run in parallel instead
     c.bed.seed = options.seed;
     Simulation settle(c);
     settle.run(static_cast<std::uint64_t>(std::ceil(options.settle_time / settle.dt())));

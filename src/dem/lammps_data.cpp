@@ -11,12 +11,13 @@ void write_lammps_data(const std::string& path, const Grains& g, double length, 
     std::ostringstream out;
     out << "ripples " << io::version() << " settled bed (lengths in d; our z is y here)\n\n"
         << g.size() << " atoms\n2 atom types\n\n"
-        << "0 " << io::format_number(length) << " xlo xhi\n-1 " << io::format_number(height) << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+        << "0 " << io::format_number(length) << " xlo xhi\n-1 " << io::format_number(height)
+        << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     char line[160];
     for (std::size_t i = 0; i < g.size(); ++i) {
         // Our mass is pi/6 D^3 (rho_p = 1); LAMMPS' sphere mass is density * pi/6 D^3 too.
-        std::snprintf(line, sizeof line, "%zu %d %.9g 1 %.12g %.12g 0\n", i + 1, g.motion[i] == Motion::fixed ? 2 : 1, 2.0 * g.radius[i],
-                      g.x[i], g.z[i]);
+        std::snprintf(line, sizeof line, "%zu %d %.9g 1 %.12g %.12g 0\n", i + 1,
+                      g.motion[i] == Motion::fixed ? 2 : 1, 2.0 * g.radius[i], g.x[i], g.z[i]);
         out << line;
     }
     io::write_atomically(path, out.str());

@@ -15,14 +15,17 @@ namespace ripples::dem {
 
 ModeSeries mode_series(const io::SpaceTime& s, int n) {
     const std::size_t nx = s.x.size(), nt = s.t.size();
-    if (nx < 8 || s.z.size() != nx * nt) throw InputError("surface", "surface: need at least 8 cells and one row of heights per snapshot");
+    if (nx < 8 || s.z.size() != nx * nt)
+        throw InputError("surface", "surface: need at least 8 cells and one row of heights per snapshot");
     const double dx = s.x[1] - s.x[0];
     for (std::size_t i = 1; i < nx; ++i)
         if (!(std::abs(s.x[i] - s.x[i - 1] - dx) <= 1e-6 * dx))
-            throw InputError("surface", "surface: the x grid must be uniform (cell " + std::to_string(i) + ")");
+            throw InputError("surface",
+                             "surface: the x grid must be uniform (cell " + std::to_string(i) + ")");
     if (n < 1 || static_cast<std::size_t>(n) > nx / 2)
-        throw InputError("--wavelength", "the mode number " + std::to_string(n) + " must be in 1.." + std::to_string(nx / 2) +
-                                             " (the wavelength a divisor of the bed length, at least two cells)");
+        throw InputError("--wavelength",
+                         "the mode number " + std::to_string(n) + " must be in 1.." + std::to_string(nx / 2) +
+                             " (the wavelength a divisor of the bed length, at least two cells)");
     SurfaceModes modes(nx, dx, s.x[0]);
     ModeSeries m;
     for (std::size_t j = 0; j < nt; ++j) {
@@ -32,8 +35,10 @@ ModeSeries mode_series(const io::SpaceTime& s, int n) {
     return m;
 }
 
-SurfaceModes::SurfaceModes(std::size_t cells, double dx, double x0) : cells_(cells), dx_(dx), x0_(x0), in_(cells), out_(cells / 2 + 1) {
-    plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(cells), in_.data(), reinterpret_cast<fftw_complex*>(out_.data()), FFTW_ESTIMATE);
+SurfaceModes::SurfaceModes(std::size_t cells, double dx, double x0)
+    : cells_(cells), dx_(dx), x0_(x0), in_(cells), out_(cells / 2 + 1) {
+    plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(cells), in_.data(),
+                                 reinterpret_cast<fftw_complex*>(out_.data()), FFTW_ESTIMATE);
 }
 
 SurfaceModes::~SurfaceModes() { fftw_destroy_plan(static_cast<fftw_plan>(plan_)); }
@@ -42,7 +47,8 @@ const std::vector<std::complex<double>>& SurfaceModes::transform() {
     fftw_execute(static_cast<fftw_plan>(plan_));
     const double length = dx_ * static_cast<double>(cells_);
     for (std::size_t n = 0; n < out_.size(); ++n)  // the first centre sits at x0: phases referred to x = 0
-        out_[n] *= (2.0 / static_cast<double>(cells_)) * std::polar(1.0, -2 * M_PI * static_cast<double>(n) * x0_ / length);
+        out_[n] *= (2.0 / static_cast<double>(cells_)) *
+                   std::polar(1.0, -2 * M_PI * static_cast<double>(n) * x0_ / length);
     return out_;
 }
 
@@ -80,9 +86,11 @@ ModeFit fit_mode(const ModeSeries& s, double k, const FitWindow& w) {
         phase.push_back(ph);
     }
     if (t.size() < 4)
-        throw InputError("--skip", "only " + std::to_string(t.size()) + " snapshots between t = " + io::show_number(s.t.front() + skip) +
-                                       " and the end of the linear regime (k|Z| <= " + io::show_number(w.max_slope) +
-                                       "): need 4; shorten --skip or take more snapshots");
+        throw InputError("--skip",
+                         "only " + std::to_string(t.size()) +
+                             " snapshots between t = " + io::show_number(s.t.front() + skip) +
+                             " and the end of the linear regime (k|Z| <= " + io::show_number(w.max_slope) +
+                             "): need 4; shorten --skip or take more snapshots");
     ModeFit f;
     slope(t, amp, f.sigma, f.sigma_err);
     double w_slope, w_err;
@@ -124,7 +132,8 @@ struct Accumulator {
         const std::complex<double> mean = sum / static_cast<double>(n);
         m.value = 2.0 * mean;
         if (n > 1) {
-            const double vr = (re2 / n - mean.real() * mean.real()) * n / (n - 1), vi = (im2 / n - mean.imag() * mean.imag()) * n / (n - 1);
+            const double vr = (re2 / n - mean.real() * mean.real()) * n / (n - 1),
+                         vi = (im2 / n - mean.imag() * mean.imag()) * n / (n - 1);
             m.err = 2.0 * std::sqrt(std::max(vr, vi) / n);
         }
         return m;
@@ -133,9 +142,10 @@ struct Accumulator {
 
 }  // namespace
 
-FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSeries& series, double k, double t_begin, double t_end,
-                                 int hop_bins) {
-    if (series.t.size() < 2) throw InputError("--events", "flux modulations need at least two surface snapshots");
+FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSeries& series, double k,
+                                 double t_begin, double t_end, int hop_bins) {
+    if (series.t.size() < 2)
+        throw InputError("--events", "flux modulations need at least two surface snapshots");
     if (hop_bins < 1 || hop_bins > 200) throw InputError("--hop-bins", "--hop-bins must be in [1, 200]");
     FluxModulations f;
     Accumulator down, up;
@@ -143,7 +153,8 @@ FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSerie
     std::unordered_map<std::uint64_t, double> last_liftoff;
     std::vector<std::size_t> order(log.crossings.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return log.crossings[a].t < log.crossings[b].t; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return log.crossings[a].t < log.crossings[b].t; });
     for (const std::size_t i : order) {
         const calibrate::Crossing& c = log.crossings[i];
         const bool inside = c.t >= t_begin && c.t <= t_end;
@@ -151,11 +162,14 @@ FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSerie
             const std::complex<double> term = std::polar(1.0, -k * c.x) / (k * mode_at(series, c.t));
             (c.direction < 0 ? down : up).add(term);
             if (c.direction < 0)
-                if (const auto it = last_liftoff.find(c.grain); it != last_liftoff.end() && c.x - it->second > 0)
+                if (const auto it = last_liftoff.find(c.grain);
+                    it != last_liftoff.end() && c.x - it->second > 0)
                     hops.emplace_back(c.x - it->second, term);
         }
-        if (c.direction > 0) last_liftoff[c.grain] = c.x;
-        else last_liftoff.erase(c.grain);
+        if (c.direction > 0)
+            last_liftoff[c.grain] = c.x;
+        else
+            last_liftoff.erase(c.grain);
     }
     f.impacts = down.result();
     f.liftoffs = up.result();
@@ -169,7 +183,8 @@ FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSerie
     std::vector<Accumulator> bins(static_cast<std::size_t>(hop_bins));
     for (const auto& [l, term] : hops) {
         if (l < lo) continue;
-        const int b = std::min(hop_bins - 1, static_cast<int>(hop_bins * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
+        const int b = std::min(
+            hop_bins - 1, static_cast<int>(hop_bins * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
         bins[static_cast<std::size_t>(std::max(b, 0))].add(term);
     }
     for (int b = 0; b < hop_bins; ++b) {

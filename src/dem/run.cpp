@@ -25,20 +25,25 @@ std::string describe(const RunOptions& o) {
     const SimulationConfig& c = o.config;
     std::ostringstream s;
     s.precision(17);
-    s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta " << c.conditions.shields << " L "
-      << c.bed.length << " depth " << c.bed.depth << " poly " << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A "
-      << c.bed.amplitude << " seed " << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
-      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " " << c.sleep.sleep_speed << " "
-      << c.sleep.sleep_time << " " << c.sleep.wake_speed << " " << c.sleep.wake_force << " " << c.sleep.wake_drag << " " << c.sleep.wake_depth << " wind "
-       << c.wind << " " << c.wind_height << " " << c.wind_start << " " << c.wind_dz << " " << c.wind_interval << " surface " << c.surface_bin << " "
-      << c.surface_interval << " h " << c.crossing_height << " launch " << c.launch_spacing << " T " << o.time << " settle "
-      << o.settle_time << " avg " << o.average_after << " snap " << o.snapshot_interval;
+    s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta "
+      << c.conditions.shields << " L " << c.bed.length << " depth " << c.bed.depth << " poly "
+      << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A " << c.bed.amplitude << " seed "
+      << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
+      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " "
+      << c.sleep.sleep_speed << " " << c.sleep.sleep_time << " " << c.sleep.wake_speed << " "
+      << c.sleep.wake_force << " " << c.sleep.wake_drag << " " << c.sleep.wake_depth << " wind " << c.wind
+      << " " << c.wind_height << " " << c.wind_start << " " << c.wind_dz << " " << c.wind_interval
+      << " surface " << c.surface_bin << " " << c.surface_interval << " h " << c.crossing_height << " launch "
+      << c.launch_spacing << " T " << o.time << " settle " << o.settle_time << " avg " << o.average_after
+      << " snap " << o.snapshot_interval;
     for (double p : c.stress_planes) s << " plane " << p;
-    if (c.sleep.sleep_depth > 0) s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
+    if (c.sleep.sleep_depth > 0)
+        s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
     if (c.bed.geometry != Geometry::plane) s << " geometry " << to_string(c.bed.geometry);
     if (c.wind_frame != WindFrame::surface) s << " frame " << to_string(c.wind_frame);
     if (c.wind_closure.form != MixingLength::local)
-        s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " " << c.wind_closure.origin_depth;
+        s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " "
+          << c.wind_closure.origin_depth;
     return s.str();
 }
 
@@ -50,7 +55,13 @@ std::string fingerprint(const std::string& text) { return io::fnv1a_hex(text); }
 struct Loop {
     bool settled = false;
     double awake_sum = 0, steps_counted = 0, seconds = 0;
-    template <class IO> void fields(IO& io) { io.scalar(settled); io.scalar(awake_sum); io.scalar(steps_counted); io.scalar(seconds); }
+    template <class IO>
+    void fields(IO& io) {
+        io.scalar(settled);
+        io.scalar(awake_sum);
+        io.scalar(steps_counted);
+        io.scalar(seconds);
+    }
 };
 
 struct Analyzers {
@@ -58,7 +69,8 @@ struct Analyzers {
     analysis::SurfaceSnapshots surface;
     analysis::TransportSampler transport;
     analysis::ModeMeasurement mode;
-    template <class IO> void fields(IO& io) {
+    template <class IO>
+    void fields(IO& io) {
         crossings.fields(io);
         surface.fields(io);
         transport.fields(io);
@@ -67,11 +79,12 @@ struct Analyzers {
 };
 
 // Checkpoints on the wall clock, at the end of each phase, and (tests) as if killed after
-// --stop-after steps. The tag names the layout (8: the analyzers' sections, with the mode's and the wind at the averaging start); a file of another
-// layout or command is refused unless --force.
+// --stop-after steps. The tag names the layout (8: the analyzers' sections, with the mode's and the wind at
+// the averaging start); a file of another layout or command is refused unless --force.
 class Checkpointer {
 public:
-    Checkpointer(const RunOptions& o) : path_(o.out + "/checkpoint.bin"), print_(fingerprint(describe(o))), options_(o) {}
+    Checkpointer(const RunOptions& o)
+        : path_(o.out + "/checkpoint.bin"), print_(fingerprint(describe(o))), options_(o) {}
     void save(Loop& loop, Analyzers& a, const Simulation& sim) {
         io::BinaryWriter w;
         loop.fields(w);
@@ -93,7 +106,9 @@ public:
     }
     // After `done` steps of this session: save when due; exit (status 3) when --stop-after says so.
     void tick(Loop& loop, Analyzers& a, const Simulation& sim, std::uint64_t done) {
-        if (std::chrono::steady_clock::now() - last_ > std::chrono::duration<double>(options_.checkpoint_seconds)) save(loop, a, sim);
+        if (std::chrono::steady_clock::now() - last_ >
+            std::chrono::duration<double>(options_.checkpoint_seconds))
+            save(loop, a, sim);
         if (options_.stop_after_steps && done >= options_.stop_after_steps) {
             save(loop, a, sim);
             std::_Exit(3);
@@ -114,16 +129,22 @@ void settle(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, Chec
     sim.set_wind(false);
     const auto settle_steps = static_cast<std::uint64_t>(std::ceil(o.settle_time / sim.dt()));
     const auto chunk = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.5 / sim.dt()));
-    if (o.progress) std::fprintf(stderr, "dem: %zu grains settling (at most %.1f sqrt(d/g))\n", sim.grains().size(), o.settle_time);
+    if (o.progress)
+        std::fprintf(stderr, "dem: %zu grains settling (at most %.1f sqrt(d/g))\n", sim.grains().size(),
+                     o.settle_time);
     const std::uint64_t resumed_at = sim.steps();
     for (std::uint64_t done = sim.steps(); done < settle_steps;) {
         const std::uint64_t n = std::min(chunk, settle_steps - done);
         sim.run(n);
         done += n;
-        if (o.config.sleep.enabled && static_cast<double>(sim.awake()) <= 0.01 * static_cast<double>(sim.grains().size())) break;
+        if (o.config.sleep.enabled &&
+            static_cast<double>(sim.awake()) <= 0.01 * static_cast<double>(sim.grains().size()))
+            break;
         checkpoints.tick(loop, a, sim, done - resumed_at);
     }
-    if (o.progress) std::fprintf(stderr, "dem: settled at t = %.2f sqrt(d/g), %zu grains awake\n", sim.time(), sim.awake());
+    if (o.progress)
+        std::fprintf(stderr, "dem: settled at t = %.2f sqrt(d/g), %zu grains awake\n", sim.time(),
+                     sim.awake());
     sim.crossings().clear();
     sim.set_wind(o.config.wind);
     sim.begin_transport();
@@ -140,8 +161,9 @@ void transport(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, C
     analysis::ProgressReport progress(o.progress, o.time, first);
     while (sim.steps() < total) {
         const auto t0 = clock::now();
-        const std::uint64_t chunk = std::min({a.transport.trigger().steps_to_next(sim.steps()), a.surface.trigger().steps_to_next(sim.steps()),
-                                              a.mode.trigger().steps_to_next(sim.steps()), total - sim.steps()});
+        const std::uint64_t chunk = std::min(
+            {a.transport.trigger().steps_to_next(sim.steps()), a.surface.trigger().steps_to_next(sim.steps()),
+             a.mode.trigger().steps_to_next(sim.steps()), total - sim.steps()});
         for (std::uint64_t s = 0; s < chunk; ++s) {
             sim.step();
             loop.awake_sum += static_cast<double>(sim.awake());
@@ -170,13 +192,15 @@ RunSummary summarise(const Simulation& sim, const Loop& loop, const Analyzers& a
     s.stiffness = sim.config().stiffness();
     s.loop_seconds = loop.seconds;
     s.mean_awake = loop.awake_sum / std::max(1.0, loop.steps_counted);
-    s.particle_steps_per_second = static_cast<double>(s.grains) * loop.steps_counted / std::max(loop.seconds, 1e-12);
+    s.particle_steps_per_second =
+        static_cast<double>(s.grains) * loop.steps_counted / std::max(loop.seconds, 1e-12);
     s.awake_particle_steps_per_second = loop.awake_sum / std::max(loop.seconds, 1e-12);
     s.max_overlap = sim.max_overlap();
     s.packing = sim.packing();
     a.transport.summarise(s, o.config.bed.length);
     for (const auto& e : a.crossings.events()) (e.direction > 0 ? s.lift_offs : s.impacts) += 1;
-    const analysis::ImpactFlux phi0 = analysis::impact_flux(a.crossings.events(), sim, averaging_start(o), sim.time());
+    const analysis::ImpactFlux phi0 =
+        analysis::impact_flux(a.crossings.events(), sim, averaging_start(o), sim.time());
     s.impact_flux = phi0.value;
     s.impact_flux_err = phi0.err;
     const MomentumBudget& b = sim.budget();
@@ -206,21 +230,28 @@ void write_outputs(const Simulation& sim, const Analyzers& a, const RunOptions& 
 void RunOptions::validate() const {
     config.validate();
     if (!(time > 0 && time <= 1e7)) io::reject("time", time, "in (0, 1e7] sqrt(d/g)");
-    if (!(settle_time >= 0 && settle_time <= 1e4)) io::reject("settle-time", settle_time, "in [0, 1e4] sqrt(d/g)");
+    if (!(settle_time >= 0 && settle_time <= 1e4))
+        io::reject("settle-time", settle_time, "in [0, 1e4] sqrt(d/g)");
     if (!(average_after < time)) io::reject("average-after", average_after, "< --time (negative: time / 2)");
     if (!(snapshot_interval > 0)) io::reject("snapshot-interval", snapshot_interval, "> 0 sqrt(d/g)");
     if (!(checkpoint_seconds > 0)) io::reject("checkpoint-interval", checkpoint_seconds, "> 0 s");
     if (out.empty()) throw InputError("out", "--out DIR is required");
     if (!(time >= 100 * config.step_length()))
-        io::reject("time", time, ("at least 100 time steps (" + io::show_number(100 * config.step_length()) + " sqrt(d/g))").c_str());
+        io::reject("time", time,
+                   ("at least 100 time steps (" + io::show_number(100 * config.step_length()) + " sqrt(d/g))")
+                       .c_str());
     const double steps = (settle_time + time) / config.step_length();
     if (!(steps <= 1e12))
-        throw InputError("dt", "--time " + io::show_number(time) + " at dt = " + io::show_number(config.step_length()) +
-                                   " sqrt(d/g) is " + io::show_number(steps) + " steps: at most 1e12 (raise dt or the stiffness, or shorten --time)");
+        throw InputError("dt", "--time " + io::show_number(time) +
+                                   " at dt = " + io::show_number(config.step_length()) + " sqrt(d/g) is " +
+                                   io::show_number(steps) +
+                                   " steps: at most 1e12 (raise dt or the stiffness, or shorten --time)");
     // About 2 KiB per grain (state, Verlet lists, per-block layout), 1.15 grains per d^2 of bed.
     const double grains = 1.15 * config.bed.length * (config.bed.depth + 2.0);
-    io::require_memory("length", 2048.0 * grains, "a bed of " + io::show_number(config.bed.length) + " d x " +
-                                                       io::show_number(config.bed.depth) + " d (" + io::show_number(std::round(grains)) + " grains)");
+    io::require_memory("length", 2048.0 * grains,
+                       "a bed of " + io::show_number(config.bed.length) + " d x " +
+                           io::show_number(config.bed.depth) + " d (" + io::show_number(std::round(grains)) +
+                           " grains)");
 }
 
 RunSummary run_dem(const RunOptions& o) {
@@ -232,9 +263,11 @@ RunSummary run_dem(const RunOptions& o) {
     Loop loop;
     Analyzers a{{},
                 analysis::SurfaceSnapshots(analysis::every(o.snapshot_interval, dt)),
-                analysis::TransportSampler(analysis::every(o.config.surface_interval, dt), static_cast<std::uint64_t>(std::llround(average_after / dt)),
+                analysis::TransportSampler(analysis::every(o.config.surface_interval, dt),
+                                           static_cast<std::uint64_t>(std::llround(average_after / dt)),
                                            o.config.stress_planes.size()),
-                analysis::ModeMeasurement(analysis::every(o.snapshot_interval, dt), o.config.bed.length, o.config.bed.wavelength)};
+                analysis::ModeMeasurement(analysis::every(o.snapshot_interval, dt), o.config.bed.length,
+                                          o.config.bed.wavelength)};
     Checkpointer checkpoints(o);
     const bool resumed = checkpoints.load(loop, a, sim);
     if (resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.time());

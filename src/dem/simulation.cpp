@@ -42,7 +42,8 @@ void deposit(std::vector<double>& cells, double zc, double r, double amount, dou
 }  // namespace
 
 double SimulationConfig::stiffness() const {
-    return contact.stiffness > 0 ? contact.stiffness : stiffness_for_overlap(reference_impact_speed(conditions), max_overlap);
+    return contact.stiffness > 0 ? contact.stiffness
+                                 : stiffness_for_overlap(reference_impact_speed(conditions), max_overlap);
 }
 
 double SimulationConfig::step_length() const {
@@ -59,59 +60,79 @@ void SimulationConfig::validate() const {
     contact.validate();
     bed.validate();
     if (!(max_overlap > 0 && max_overlap <= 0.2)) io::reject("max-overlap", max_overlap, "in (0, 0.2] d");
-    if (!(time_step >= 0 && time_step < 0.1)) io::reject("dt", time_step, "in [0, 0.1) sqrt(d/g) (0 = automatic)");
+    if (!(time_step >= 0 && time_step < 0.1))
+        io::reject("dt", time_step, "in [0, 0.1) sqrt(d/g) (0 = automatic)");
     if (!(wind_height >= 0)) io::reject("wind-height", wind_height, ">= 0 d (0 = automatic)");
     if (!(wind_dz > 0 && wind_dz <= 2)) io::reject("wind-dz", wind_dz, "in (0, 2] d");
-    if (!(wind_start > 0 && wind_start <= 1)) io::reject("wind-start", wind_start, "in (0, 1] (fraction of u*)");
-    if (!(wind_interval > 0 && wind_interval <= 1)) io::reject("wind-interval", wind_interval, "in (0, 1] sqrt(d/g)");
-    if (!(surface_bin >= 2 && surface_bin <= bed.length)) io::reject("surface-bin", surface_bin, "in [2 d, length]");
+    if (!(wind_start > 0 && wind_start <= 1))
+        io::reject("wind-start", wind_start, "in (0, 1] (fraction of u*)");
+    if (!(wind_interval > 0 && wind_interval <= 1))
+        io::reject("wind-interval", wind_interval, "in (0, 1] sqrt(d/g)");
+    if (!(surface_bin >= 2 && surface_bin <= bed.length))
+        io::reject("surface-bin", surface_bin, "in [2 d, length]");
     if (!(launch_spacing >= 0)) io::reject("launch-spacing", launch_spacing, ">= 0 d");
     if (!(threads >= 1 && threads <= 256)) io::reject("threads", threads, "in [1, 256]");
-    if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10)) io::reject("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
-    if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100)) io::reject("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
+    if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10))
+        io::reject("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
+    if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100))
+        io::reject("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
     if (!(sleep.wake_speed >= sleep.sleep_speed && sleep.wake_speed < 10))
         io::reject("wake-speed", sleep.wake_speed, "in [sleep-speed, 10) sqrt(g d)");
-    if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6)) io::reject("wake-force", sleep.wake_force, "in (0, 1e6] weights");
-    if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3)) io::reject("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
-    if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3)) io::reject("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
-    if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3)) io::reject("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
+    if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6))
+        io::reject("wake-force", sleep.wake_force, "in (0, 1e6] weights");
+    if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3))
+        io::reject("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
+    if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3))
+        io::reject("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
+    if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3))
+        io::reject("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
     if (bed.geometry == Geometry::slab && sleep.enabled)
         throw InputError("sleep", "--sleep is for the plane geometry: in the slab every grain is integrated");
-    if (stress_planes.size() > kMaxStressPlanes) io::reject("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
+    if (stress_planes.size() > kMaxStressPlanes)
+        io::reject("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
     for (std::size_t p = 0; p < stress_planes.size(); ++p) {
-        if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4)) io::reject("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
-        if (p > 0 && !(stress_planes[p] > stress_planes[p - 1])) io::reject("stress-planes", stress_planes[p], "increasing");
+        if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4))
+            io::reject("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
+        if (p > 0 && !(stress_planes[p] > stress_planes[p - 1]))
+            io::reject("stress-planes", stress_planes[p], "increasing");
     }
     if (!(wind_height <= 1e4)) io::reject("wind-height", wind_height, "at most 1e4 d");
     // Derived quantities: the stiffness, the time step and the grains' drag response must be finite
     // and the explicit integration stable, whatever combination of inputs produced them.
     const double k = stiffness(), dt = step_length();
     if (!(std::isfinite(k) && k > 0 && k <= 1e12))
-        io::reject("stiffness", k, "a finite stiffness in (0, 1e12] rho_p d^2 g (from --stiffness, or the automatic rule from u*)");
+        io::reject(
+            "stiffness", k,
+            "a finite stiffness in (0, 1e12] rho_p d^2 g (from --stiffness, or the automatic rule from u*)");
     if (!(dt > 1e-9 && dt <= 0.1))
-        io::reject("dt", dt, "in (1e-9, 0.1] sqrt(d/g): the contact time is set by the stiffness (k_n = " + io::show_number(k) + ")");
+        io::reject("dt", dt,
+                   "in (1e-9, 0.1] sqrt(d/g): the contact time is set by the stiffness (k_n = " +
+                       io::show_number(k) + ")");
     // Drag relaxation time of the smallest grain at rest, (rho_p/rho_f) D^2 / (18 nu): the drag is
     // explicit in the grains' step, stable while it is longer than two steps.
     const double small = 1.0 - bed.polydispersity;
     const double relaxation = conditions.density_ratio * small * small / (18.0 * conditions.viscosity());
     if (wind && !(relaxation > 2 * dt))
         throw InputError("planet.galileo", "planet.galileo = " + io::show_number(conditions.galileo) +
-                                                ": the Stokes drag relaxation time " + io::show_number(relaxation) +
-                                                " sqrt(d/g) is shorter than two time steps (" + io::show_number(2 * dt) +
-                                                "); raise galileo or density_ratio");
+                                               ": the Stokes drag relaxation time " +
+                                               io::show_number(relaxation) +
+                                               " sqrt(d/g) is shorter than two time steps (" +
+                                               io::show_number(2 * dt) + "); raise galileo or density_ratio");
     if (time_step > 0) {
         ContactLaw law = contact;
         law.stiffness = stiffness();
         const double m = std::numbers::pi / 6.0 * std::pow(1.0 - bed.polydispersity, 3);
         if (time_step > law.contact_time(0.5 * m) / 8.0)
-            throw InputError("dt", "dt = " + io::show_number(time_step) + ": must be at most 1/8 of the contact time (" +
+            throw InputError("dt", "dt = " + io::show_number(time_step) +
+                                       ": must be at most 1/8 of the contact time (" +
                                        io::format_number(law.contact_time(0.5 * m)) + " sqrt(d/g))");
     }
 }
 
 Simulation::Simulation(const SimulationConfig& config) : Simulation(config, make_bed(config.bed)) {}
 
-Simulation::Simulation(const SimulationConfig& config, Grains grains) : config_(config), g_(std::move(grains)) {
+Simulation::Simulation(const SimulationConfig& config, Grains grains)
+    : config_(config), g_(std::move(grains)) {
     config_.validate();
     initialise();
 }
@@ -135,23 +156,27 @@ void Simulation::initialise() {
     max_radius_ = r_max;
     cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
-    const double height = config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
+    const double height =
+        config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
     wind_ = WindColumn(config_.conditions, height, config_.wind_dz, config_.wind_closure);
     for (auto* v : {&fluid_force_, &phi_, &resting_beta_}) v->assign(wind_.cells(), 0.0);
     surface_ = Surface(config_.bed.length, config_.surface_bin);
     packing_ = Surface::measure_packing(g_, config_.bed.length);
     surface_.set_flat(top);  // first pass counts every grain as resting
     surface_.update(g_, packing_);
-    wind_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.wind_interval / dt_)));
+    wind_every_ =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.wind_interval / dt_)));
     next_wind_ = wind_every_;
-    surface_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.surface_interval / dt_)));
+    surface_every_ =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.surface_interval / dt_)));
     plane_momentum_.assign(config_.stress_planes.size(), 0.0);
     rebuild_awake();
 }
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_, &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_, &wind_shift_})
+    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_,
+                    &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_, &wind_shift_})
         v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
@@ -189,7 +214,8 @@ void Simulation::wake(int j) {
 
 void Simulation::fall_asleep(int i) {
     const auto si = static_cast<std::size_t>(i);
-    if (config_.wind) deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], wind_.dz());
+    if (config_.wind)
+        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], wind_.dz());
     drag_sum_[si] = 0;
     budget_.slept += g_.mass[si] * g_.vx[si];
     g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
@@ -202,7 +228,9 @@ void Simulation::fall_asleep(int i) {
 // The awake list after wake()/fall_asleep(): sorted by id, so loops run in a fixed order.
 void Simulation::merge_awake() {
     if (slept_any_ || !woken_.empty()) blocks_stale_ = true;
-    if (slept_any_) std::erase_if(awake_, [this](int i) { return g_.motion[static_cast<std::size_t>(i)] != Motion::awake; });
+    if (slept_any_)
+        std::erase_if(awake_,
+                      [this](int i) { return g_.motion[static_cast<std::size_t>(i)] != Motion::awake; });
     if (!woken_.empty()) {
         std::sort(woken_.begin(), woken_.end());
         const auto mid = static_cast<std::ptrdiff_t>(awake_.size());
@@ -250,7 +278,8 @@ void Simulation::begin_transport() {
     }
     max_overlap_ = 0;
     refresh_wind_shift();
-    if (config_.wind) start_wind();
+    if (config_.wind)
+        start_wind();
     else {
         budget_ = MomentumBudget{grain_momentum()};
         for (auto* v : {&drag_sum_, &fixed_sum_, &resting_sum_}) std::fill(v->begin(), v->end(), 0.0);
@@ -287,12 +316,14 @@ void Simulation::bookkeeping() {
         const auto i = static_cast<std::size_t>(ii);
         const std::uint8_t f = flags_[i];
         if (kernel::has(f, kernel::StepFlag::crossed))  // tested in integrate
-            crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_, g_.x[i] + config_.bed.length * g_.image[i], g_.z[i],
-                                  g_.vx[i], g_.vz[i], kernel::has(f, kernel::StepFlag::upward) ? 1 : -1});
+            crossings_.push_back({static_cast<std::uint64_t>(ii), time_ + dt_,
+                                  g_.x[i] + config_.bed.length * g_.image[i], g_.z[i], g_.vx[i], g_.vz[i],
+                                  kernel::has(f, kernel::StepFlag::upward) ? 1 : -1});
         if (kernel::has(f, kernel::StepFlag::near_stress_plane)) {
             for (std::size_t p = 0; p < plane_momentum_.size(); ++p) {
                 const double zp = mean + config_.stress_planes[p];
-                if ((old_z_[i] > zp) != (g_.z[i] > zp)) plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
+                if ((old_z_[i] > zp) != (g_.z[i] > zp))
+                    plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
             }
         }
         if (wake_mask_[i]) {
@@ -302,7 +333,9 @@ void Simulation::bookkeeping() {
                 const int j = neighbours_[i * kListCapacity + static_cast<std::size_t>(n)];
                 const auto sj = static_cast<std::size_t>(j);
                 const double depth = config_.sleep.wake_depth;
-                if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep && (depth == 0 || surface_.at(g_.x[sj]) - g_.z[sj] < depth)) wake(j);
+                if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep &&
+                    (depth == 0 || surface_.at(g_.x[sj]) - g_.z[sj] < depth))
+                    wake(j);
             }
         }
         if (kernel::has(f, kernel::StepFlag::falls_asleep)) fall_asleep(ii);
@@ -320,7 +353,8 @@ void Simulation::bookkeeping() {
 void Simulation::refresh_wind_shift() {
     if (config_.wind_frame != WindFrame::surface) return;
     const double mean = surface_.mean();
-    for (std::size_t i = 0; i < g_.size(); ++i) wind_shift_[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
+    for (std::size_t i = 0; i < g_.size(); ++i)
+        wind_shift_[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
 }
 
 void Simulation::update_wind() {
@@ -346,12 +380,14 @@ void Simulation::update_wind() {
         double beta = 0;
         const double u = wind_.at(zc);
         if (!resting) {
-            const double speed = slab_ ? std::sqrt((u - g_.vx[i]) * (u - g_.vx[i]) + g_.vy[i] * g_.vy[i] + g_.vz[i] * g_.vz[i])
-                                       : std::hypot(u - g_.vx[i], g_.vz[i]);
+            const double speed =
+                slab_ ? std::sqrt((u - g_.vx[i]) * (u - g_.vx[i]) + g_.vy[i] * g_.vy[i] + g_.vz[i] * g_.vz[i])
+                      : std::hypot(u - g_.vx[i], g_.vz[i]);
             beta = drag_coefficient(rho_f, nu, 2.0 * r, speed);
         } else {
             beta = drag_coefficient(rho_f, nu, 2.0 * r, std::abs(u));
-            if (g_.motion[i] == Motion::asleep && config_.sleep.enabled && beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)
+            if (g_.motion[i] == Motion::asleep && config_.sleep.enabled &&
+                beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)
                 wake(static_cast<int>(i));
         }
         const double vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -368,9 +404,11 @@ void Simulation::update_wind() {
     // is stable only while rate * interval < 2 with rate = beta_awake / (rho_f (1 - phi)): many
     // awake grains in the bed shorten the next interval (to rate * interval <= 0.5).
     double rate = 0;
-    for (std::size_t k = 0; k < n; ++k) rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
+    for (std::size_t k = 0; k < n; ++k)
+        rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
     std::uint64_t interval = wind_every_;
-    if (rate > 0) interval = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
+    if (rate > 0)
+        interval = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
     next_wind_ = steps_ + interval;
     fluid_change_ += b.change * area;
     budget_.top += b.top * area;
@@ -388,7 +426,8 @@ void Simulation::update_surface() {
     const double depth = config_.sleep.sleep_depth;
     if (!config_.sleep.enabled || depth <= 0) return;
     for (std::size_t i = 0; i < g_.size(); ++i)  // erosion brought the surface near: integrate it again
-        if (g_.motion[i] == Motion::asleep && surface_.at(g_.x[i]) - g_.z[i] < depth) wake(static_cast<int>(i));
+        if (g_.motion[i] == Motion::asleep && surface_.at(g_.x[i]) - g_.z[i] < depth)
+            wake(static_cast<int>(i));
     merge_awake();
 }
 

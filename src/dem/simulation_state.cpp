@@ -22,17 +22,51 @@ void surface(io::BinaryReader& r, Surface& s) {
 }  // namespace
 
 struct SimulationAccess {
-    template <class IO, class S> static void visit(IO& io, S& s) {
-    io.array(s.g_.x); io.array(s.g_.z); io.array(s.g_.vx); io.array(s.g_.vz); io.array(s.g_.spin);
-    io.array(s.g_.y); io.array(s.g_.vy); io.array(s.g_.spin_x); io.array(s.g_.spin_z); io.array(s.ref_y_);
-    io.array(s.g_.radius); io.array(s.g_.mass); io.array(s.g_.inertia); io.array(s.g_.motion); io.array(s.g_.image); io.array(s.g_.calm_time);
-    io.array(s.cells_.heads()); io.array(s.cells_.links()); io.array(s.cells_.cells());
-    io.array(s.wind_.velocity()); surface(io, s.surface_);
-    io.array(s.wind_shift_); io.array(s.drag_sum_); io.array(s.fixed_sum_); io.array(s.resting_sum_); io.array(s.fluid_force_); io.array(s.plane_momentum_); io.array(s.plane_contact_);
-    io.array(s.neighbours_); io.array(s.list_gamma_); io.array(s.list_count_); io.array(s.ref_x_); io.array(s.ref_z_); io.scalar(s.lists_stale_);
-    io.scalar(s.time_); io.scalar(s.max_overlap_); io.scalar(s.steps_); io.scalar(s.fluid_samples_); io.scalar(s.next_wind_);
-    io.scalar(s.packing_); io.scalar(s.fluid_change_); io.scalar(s.budget_);
-}
+    template <class IO, class S>
+    static void visit(IO& io, S& s) {
+        io.array(s.g_.x);
+        io.array(s.g_.z);
+        io.array(s.g_.vx);
+        io.array(s.g_.vz);
+        io.array(s.g_.spin);
+        io.array(s.g_.y);
+        io.array(s.g_.vy);
+        io.array(s.g_.spin_x);
+        io.array(s.g_.spin_z);
+        io.array(s.ref_y_);
+        io.array(s.g_.radius);
+        io.array(s.g_.mass);
+        io.array(s.g_.inertia);
+        io.array(s.g_.motion);
+        io.array(s.g_.image);
+        io.array(s.g_.calm_time);
+        io.array(s.cells_.heads());
+        io.array(s.cells_.links());
+        io.array(s.cells_.cells());
+        io.array(s.wind_.velocity());
+        surface(io, s.surface_);
+        io.array(s.wind_shift_);
+        io.array(s.drag_sum_);
+        io.array(s.fixed_sum_);
+        io.array(s.resting_sum_);
+        io.array(s.fluid_force_);
+        io.array(s.plane_momentum_);
+        io.array(s.plane_contact_);
+        io.array(s.neighbours_);
+        io.array(s.list_gamma_);
+        io.array(s.list_count_);
+        io.array(s.ref_x_);
+        io.array(s.ref_z_);
+        io.scalar(s.lists_stale_);
+        io.scalar(s.time_);
+        io.scalar(s.max_overlap_);
+        io.scalar(s.steps_);
+        io.scalar(s.fluid_samples_);
+        io.scalar(s.next_wind_);
+        io.scalar(s.packing_);
+        io.scalar(s.fluid_change_);
+        io.scalar(s.budget_);
+    }
 };
 
 std::vector<char> Simulation::save() const {
@@ -46,11 +80,15 @@ void Simulation::restore(const std::vector<char>& state) {
     io::BinaryReader r(state, "dem checkpoint");
     std::uint64_t magic = 0;
     r.scalar(magic);
-    if (magic != state_magic) throw InputError("dem checkpoint: not a ripples DEM state (or another version)");
+    if (magic != state_magic)
+        throw InputError("dem checkpoint: not a ripples DEM state (or another version)");
     SimulationAccess::visit(r, *this);
     const std::size_t n = g_.size();
-    if (cells_.links().size() != n || g_.z.size() != n) throw InputError("dem checkpoint: inconsistent grain arrays");
-    if (neighbours_.size() != n * kListCapacity || drag_sum_.size() != n || plane_contact_.size() != n * config_.stress_planes.size()) throw InputError("dem checkpoint: inconsistent work arrays");
+    if (cells_.links().size() != n || g_.z.size() != n)
+        throw InputError("dem checkpoint: inconsistent grain arrays");
+    if (neighbours_.size() != n * kListCapacity || drag_sum_.size() != n ||
+        plane_contact_.size() != n * config_.stress_planes.size())
+        throw InputError("dem checkpoint: inconsistent work arrays");
     for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_, &fy_, &torque_x_, &torque_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);

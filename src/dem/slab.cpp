@@ -19,11 +19,24 @@ void Simulation::compute_forces_slab() {
     const StressPlaneBand band = stress_plane_band();
     const std::size_t planes = band.count;
     double* PLANE_CONTACT = plane_contact_.data();
-    const kernel::ContactInputs in{g_.x.data(), g_.z.data(), g_.vx.data(), g_.vz.data(), g_.spin.data(), g_.radius.data(), g_.motion.data(),
-                                   k, mu, L, half, planes, band.z};
+    const kernel::ContactInputs in{g_.x.data(),
+                                   g_.z.data(),
+                                   g_.vx.data(),
+                                   g_.vz.data(),
+                                   g_.spin.data(),
+                                   g_.radius.data(),
+                                   g_.motion.data(),
+                                   k,
+                                   mu,
+                                   L,
+                                   half,
+                                   planes,
+                                   band.z};
     const kernel::SlabInputs slab{g_.y.data(), g_.vy.data(), g_.spin_x.data(), g_.spin_z.data()};
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+#pragma omp parallel for schedule(static) num_threads(config_.threads) \
+    reduction(max                                                      \
+              : overlap) if (n_awake > 512)
     for (long a = 0; a < n_awake; ++a) {
         const auto si = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);
         const double vxi = g_.vx[si], vyi = g_.vy[si], vzi = g_.vz[si], zi = g_.z[si], mi = g_.mass[si];
@@ -52,7 +65,8 @@ void Simulation::compute_forces_slab() {
         c.wake_force = wake_force * mi;
         c.near_planes = planes && zi > band.lo && zi < band.hi;
         for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-        kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity], list_count_[si], c, sg);
+        kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity],
+                              list_count_[si], c, sg);
         overlap = c.sums.overlap;
         if (c.near_planes)
             for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;

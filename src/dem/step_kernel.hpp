@@ -19,13 +19,14 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
     ContactInputs contacts;
     const double* mass;
     const DragConstants* drag;
-    double gravity;                         // reduced gravity, g (1 - rho_f / rho_p)
-    const double* wind = nullptr;           // the wind column's velocities (null: fluid at rest)
+    double gravity;                // reduced gravity, g (1 - rho_f / rho_p)
+    const double* wind = nullptr;  // the wind column's velocities (null: fluid at rest)
     long wind_cells = 0;
     double wind_dz = 1;
-    const double* wind_shift = nullptr;    // per grain: subtracted from z for the wind's height (Simulation::refresh_wind_shift)
-    double wake_speed2, wake_force;         // the resting rule's wake thresholds (force per unit mass)
-    double planes_lo, planes_hi;            // a grain between these may touch across a stress plane
+    const double* wind_shift =
+        nullptr;  // per grain: subtracted from z for the wind's height (Simulation::refresh_wind_shift)
+    double wake_speed2, wake_force;  // the resting rule's wake thresholds (force per unit mass)
+    double planes_lo, planes_hi;     // a grain between these may touch across a stress plane
     // The neighbour lists of each block's awake grains end to end (AwakeBlock::entry_begin):
     // partner, owner (lane in the block), position in the owner's list, the pair's dashpot;
     // eight entries of slack at the end.
@@ -42,12 +43,12 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
 // serial bookkeeping pass; the two pending flags are left by the AVX-512 pass for its portable
 // caller to finish (the tests that need the surface Z(x)).
 enum class StepFlag : std::uint8_t {
-    crossed = 1,             // crossed the plane crossing_height above the local surface
-    near_stress_plane = 2,   // may have crossed a stress plane
-    falls_asleep = 4,        // calm long enough (and deep enough) to rest
-    upward = 8,              // with crossed: upwards, a lift-off
-    pending_crossing = 16,   // near the crossing plane: test with Z(x)
-    pending_depth = 32,      // calm long enough: deep enough to rest?
+    crossed = 1,            // crossed the plane crossing_height above the local surface
+    near_stress_plane = 2,  // may have crossed a stress plane
+    falls_asleep = 4,       // calm long enough (and deep enough) to rest
+    upward = 8,             // with crossed: upwards, a lift-off
+    pending_crossing = 16,  // near the crossing plane: test with Z(x)
+    pending_depth = 32,     // calm long enough: deep enough to rest?
 };
 constexpr std::uint8_t bit(StepFlag f) { return static_cast<std::uint8_t>(f); }
 constexpr bool has(std::uint8_t flags, StepFlag f) { return (flags & bit(f)) != 0; }
@@ -60,14 +61,14 @@ struct IntegratePass {
     const std::uint8_t* contacts;
     double *old_x, *old_z;
     std::uint8_t* flags;
-    double dt, length, speed_limit;     // |vx| + |vz| beyond speed_limit is a blow-up
-    double band_lo, band_hi;            // the crossing plane lies between these heights
+    double dt, length, speed_limit;  // |vx| + |vz| beyond speed_limit is a blow-up
+    double band_lo, band_hi;         // the crossing plane lies between these heights
     bool planes;
     double plane_lo, plane_hi;
     bool sleep;
     double sleep_speed2;
     float sleep_time;
-    double sleep_depth, deep_below;     // with a depth rule only grains below deep_below may be deep enough
+    double sleep_depth, deep_below;  // with a depth rule only grains below deep_below may be deep enough
 };
 
 struct IntegrateResult {

@@ -55,7 +55,10 @@ double Surface::measure_packing(const Grains& g, double length) {
     }
     const double top = *std::min_element(highest.begin(), highest.end());
     double a = 2.0, b = top - 2.0;
-    if (b - a < 1.0) { a = 1.0; b = std::max(top, 2.0); }
+    if (b - a < 1.0) {
+        a = 1.0;
+        b = std::max(top, 2.0);
+    }
     double volume = 0;
     for (std::size_t i = 0; i < g.size(); ++i) volume += sphere_slice_volume(g.z[i], g.radius[i], a, b);
     return volume / (length * (b - a));

@@ -36,22 +36,28 @@ const char* to_string(WindFrame f) { return f == WindFrame::surface ? "surface" 
 WindFrame wind_frame_from_string(const std::string& s) {
     if (s == "surface") return WindFrame::surface;
     if (s == "level") return WindFrame::level;
-    throw InputError("--wind-frame", "--wind-frame '" + s + "': allowed are surface (heights above the local surface), level (above the mean surface)");
+    throw InputError(
+        "--wind-frame",
+        "--wind-frame '" + s +
+            "': allowed are surface (heights above the local surface), level (above the mean surface)");
 }
 
 WindColumn::WindColumn(const Conditions& c, double height, double dz, WindClosure closure)
     : c_(c), closure_(closure), dz_(dz) {
-    if (!(dz > 0 && height > 10 * dz)) throw InputError("wind-dz", "wind column: height must exceed 10 cells");
+    if (!(dz > 0 && height > 10 * dz))
+        throw InputError("wind-dz", "wind column: height must exceed 10 cells");
     if (!(closure.van_driest_constant > 0 && closure.van_driest_constant < 1e4))
         throw InputError("van-driest-constant", "wind column: the van Driest constant must be in (0, 1e4)");
     if (!(closure.origin_depth >= 0 && closure.origin_depth <= 10))
-        throw InputError("mixing-origin", "wind column: the mixing-length origin must lie 0 to 10 d below the surface");
+        throw InputError("mixing-origin",
+                         "wind column: the mixing-length origin must lie 0 to 10 d below the surface");
     u_.assign(static_cast<std::size_t>(std::ceil(height / dz)), 0.0);
 }
 
 double WindColumn::van_driest_length(double h) const {
     if (h <= 0) return 0;
-    return von_karman * h * -std::expm1(-h * c_.shear_velocity() / (closure_.van_driest_constant * c_.viscosity()));
+    return von_karman * h *
+           -std::expm1(-h * c_.shear_velocity() / (closure_.van_driest_constant * c_.viscosity()));
 }
 
 double WindColumn::at(double z) const {
@@ -103,9 +109,7 @@ std::vector<double> WindColumn::fluid_stress(double surface) const {
     return tau;
 }
 
-double WindColumn::wall_stress() const {
-    return c_.fluid_density() * c_.viscosity() * u_[0] / (0.5 * dz_);
-}
+double WindColumn::wall_stress() const { return c_.fluid_density() * c_.viscosity() * u_[0] / (0.5 * dz_); }
 
 void WindColumn::set_clear_fluid_profile(double surface, double fraction) {
     // (nu + l^2 u') u' = u*^2  =>  u' = 2 u*^2 / (nu + sqrt(nu^2 + 4 l^2 u*^2)); RK4 in (u, s = sqrt l).
@@ -122,7 +126,10 @@ void WindColumn::set_clear_fluid_profile(double surface, double fraction) {
     double z = std::max(origin, 0.0), u = 0, s = 0;
     for (std::size_t k = 0; k < u_.size(); ++k) {
         const double centre = (static_cast<double>(k) + 0.5) * dz_;
-        if (centre <= z) { u_[k] = 0; continue; }
+        if (centre <= z) {
+            u_[k] = 0;
+            continue;
+        }
         const int sub = 16;
         const double h = (centre - z) / sub;
         for (int i = 0; i < sub; ++i) {
@@ -139,10 +146,11 @@ void WindColumn::set_clear_fluid_profile(double surface, double fraction) {
     }
 }
 
-WindStepBudget WindColumn::step(double dt, double surface, const std::vector<double>& phi, const std::vector<double>& force,
-                                const std::vector<double>& resting) {
+WindStepBudget WindColumn::step(double dt, double surface, const std::vector<double>& phi,
+                                const std::vector<double>& force, const std::vector<double>& resting) {
     const std::size_t n = u_.size();
-    if (phi.size() != n || force.size() != n || resting.size() != n) throw std::logic_error("WindColumn::step: size mismatch");
+    if (phi.size() != n || force.size() != n || resting.size() != n)
+        throw std::logic_error("WindColumn::step: size mismatch");
     const std::vector<double> l = mixing_length(surface);
     const double rho = c_.fluid_density(), nu = c_.viscosity();
     std::vector<double> coupling(n);  // D_k = rho nu_eff(face k) / (dz * distance between the nodes)

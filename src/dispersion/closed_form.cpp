@@ -55,7 +55,8 @@ ModeIntegrals ClosedFormIntegrator::at(double k) const {
     if (p_.eps_1d != 0.0) {
         I.J -= ik_eps * to_nP0_ * J_eps_.at(s);
         I.I1 -= ik_eps * to_nP0_ * c1 * I1_eps_.at(s);
-        if (p_.gamma_n + p_.gamma_eps != 0.0) I.I2 -= ik_eps * to_nP0_ * c1 * (p_.gamma_n + p_.gamma_eps) * I2_eps_.at(s);
+        if (p_.gamma_n + p_.gamma_eps != 0.0)
+            I.I2 -= ik_eps * to_nP0_ * c1 * (p_.gamma_n + p_.gamma_eps) * I2_eps_.at(s);
     }
     return I;
 }

@@ -22,9 +22,12 @@ Model model_from_string(const std::string& s) {
 }
 std::string to_string(LagModel m) {
     switch (m) {
-        case LagModel::first_order: return "first-order";
-        case LagModel::exponential: return "exponential";
-        case LagModel::fixed: return "fixed";
+        case LagModel::first_order:
+            return "first-order";
+        case LagModel::exponential:
+            return "exponential";
+        case LagModel::fixed:
+            return "fixed";
     }
     return "?";
 }
@@ -36,7 +39,7 @@ Mode combine(double k, const ModeIntegrals& I, Model model, double mean_cot_thet
     m.k = k;
     m.lambda = 2 * M_PI / k;
     if (model == Model::full) {
-        m.flux_up = (-i * I.I1 + I.I2 / k) / (1.0 - I.J);        // SI eq. Fup
+        m.flux_up = (-i * I.I1 + I.I2 / k) / (1.0 - I.J);                   // SI eq. Fup
         m.omega_over_kphi = (I.P0_tilde - 1.0) * m.flux_up - i * I.L_mean;  // SI eq. Omega(k)
     } else {
         // Salton rain focused on upwind faces, ejecta with no lag: phi_up ~ dZ/dx, F_up = i C;
@@ -57,8 +60,9 @@ DispersionRelation::DispersionRelation(const TransportLaws& laws, Options option
     method_ = options_.method;
     if (method_ == Method::automatic) method_ = closed_possible ? Method::closed_form : Method::quadrature;
     if (method_ == Method::closed_form && !closed_possible)
-        throw InputError("--method", std::string("--method closed-form: needs power-law laws and --lag first-order") +
-                                         (p ? "" : " (these laws are tabulated)"));
+        throw InputError("--method",
+                         std::string("--method closed-form: needs power-law laws and --lag first-order") +
+                             (p ? "" : " (these laws are tabulated)"));
     if (method_ == Method::closed_form)
         integrator_ = std::make_shared<ClosedFormIntegrator>(*p);
     else

@@ -27,25 +27,28 @@ std::optional<Interval> interval(const std::vector<double>& v) {
 
 }  // namespace
 
-SummaryIntervals replicate_intervals(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options,
-                                     const SearchRange& range) {
+SummaryIntervals replicate_intervals(const std::vector<PowerLawTransport>& replicates, LagShape lag,
+                                     const Options& options, const SearchRange& range) {
     std::vector<double> lambda_max, sigma_max, c_max, marginal;
     for (const PowerLawTransport& p : replicates) {
         Summary s;
         try {
             s = summarize(DispersionRelation(TransportLaws::power_law(p, lag), options), range);
         } catch (const InputError&) {
-            continue;  // laws no flat bed can have (e.g. a refit with mu <= 0): no prediction from this replicate
+            continue;  // laws no flat bed can have (e.g. a refit with mu <= 0): no prediction from this
+                       // replicate
         }
         if (s.lambda_max) lambda_max.push_back(*s.lambda_max);
         if (s.sigma_max) sigma_max.push_back(*s.sigma_max);
         if (s.c_at_lambda_max) c_max.push_back(*s.c_at_lambda_max);
         if (s.lambda_marginal) marginal.push_back(*s.lambda_marginal);
     }
-    return {interval(lambda_max), interval(sigma_max), interval(c_max), interval(marginal), replicates.size()};
+    return {interval(lambda_max), interval(sigma_max), interval(c_max), interval(marginal),
+            replicates.size()};
 }
 
-Band replicate_band(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options, const std::vector<double>& lambdas) {
+Band replicate_band(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options,
+                    const std::vector<double>& lambdas) {
     std::vector<std::vector<double>> sigma(lambdas.size()), c(lambdas.size());
     for (const PowerLawTransport& p : replicates) {
         try {
@@ -55,8 +58,7 @@ Band replicate_band(const std::vector<PowerLawTransport>& replicates, LagShape l
                 sigma[i].push_back(m.sigma);
                 c[i].push_back(m.c);
             }
-        } catch (const InputError&) {
-        }
+        } catch (const InputError&) {}
     }
     Band b;
     for (std::size_t i = 0; i < lambdas.size(); ++i) {

@@ -86,9 +86,12 @@ QuadratureIntegrator::QuadratureIntegrator(const TransportLaws& laws, LagModel l
 
 LagTransform QuadratureIntegrator::lag(double k, const Node& x) const {
     switch (lag_model_) {
-        case LagModel::first_order: return {complex(1.0, -k * x.eps), complex(0.0, -k * x.eps_slope)};
-        case LagModel::exponential: return lag_transform(LagShape::exponential, k, x.eps, x.eps_slope);
-        case LagModel::fixed: return lag_transform(LagShape::fixed, k, x.eps, x.eps_slope);
+        case LagModel::first_order:
+            return {complex(1.0, -k * x.eps), complex(0.0, -k * x.eps_slope)};
+        case LagModel::exponential:
+            return lag_transform(LagShape::exponential, k, x.eps, x.eps_slope);
+        case LagModel::fixed:
+            return lag_transform(LagShape::fixed, k, x.eps, x.eps_slope);
     }
     return {};
 }

@@ -83,10 +83,11 @@ Summary summarize(const DispersionRelation& relation, const SearchRange& range) 
     return out;
 }
 
-SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTransport& err, LagShape lag, const Options& options,
-                               const SearchRange& range) {
-    double PowerLawTransport::*fields[] = {&PowerLawTransport::mu,      &PowerLawTransport::alpha,       &PowerLawTransport::gamma_n,
-                                           &PowerLawTransport::gamma_eps, &PowerLawTransport::eps_1d, &PowerLawTransport::gamma_theta,
+SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTransport& err, LagShape lag,
+                               const Options& options, const SearchRange& range) {
+    double PowerLawTransport::*fields[] = {&PowerLawTransport::mu,          &PowerLawTransport::alpha,
+                                           &PowerLawTransport::gamma_n,     &PowerLawTransport::gamma_eps,
+                                           &PowerLawTransport::eps_1d,      &PowerLawTransport::gamma_theta,
                                            &PowerLawTransport::cot_theta_1d};
     double var[3] = {0, 0, 0};
     for (auto field : fields) {
@@ -99,7 +100,8 @@ SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTran
             side[k] = summarize(DispersionRelation(TransportLaws::power_law(p, lag), options), range);
             if (!side[k].lambda_max || !side[k].sigma_max || !side[k].c_at_lambda_max) return {};
         }
-        const double d[3] = {*side[1].lambda_max - *side[0].lambda_max, *side[1].sigma_max - *side[0].sigma_max,
+        const double d[3] = {*side[1].lambda_max - *side[0].lambda_max,
+                             *side[1].sigma_max - *side[0].sigma_max,
                              *side[1].c_at_lambda_max - *side[0].c_at_lambda_max};
         for (int q = 0; q < 3; ++q) var[q] += 0.25 * d[q] * d[q];
     }

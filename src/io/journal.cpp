@@ -28,7 +28,8 @@ namespace {
 std::string line_checksum(const std::string& body) { return fnv1a_hex(body).substr(0, 8); }
 }  // namespace
 
-Journal::Journal(const std::string& path, const std::string& fingerprint, bool discard_foreign) : path_(path) {
+Journal::Journal(const std::string& path, const std::string& fingerprint, bool discard_foreign)
+    : path_(path) {
     if (path_.empty()) return;
     const std::string head = "# ripples journal v2, fingerprint " + fingerprint;
     if (std::ifstream in{path_, std::ios::binary}) {
@@ -39,14 +40,16 @@ Journal::Journal(const std::string& path, const std::string& fingerprint, bool d
             if (++number == 1) {
                 if (line == head) continue;
                 if (!discard_foreign) refuse_foreign(path_, line);
-                std::fprintf(stderr, "ripples: --force: discarding %s (another command's journal)\n", path_.c_str());
+                std::fprintf(stderr, "ripples: --force: discarding %s (another command's journal)\n",
+                             path_.c_str());
                 break;
             }
             const std::size_t tab = line.rfind('\t'), comma = line.find(',');
             if (tab == std::string::npos || comma == std::string::npos || comma > tab ||
                 line.substr(tab + 1) != line_checksum(line.substr(0, tab)))
-                throw InputError(path_ + ":" + std::to_string(number) +
-                                 ": corrupt journal line (checksum); delete the file to start the run afresh");
+                throw InputError(
+                    path_ + ":" + std::to_string(number) +
+                    ": corrupt journal line (checksum); delete the file to start the run afresh");
             completed_[std::strtoull(line.c_str(), nullptr, 10)] = line.substr(comma + 1, tab - comma - 1);
         }
     }

@@ -60,7 +60,8 @@ void write_file(const std::string& tmp, const std::string& path, const SpaceTime
 }  // namespace
 
 void write_spacetime(const std::string& path, const SpaceTime& d) {
-    if (d.z.size() != d.x.size() * d.t.size()) throw InputError(path + ": space-time array has the wrong size");
+    if (d.z.size() != d.x.size() * d.t.size())
+        throw InputError(path + ": space-time array has the wrong size");
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
     try {
         write_file(tmp, path, d);

@@ -76,11 +76,12 @@ void reject(const std::string& key, double value, const std::string& allowed) {
 }
 
 void require_memory(const std::string& key, double bytes, const std::string& what) {
-    const double machine = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+    const double machine =
+        static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
     if (std::isfinite(bytes) && bytes <= 0.8 * machine) return;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s needs about %.3g GiB of memory; this machine has %.3g GiB", what.c_str(),
-                  bytes / 1073741824.0, machine / 1073741824.0);
+    std::snprintf(buf, sizeof buf, "%s needs about %.3g GiB of memory; this machine has %.3g GiB",
+                  what.c_str(), bytes / 1073741824.0, machine / 1073741824.0);
     throw InputError(key, buf);
 }
 
@@ -104,7 +105,8 @@ void remove_stale_temp_files(const std::string& path) {
         const std::string digits = name.substr(at + 5);
         if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
         const long owner = std::strtol(digits.c_str(), nullptr, 10);
-        if (owner != getpid() && kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+        if (owner != getpid() && kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH)
+            std::filesystem::remove(entry.path(), ec);
     }
 }
 }  // namespace
@@ -117,21 +119,25 @@ OutputLock prepare_output_directory(const std::string& path) {
     std::filesystem::create_directories(path, ec);
     if (ec) throw InputError("--out", "--out " + path + ": cannot create the directory: " + ec.message());
     if (access(path.c_str(), W_OK | X_OK) != 0)
-        throw InputError("--out", "--out " + path + ": cannot write in the directory: " + std::strerror(errno));
+        throw InputError("--out",
+                         "--out " + path + ": cannot write in the directory: " + std::strerror(errno));
     const std::string file = path + "/.ripples.lock";
     const int fd = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) throw InputError("--out", "--out " + path + ": cannot create " + file + ": " + std::strerror(errno));
+    if (fd < 0)
+        throw InputError("--out", "--out " + path + ": cannot create " + file + ": " + std::strerror(errno));
     if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
         char holder[32] = {};
         const ssize_t n = pread(fd, holder, sizeof holder - 1, 0);
         close(fd);
-        throw InputError("--out", "--out " + path + ": another ripples run (PID " + std::string(holder, n > 0 ? static_cast<std::size_t>(n) : 0) +
+        throw InputError("--out", "--out " + path + ": another ripples run (PID " +
+                                      std::string(holder, n > 0 ? static_cast<std::size_t>(n) : 0) +
                                       ") is writing there; wait for it or choose another directory");
     }
     remove_stale_temp_files(path);
     const std::string pid = std::to_string(getpid());
     // Without the PID the lock still holds; only a refused second run's message is poorer.
-    [[maybe_unused]] const bool recorded = ftruncate(fd, 0) == 0 && pwrite(fd, pid.data(), pid.size(), 0) >= 0;
+    [[maybe_unused]] const bool recorded =
+        ftruncate(fd, 0) == 0 && pwrite(fd, pid.data(), pid.size(), 0) >= 0;
     return OutputLock(fd);
 }
 
@@ -140,7 +146,9 @@ struct JsonObject::Value {
 };
 
 namespace {
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 }  // namespace
 
 JsonObject::JsonObject() : v_(std::make_unique<Value>()) {}
@@ -156,7 +164,9 @@ JsonObject& JsonObject::add(const std::string& key, double value) {
     v_->json[key] = number(value);
     return *this;
 }
-JsonObject& JsonObject::add(const std::string& key, std::optional<double> value) { return add(key, value.value_or(NAN)); }
+JsonObject& JsonObject::add(const std::string& key, std::optional<double> value) {
+    return add(key, value.value_or(NAN));
+}
 JsonObject& JsonObject::add(const std::string& key, const std::string& value) {
     v_->json[key] = value;
     return *this;
@@ -191,6 +201,8 @@ JsonObject& JsonObject::merge(const JsonObject& other) {
 }
 
 // Invalid UTF-8 (a path in a foreign encoding) is replaced, not thrown.
-std::string JsonObject::str() const { return v_->json.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace); }
+std::string JsonObject::str() const {
+    return v_->json.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
 
 }  // namespace ripples::io

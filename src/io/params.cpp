@@ -26,12 +26,14 @@ struct Reader {
         throw InputError(where(source, node) + ": " + msg);
     }
 
-    void known_keys(const toml::table& t, const std::string& name, const std::set<std::string>& allowed) const {
+    void known_keys(const toml::table& t, const std::string& name,
+                    const std::set<std::string>& allowed) const {
         for (const auto& [key, node] : t)
             if (!allowed.count(std::string(key.str()))) {
                 std::string list;
                 for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                fail(node, "unknown key " + name + "." + std::string(key.str()) + "; allowed in [" + name + "]: " + list);
+                fail(node, "unknown key " + name + "." + std::string(key.str()) + "; allowed in [" + name +
+                               "]: " + list);
             }
     }
 
@@ -67,7 +69,8 @@ struct Reader {
         std::vector<double> v;
         std::size_t i = 0;
         for (const auto& e : *node.as_array()) {
-            if (!e.is_number()) fail(e, key + "[" + std::to_string(i) + "] = " + shown(e) + ": must be a number");
+            if (!e.is_number())
+                fail(e, key + "[" + std::to_string(i) + "] = " + shown(e) + ": must be a number");
             v.push_back(e.value<double>().value());
             ++i;
         }
@@ -76,19 +79,24 @@ struct Reader {
 };
 
 void read_transport(const Reader& r, const toml::table& t) {
-    static const std::set<std::string> keys{"mu", "alpha", "l_min", "gamma_n", "gamma_eps",
-                                            "eps_1d", "gamma_theta", "cot_theta_1d"};
+    static const std::set<std::string> keys{"mu",        "alpha",  "l_min",       "gamma_n",
+                                            "gamma_eps", "eps_1d", "gamma_theta", "cot_theta_1d"};
     r.known_keys(t, "transport", keys);
     PowerLawTransport& p = r.out.transport;
-    const std::pair<const char*, double*> fields[] = {
-        {"mu", &p.mu},           {"alpha", &p.alpha},   {"l_min", &p.l_min},
-        {"gamma_n", &p.gamma_n}, {"gamma_eps", &p.gamma_eps}, {"eps_1d", &p.eps_1d},
-        {"gamma_theta", &p.gamma_theta}, {"cot_theta_1d", &p.cot_theta_1d}};
+    const std::pair<const char*, double*> fields[] = {{"mu", &p.mu},
+                                                      {"alpha", &p.alpha},
+                                                      {"l_min", &p.l_min},
+                                                      {"gamma_n", &p.gamma_n},
+                                                      {"gamma_eps", &p.gamma_eps},
+                                                      {"eps_1d", &p.eps_1d},
+                                                      {"gamma_theta", &p.gamma_theta},
+                                                      {"cot_theta_1d", &p.cot_theta_1d}};
     for (const auto& [key, dst] : fields) {
         const toml::node* node = t.get(key);
         if (!node)
-            throw InputError(where(r.source, t) + ": [transport] is missing key " + key +
-                             " (required: mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
+            throw InputError(
+                where(r.source, t) + ": [transport] is missing key " + key +
+                " (required: mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
         *dst = r.number(*node, std::string("transport.") + key);
     }
 }
@@ -96,12 +104,16 @@ void read_transport(const Reader& r, const toml::table& t) {
 void read_table(const Reader& r, const toml::table& t) {
     r.known_keys(t, "table", {"l", "P0", "n_up", "eps", "cot_theta", "count"});
     TransportTable tab;
-    const std::pair<const char*, std::vector<double>*> cols[] = {
-        {"l", &tab.l}, {"P0", &tab.P0}, {"n_up", &tab.n_up}, {"eps", &tab.eps}, {"cot_theta", &tab.cot_theta}};
+    const std::pair<const char*, std::vector<double>*> cols[] = {{"l", &tab.l},
+                                                                 {"P0", &tab.P0},
+                                                                 {"n_up", &tab.n_up},
+                                                                 {"eps", &tab.eps},
+                                                                 {"cot_theta", &tab.cot_theta}};
     for (const auto& [key, dst] : cols) {
         const toml::node* node = t.get(key);
-        if (!node) throw InputError(where(r.source, t) + ": [table] is missing key " + key +
-                                    " (required: l, P0, n_up, eps, cot_theta; optional: count)");
+        if (!node)
+            throw InputError(where(r.source, t) + ": [table] is missing key " + key +
+                             " (required: l, P0, n_up, eps, cot_theta; optional: count)");
         *dst = r.numbers(*node, std::string("table.") + key);
     }
     if (const toml::node* c = t.get("count")) tab.count = r.numbers(*c, "table.count");
@@ -110,32 +122,47 @@ void read_table(const Reader& r, const toml::table& t) {
 
 // Replicate j of every field builds replicate j of the laws; l_min stays [transport]'s.
 void read_replicates(const Reader& r, const toml::table& t) {
-    static const std::set<std::string> keys{"mu", "alpha", "gamma_n", "gamma_eps", "eps_1d", "gamma_theta", "cot_theta_1d"};
+    static const std::set<std::string> keys{"mu",     "alpha",       "gamma_n",     "gamma_eps",
+                                            "eps_1d", "gamma_theta", "cot_theta_1d"};
     r.known_keys(t, "replicates", keys);
     std::size_t n = 0;
     for (const std::string& key : keys) {
         const toml::node* node = t.get(key);
-        if (!node) throw InputError(where(r.source, t) + ": [replicates] is missing key " + key + " (required: all seven fit parameters)");
+        if (!node)
+            throw InputError(where(r.source, t) + ": [replicates] is missing key " + key +
+                             " (required: all seven fit parameters)");
         const std::vector<double> v = r.numbers(*node, "replicates." + key);
         if (r.out.replicates.empty()) {
             n = v.size();
             r.out.replicates.assign(n, r.out.transport);
         }
         if (v.size() != n)
-            r.fail(*node, "replicates." + key + " has " + std::to_string(v.size()) + " values, the other keys " + std::to_string(n) + ": must be equal");
+            r.fail(*node, "replicates." + key + " has " + std::to_string(v.size()) +
+                              " values, the other keys " + std::to_string(n) + ": must be equal");
         for (std::size_t j = 0; j < n; ++j) {
-            if (!std::isfinite(v[j])) r.fail(*node, "replicates." + key + "[" + std::to_string(j) + "] = " + show_number(v[j]) + ": must be finite");
+            if (!std::isfinite(v[j]))
+                r.fail(*node, "replicates." + key + "[" + std::to_string(j) + "] = " + show_number(v[j]) +
+                                  ": must be finite");
             PowerLawTransport& p = r.out.replicates[j];
-            (key == "mu" ? p.mu : key == "alpha" ? p.alpha : key == "gamma_n" ? p.gamma_n : key == "gamma_eps" ? p.gamma_eps
-             : key == "eps_1d" ? p.eps_1d : key == "gamma_theta" ? p.gamma_theta : p.cot_theta_1d) = v[j];
+            (key == "mu"            ? p.mu
+             : key == "alpha"       ? p.alpha
+             : key == "gamma_n"     ? p.gamma_n
+             : key == "gamma_eps"   ? p.gamma_eps
+             : key == "eps_1d"      ? p.eps_1d
+             : key == "gamma_theta" ? p.gamma_theta
+                                    : p.cot_theta_1d) = v[j];
         }
     }
 }
 
 void read_all(const Reader& r, const toml::table& root) {
-    r.known_keys(root, "(top level)", {"transport", "lag", "planet", "fit", "table", "replicates", "provenance"});
+    r.known_keys(root, "(top level)",
+                 {"transport", "lag", "planet", "fit", "table", "replicates", "provenance"});
     const toml::node* transport = root.get("transport");
-    if (!transport) throw InputError(r.source + ": missing table [transport] (keys mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d)");
+    if (!transport)
+        throw InputError(r.source +
+                         ": missing table [transport] (keys mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, "
+                         "gamma_theta, cot_theta_1d)");
     read_transport(r, r.table(*transport, "transport"));
     if (const toml::node* n = root.get("lag")) {
         const auto& t = r.table(*n, "lag");
@@ -154,27 +181,33 @@ void read_all(const Reader& r, const toml::table& root) {
         Planet p;
         if (const toml::node* v = t.get("name")) p.name = r.text(*v, "planet.name");
         const std::pair<const char*, std::optional<double>*> fields[] = {
-            {"density_ratio", &p.density_ratio}, {"galileo", &p.galileo}, {"shields", &p.shields},
+            {"density_ratio", &p.density_ratio},
+            {"galileo", &p.galileo},
+            {"shields", &p.shields},
             {"mean_cot_theta", &p.mean_cot_theta}};
         for (const auto& [key, dst] : fields)
             if (const toml::node* v = t.get(key)) {
                 *dst = r.number(*v, std::string("planet.") + key);
-                if (!(**dst > 0)) r.fail(*v, std::string("planet.") + key + " = " + show_number(**dst) + ": must be > 0");
+                if (!(**dst > 0))
+                    r.fail(*v, std::string("planet.") + key + " = " + show_number(**dst) + ": must be > 0");
             }
         r.out.planet = p;
     }
     if (const toml::node* n = root.get("fit")) {
         const auto& t = r.table(*n, "fit");
-        r.known_keys(t, "fit", {"sigma_dem_over_pred", "mu_stderr", "alpha_stderr", "gamma_n_stderr", "gamma_eps_stderr",
-                                "eps_1d_stderr", "gamma_theta_stderr", "cot_theta_1d_stderr", "mean_replacement", "phi0",
-                                "impacts", "mean_hop", "mean_lag"});
+        r.known_keys(t, "fit",
+                     {"sigma_dem_over_pred", "mu_stderr", "alpha_stderr", "gamma_n_stderr",
+                      "gamma_eps_stderr", "eps_1d_stderr", "gamma_theta_stderr", "cot_theta_1d_stderr",
+                      "mean_replacement", "phi0", "impacts", "mean_hop", "mean_lag"});
         if (const toml::node* v = t.get("sigma_dem_over_pred")) {
             r.out.sigma_dem_over_pred = r.number(*v, "fit.sigma_dem_over_pred");
             if (!(*r.out.sigma_dem_over_pred > 0)) r.fail(*v, "fit.sigma_dem_over_pred must be > 0");
         }
         // Calibration statistics: kept for provenance, not used by the consumers.
         for (const auto& [key, node] : t)
-            if (key.str() != "sigma_dem_over_pred") r.out.fit_statistics[std::string(key.str())] = r.number(node, "fit." + std::string(key.str()));
+            if (key.str() != "sigma_dem_over_pred")
+                r.out.fit_statistics[std::string(key.str())] =
+                    r.number(node, "fit." + std::string(key.str()));
     }
     if (const toml::node* n = root.get("table")) read_table(r, r.table(*n, "table"));
     if (const toml::node* n = root.get("replicates")) read_replicates(r, r.table(*n, "replicates"));
@@ -238,11 +271,14 @@ namespace {
 // The field behind a dotted key; optional fields are created only when `create` (for set_number).
 double* number_slot(Params& p, const std::string& key, bool create) {
     PowerLawTransport& t = p.transport;
-    const std::pair<const char*, double*> fields[] = {
-        {"transport.mu", &t.mu}, {"transport.alpha", &t.alpha}, {"transport.l_min", &t.l_min},
-        {"transport.gamma_n", &t.gamma_n}, {"transport.gamma_eps", &t.gamma_eps},
-        {"transport.eps_1d", &t.eps_1d}, {"transport.gamma_theta", &t.gamma_theta},
-        {"transport.cot_theta_1d", &t.cot_theta_1d}};
+    const std::pair<const char*, double*> fields[] = {{"transport.mu", &t.mu},
+                                                      {"transport.alpha", &t.alpha},
+                                                      {"transport.l_min", &t.l_min},
+                                                      {"transport.gamma_n", &t.gamma_n},
+                                                      {"transport.gamma_eps", &t.gamma_eps},
+                                                      {"transport.eps_1d", &t.eps_1d},
+                                                      {"transport.gamma_theta", &t.gamma_theta},
+                                                      {"transport.cot_theta_1d", &t.cot_theta_1d}};
     for (const auto& [name, slot] : fields)
         if (key == name) return slot;
     static double unset = NAN;
@@ -255,16 +291,19 @@ double* number_slot(Params& p, const std::string& key, bool create) {
     }
     if (key.rfind("planet.", 0) == 0) {
         if (!p.planet) {
-            if (!create) return key == "planet.density_ratio" || key == "planet.galileo" || key == "planet.shields" ||
-                                        key == "planet.mean_cot_theta"
-                                    ? &unset
-                                    : nullptr;
+            if (!create)
+                return key == "planet.density_ratio" || key == "planet.galileo" || key == "planet.shields" ||
+                               key == "planet.mean_cot_theta"
+                           ? &unset
+                           : nullptr;
             p.planet = Planet{};
         }
         Planet& pl = *p.planet;
         const std::pair<const char*, std::optional<double>*> opt[] = {
-            {"planet.density_ratio", &pl.density_ratio}, {"planet.galileo", &pl.galileo},
-            {"planet.shields", &pl.shields}, {"planet.mean_cot_theta", &pl.mean_cot_theta}};
+            {"planet.density_ratio", &pl.density_ratio},
+            {"planet.galileo", &pl.galileo},
+            {"planet.shields", &pl.shields},
+            {"planet.mean_cot_theta", &pl.mean_cot_theta}};
         for (const auto& [name, slot] : opt)
             if (key == name) {
                 if (!*slot) {
@@ -280,7 +319,9 @@ double* number_slot(Params& p, const std::string& key, bool create) {
 
 void Params::set_number(const std::string& key, double value) {
     double* slot = number_slot(*this, key, true);
-    if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
+    if (!slot)
+        throw InputError(
+            key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
     if (!std::isfinite(value)) throw InputError(key, key + " = " + show_number(value) + ": must be finite");
     // The rules of the file itself ([planet] and [fit] values > 0; [transport] when the laws are built).
     if ((key.rfind("planet.", 0) == 0 || key == "fit.sigma_dem_over_pred") && !(value > 0))
@@ -291,7 +332,9 @@ void Params::set_number(const std::string& key, double value) {
 double Params::get_number(const std::string& key) const {
     Params copy = *this;  // number_slot hands out writable fields; never write through *this
     double* slot = number_slot(copy, key, false);
-    if (!slot) throw InputError(key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
+    if (!slot)
+        throw InputError(
+            key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
     return *slot;
 }
 

@@ -10,13 +10,11 @@
 
 namespace ripples::math {
 
-FilonLegendre::FilonLegendre(int nodes)
-    : nodes_(nodes), t_(nodes), w_(nodes), basis_(nodes * nodes) {
+FilonLegendre::FilonLegendre(int nodes) : nodes_(nodes), t_(nodes), w_(nodes), basis_(nodes * nodes) {
     if (nodes < 2 || nodes > 40) throw std::invalid_argument("FilonLegendre: nodes must be in [2, 40]");
     std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)> table(
         gsl_integration_glfixed_table_alloc(nodes), &gsl_integration_glfixed_table_free);
-    for (int q = 0; q < nodes; ++q)
-        gsl_integration_glfixed_point(-1.0, 1.0, q, &t_[q], &w_[q], table.get());
+    for (int q = 0; q < nodes; ++q) gsl_integration_glfixed_point(-1.0, 1.0, q, &t_[q], &w_[q], table.get());
     std::vector<double> p(nodes);
     for (int q = 0; q < nodes; ++q) {
         gsl_sf_legendre_Pl_array(nodes - 1, t_[q], p.data());

@@ -54,7 +54,8 @@ complex continued_fraction(double a, complex z) {
     throw std::runtime_error("power_moment: continued fraction did not converge");
 }
 
-// (g(delta) - g(0)) / delta with g(delta) = delta Gamma(delta - m) = Gamma(1+delta) / prod_{j=1}^m (delta - j).
+// (g(delta) - g(0)) / delta with g(delta) = delta Gamma(delta - m) = Gamma(1+delta) / prod_{j=1}^m (delta -
+// j).
 double regular_part_slope(double delta, int m) {
     double g0 = (m % 2 == 0) ? 1.0 : -1.0;
     double harmonic = 0.0;
@@ -121,7 +122,8 @@ complex PowerMoment::at(complex s) const {
     const complex log_z = std::log(z);
     const complex s_m = pole_ == 0 ? complex(1.0) : std::pow(s, static_cast<double>(pole_));
     const complex s_delta = delta_ == 0.0 ? complex(1.0) : std::exp(-delta_ * (log_z - log_l0_));
-    const complex pole_pair = s_m * (slope_ * s_delta - g0_ * l0_delta_ * log_z * expm1_over(-delta_ * log_z));
+    const complex pole_pair =
+        s_m * (slope_ * s_delta - g0_ * l0_delta_ * log_z * expm1_over(-delta_ * log_z));
     return pole_pair - l0a_ * lower_series(a_, z, pole_);
 }
 

@@ -18,32 +18,44 @@ Surface surface_from_string(const std::string& s) {
 }
 void check_bed_refresh(int events) {
     if (events < 1 || events > 64)
-        throw InputError("--bed-refresh", "--bed-refresh " + std::to_string(events) + ": allowed are 1 to 64 events");
+        throw InputError("--bed-refresh",
+                         "--bed-refresh " + std::to_string(events) + ": allowed are 1 to 64 events");
 }
 
 std::string to_string(Surface s) {
     switch (s) {
-        case Surface::linear: return "linear";
-        case Surface::cell: return "cell";
-        case Surface::smoothed: return "smoothed";
+        case Surface::linear:
+            return "linear";
+        case Surface::cell:
+            return "cell";
+        case Surface::smoothed:
+            return "smoothed";
     }
     return "?";
 }
 
-Automaton::Automaton(const TransportLaws& laws, const Settings& s) : Automaton(std::make_shared<const LawTables>(laws), s) {}
+Automaton::Automaton(const TransportLaws& laws, const Settings& s)
+    : Automaton(std::make_shared<const LawTables>(laws), s) {}
 
 Automaton::Automaton(std::shared_ptr<const LawTables> tables, const Settings& s)
-    : tables_(std::move(tables)), stream_(s.seed, s.member), surface_(s.resolution.surface), window_(s.resolution.window),
+    : tables_(std::move(tables)),
+      stream_(s.seed, s.member),
+      surface_(s.resolution.surface),
+      window_(s.resolution.window),
       frozen_(s.frozen_bed) {
     const Resolution& r = s.resolution;
-    if (!(r.dx > 0) || !std::isfinite(r.dx)) throw InputError("--dx", "--dx: the lattice spacing must be > 0 (d)");
-    if (!(r.quantum > 0) || !std::isfinite(r.quantum)) throw InputError("--quantum", "--quantum: the grain quantum must be > 0 (d)");
+    if (!(r.dx > 0) || !std::isfinite(r.dx))
+        throw InputError("--dx", "--dx: the lattice spacing must be > 0 (d)");
+    if (!(r.quantum > 0) || !std::isfinite(r.quantum))
+        throw InputError("--quantum", "--quantum: the grain quantum must be > 0 (d)");
     if (!(s.length >= 4 * r.dx) || !std::isfinite(s.length))
         throw InputError("--length", "--length: the domain must be at least 4 cells long (d)");
-    if (!(s.flight_density > 0)) throw InputError("--flight-density", "--flight-density must be > 0 (grains per d)");
+    if (!(s.flight_density > 0))
+        throw InputError("--flight-density", "--flight-density must be > 0 (grains per d)");
     if (r.window < 1) throw InputError("--window", "--window must be >= 1 cell");
     const double cells = s.length / r.dx;
-    if (!(cells <= 1e9)) throw InputError("--length", "--length / --dx = " + io::show_number(cells) + " cells: at most 1e9");
+    if (!(cells <= 1e9))
+        throw InputError("--length", "--length / --dx = " + io::show_number(cells) + " cells: at most 1e9");
     // Per cell: grain count and refreshed height (16 B); per grain in flight: its place in the queue.
     io::require_memory("--length", 16.0 * cells + 16.0 * s.flight_density * s.length,
                        "a lattice of " + io::show_number(cells) + " cells");
@@ -54,9 +66,11 @@ Automaton::Automaton(std::shared_ptr<const LawTables> tables, const Settings& s)
     inv_length_ = 1.0 / length_;
     quantum_ = r.quantum;
     dt_ = quantum_ * dx_ / length_;
-    if (!(s.repose_slope >= 0)) throw InputError("--repose-slope", "--repose-slope must be >= 0 (0 = no avalanches)");
+    if (!(s.repose_slope >= 0))
+        throw InputError("--repose-slope", "--repose-slope must be >= 0 (0 = no avalanches)");
     if (s.repose_slope > 0)
-        repose_quanta_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(s.repose_slope * dx_ / quantum_)));
+        repose_quanta_ =
+            std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(s.repose_slope * dx_ / quantum_)));
     check_bed_refresh(s.bed_refresh);
     refresh_ = static_cast<std::uint64_t>(s.bed_refresh);
     target_ = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(s.flight_density * length_)));
@@ -91,8 +105,8 @@ void Automaton::set_bed(const std::vector<double>& heights) {
     for (int i = 0; i < cells_; ++i) {
         const double n = std::round(heights[i] / quantum_);
         if (!(std::abs(n) < 1e9))
-            throw InputError("bed", "bed: height " + std::to_string(heights[i]) + " d at cell " + std::to_string(i) +
-                                        " is not finite or exceeds 1e9 grain quanta");
+            throw InputError("bed", "bed: height " + std::to_string(heights[i]) + " d at cell " +
+                                        std::to_string(i) + " is not finite or exceeds 1e9 grain quanta");
         count_[i] = static_cast<std::int32_t>(n);
     }
     refresh_all();
@@ -119,7 +133,8 @@ void Automaton::track_mode(double k) {
 }
 
 std::int64_t Automaton::conserved_grains() const {
-    return std::accumulate(count_.begin(), count_.end(), std::int64_t{0}) + static_cast<std::int64_t>(queue_size_);
+    return std::accumulate(count_.begin(), count_.end(), std::int64_t{0}) +
+           static_cast<std::int64_t>(queue_size_);
 }
 
 double Automaton::height_at(double x) const { return surface(x); }
@@ -189,7 +204,8 @@ double Automaton::land_linear(double x_up, double l0, double cot) const {
     if (h0 < 0) {  // above the bed at the flat-bed landing point: the hop lengthens
         double t1 = (1.0 - f) * dx_;
         for (int step = 1; step <= 4096; ++step, t1 += dx_) {
-            const double h1 = t1 - cot * (z_up - node_height(i + step > cells_ ? (i + step) % cells_ : i + step));
+            const double h1 =
+                t1 - cot * (z_up - node_height(i + step > cells_ ? (i + step) % cells_ : i + step));
             if (h1 >= 0) return l0 + t0 + (t1 - t0) * ha / (ha - h1);
             t0 = t1;
             ha = h1;
@@ -291,11 +307,14 @@ std::vector<char> Automaton::save() const {
 
 void Automaton::restore(const std::vector<char>& in) {
     std::size_t pos = 0;
-    if (take<std::uint64_t>(in, pos) != kStateTag) throw InputError("checkpoint", "splash checkpoint: not an automaton state");
-    if (take<std::int64_t>(in, pos) != cells_) throw InputError("checkpoint", "splash checkpoint: lattice size differs");
+    if (take<std::uint64_t>(in, pos) != kStateTag)
+        throw InputError("checkpoint", "splash checkpoint: not an automaton state");
+    if (take<std::int64_t>(in, pos) != cells_)
+        throw InputError("checkpoint", "splash checkpoint: lattice size differs");
     for (auto& c : count_) {
         const auto n = take<std::int64_t>(in, pos);
-        if (n < -(std::int64_t{1} << 30) || n > (std::int64_t{1} << 30)) throw InputError("checkpoint", "splash checkpoint: bed count out of range");
+        if (n < -(std::int64_t{1} << 30) || n > (std::int64_t{1} << 30))
+            throw InputError("checkpoint", "splash checkpoint: bed count out of range");
         c = static_cast<std::int32_t>(n);
     }
     changed_.clear();

@@ -22,8 +22,9 @@ constexpr int kUnrolled = 8;  // Poisson terms evaluated for every event; P(N >=
 // Poisson by inversion, N = number of partial sums below u (they increase): the first kUnrolled
 // terms for every event, the tail only where u lies beyond them. first_term = e^-mean; tail_term
 // and tail_sum are n doubles of scratch.
-RIPPLES_STAGE_ATTRIBUTES inline void poisson_counts(const double* u_count, const double* means, const double* first_term, int* ejecta,
-                                                    double* tail_term, double* tail_sum, std::size_t n) {
+RIPPLES_STAGE_ATTRIBUTES inline void poisson_counts(const double* u_count, const double* means,
+                                                    const double* first_term, int* ejecta, double* tail_term,
+                                                    double* tail_sum, std::size_t n) {
     for (std::size_t j = 0; j < n; ++j) {
         const double u = u_count[j], mean = means[j];
         double term = first_term[j], sum = term;

@@ -21,7 +21,8 @@ namespace ripples::splash {
 namespace {
 
 // Checkpoint: fingerprint, snapshots taken (their times and rows), then the automaton state.
-void save_checkpoint(const std::string& path, const std::string& fingerprint, const EmergenceResult& r, const Automaton& a) {
+void save_checkpoint(const std::string& path, const std::string& fingerprint, const EmergenceResult& r,
+                     const Automaton& a) {
     io::BinaryWriter w;
     w.array(r.spacetime.t);
     w.array(r.spacetime.z);
@@ -31,7 +32,8 @@ void save_checkpoint(const std::string& path, const std::string& fingerprint, co
     io::write_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint, payload);
 }
 
-bool load_checkpoint(const std::string& path, const std::string& fingerprint, EmergenceResult& r, Automaton& a, bool force) {
+bool load_checkpoint(const std::string& path, const std::string& fingerprint, EmergenceResult& r,
+                     Automaton& a, bool force) {
     const auto payload = io::read_checkpoint(path, "RIPPLES-EMERGENCE", fingerprint, force);
     if (!payload) return false;
     io::BinaryReader in(*payload, path);
@@ -49,9 +51,10 @@ void analyse_spectrum(EmergenceResult& r, double length, double late_fraction) {
     const std::size_t modes = nx / 2;
     std::vector<double> in(nx);
     std::vector<std::complex<double>> out(nx / 2 + 1);
-    fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(nx), in.data(), reinterpret_cast<fftw_complex*>(out.data()),
-                                          FFTW_ESTIMATE);
-    std::vector<std::vector<std::complex<double>>> amp(nt - first, std::vector<std::complex<double>>(modes + 1));
+    fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(nx), in.data(),
+                                          reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
+    std::vector<std::vector<std::complex<double>>> amp(nt - first,
+                                                       std::vector<std::complex<double>>(modes + 1));
     r.power.assign(modes, 0.0);
     r.wavelength.resize(modes);
     for (std::size_t n = 1; n <= modes; ++n) r.wavelength[n - 1] = length / n;
@@ -96,7 +99,8 @@ void analyse_spectrum(EmergenceResult& r, double length, double late_fraction) {
 
 EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions& o) {
     if (o.snapshots < 8) throw InputError("--snapshots", "--snapshots must be >= 8");
-    if (!(o.duration >= 0) || !std::isfinite(o.duration)) throw InputError("--duration", "--duration must be >= 0 (d/phi0)");
+    if (!(o.duration >= 0) || !std::isfinite(o.duration))
+        throw InputError("--duration", "--duration must be >= 0 (d/phi0)");
     EmergenceResult r;
     r.duration = o.duration > 0 ? o.duration : 5.0 / fastest_growth_rate(laws);
     Automaton a(laws, o.settings);
@@ -106,13 +110,17 @@ EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions&
     const double per_event = o.settings.resolution.quantum * a.dx() / a.length();
     if (!(r.duration / per_event <= 1e14))
         throw InputError("--duration", "--duration " + io::show_number(r.duration) + " d/phi0 is " +
-                                           io::show_number(r.duration / per_event) + " landings: at most 1e14");
+                                           io::show_number(r.duration / per_event) +
+                                           " landings: at most 1e14");
     io::require_memory("--snapshots", 8.0 * static_cast<double>(nx) * (o.snapshots + 1.0),
-                       "a space-time of " + std::to_string(nx) + " cells x " + std::to_string(o.snapshots + 1) + " snapshots");
-    const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(r.duration / o.snapshots / per_event)));
+                       "a space-time of " + std::to_string(nx) + " cells x " +
+                           std::to_string(o.snapshots + 1) + " snapshots");
+    const auto chunk =
+        static_cast<std::uint64_t>(std::max(1.0, std::round(r.duration / o.snapshots / per_event)));
 
     bool resumed = !o.checkpoint.empty() && load_checkpoint(o.checkpoint, o.fingerprint, r, a, o.force);
-    if (resumed && o.progress) std::fprintf(stderr, "splash: resumed at snapshot %zu of %d\n", r.spacetime.t.size(), o.snapshots);
+    if (resumed && o.progress)
+        std::fprintf(stderr, "splash: resumed at snapshot %zu of %d\n", r.spacetime.t.size(), o.snapshots);
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t e0 = a.events();
     while (static_cast<int>(r.spacetime.t.size()) <= o.snapshots) {
@@ -127,8 +135,8 @@ EmergenceResult run_emergence(const TransportLaws& laws, const EmergenceOptions&
         if (o.progress && done > 0 && (done % 10 == 0 || done == o.snapshots)) {
             const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double rate = (a.events() - e0) / std::max(secs, 1e-9);
-            std::fprintf(stderr, "splash: snapshot %d/%d, %.2f Mevents/s, ETA %.0f s\n", done, o.snapshots, rate * 1e-6,
-                         (o.snapshots - done) * chunk / std::max(rate, 1e-9));
+            std::fprintf(stderr, "splash: snapshot %d/%d, %.2f Mevents/s, ETA %.0f s\n", done, o.snapshots,
+                         rate * 1e-6, (o.snapshots - done) * chunk / std::max(rate, 1e-9));
         }
     }
     r.events = a.events();

@@ -21,8 +21,8 @@ struct FluxObserver {
 
 }  // namespace
 
-FluxModulation measure_flux_modulation(const TransportLaws& laws, Settings settings, double lambda, double slope,
-                                       std::uint64_t events, int batches) {
+FluxModulation measure_flux_modulation(const TransportLaws& laws, Settings settings, double lambda,
+                                       double slope, std::uint64_t events, int batches) {
     if (batches < 2) throw InputError("batches", "flux modulation: need at least 2 batches");
     settings.frozen_bed = true;
     settings.length = lambda * std::max(1.0, std::ceil(settings.length / lambda - 1e-9));

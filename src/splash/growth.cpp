@@ -23,19 +23,27 @@
 namespace ripples::splash {
 namespace {
 
-double domain_length(const GrowthOptions& o) { return o.lambda * std::max(1.0, std::ceil(o.min_length / o.lambda - 1e-9)); }
+double domain_length(const GrowthOptions& o) {
+    return o.lambda * std::max(1.0, std::ceil(o.min_length / o.lambda - 1e-9));
+}
 
 void check(const GrowthOptions& o) {
-    if (!(o.lambda > 0) || !std::isfinite(o.lambda)) throw InputError("--lambda", "--lambda must be a finite wavelength > 0 (d)");
-    if (o.members < 2 || o.members > 100000) throw InputError("--members", "--members must lie in [2, 100000] (standard errors need two)");
+    if (!(o.lambda > 0) || !std::isfinite(o.lambda))
+        throw InputError("--lambda", "--lambda must be a finite wavelength > 0 (d)");
+    if (o.members < 2 || o.members > 100000)
+        throw InputError("--members", "--members must lie in [2, 100000] (standard errors need two)");
     if (!(o.target_error >= 0) || !std::isfinite(o.target_error))
-        throw InputError("--target-error", "--target-error must be >= 0 (fraction of sigma_max; 0 = one round of --members)");
+        throw InputError("--target-error",
+                         "--target-error must be >= 0 (fraction of sigma_max; 0 = one round of --members)");
     if (o.max_members < o.members || o.max_members > 100000)
         throw InputError("--max-members", "--max-members must lie in [--members, 100000]");
-    if (!(o.slope > 0 && o.slope < 0.5)) throw InputError("--slope", "--slope (initial k A) must lie in (0, 0.5)");
-    if (!(o.duration >= 0) || !std::isfinite(o.duration)) throw InputError("--duration", "--duration must be >= 0 (d/phi0; 0 = automatic)");
+    if (!(o.slope > 0 && o.slope < 0.5))
+        throw InputError("--slope", "--slope (initial k A) must lie in (0, 0.5)");
+    if (!(o.duration >= 0) || !std::isfinite(o.duration))
+        throw InputError("--duration", "--duration must be >= 0 (d/phi0; 0 = automatic)");
     if (o.samples < 8) throw InputError("--samples", "--samples must be >= 8");
-    if (o.lambda < 4 * o.settings.resolution.dx) throw InputError("--lambda", "--lambda must span at least 4 lattice cells");
+    if (o.lambda < 4 * o.settings.resolution.dx)
+        throw InputError("--lambda", "--lambda must span at least 4 lattice cells");
 }
 
 }  // namespace
@@ -43,16 +51,20 @@ void check(const GrowthOptions& o) {
 double fastest_growth_rate(const TransportLaws& laws) {
     const dispersion::Summary s = dispersion::summarize(matching_theory(laws));
     if (!s.sigma_max || !(*s.sigma_max > 0))
-        throw InputError("--duration", "no unstable mode in the analytic relation to set the duration from; give --duration");
+        throw InputError(
+            "--duration",
+            "no unstable mode in the analytic relation to set the duration from; give --duration");
     return *s.sigma_max;
 }
 
 namespace {
 
 // sigma from the slope of ln|Z^|(t), c = -(d phase/dt)/k (least squares, GSL).
-void fit_growth(const std::vector<double>& t, const std::vector<double>& log_amp, const std::vector<double>& phase, double k,
-                MemberGrowth& out) {
-    if (t.size() < 4) throw InputError("--slope", "the mode left the linear regime before 4 samples; lower --slope or --duration");
+void fit_growth(const std::vector<double>& t, const std::vector<double>& log_amp,
+                const std::vector<double>& phase, double k, MemberGrowth& out) {
+    if (t.size() < 4)
+        throw InputError("--slope",
+                         "the mode left the linear regime before 4 samples; lower --slope or --duration");
     double c0, c1, cov00, cov01, cov11, sumsq;
     gsl_fit_linear(t.data(), 1, log_amp.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
     out.sigma = c1;
@@ -69,8 +81,8 @@ void start_mode(Automaton& a, double k, double amplitude) {
 
 }  // namespace
 
-MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std::uint32_t member, double duration,
-                         std::vector<std::pair<double, std::complex<double>>>* series) {
+MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std::uint32_t member,
+                         double duration, std::vector<std::pair<double, std::complex<double>>>* series) {
     Settings s = o.settings;
     s.length = domain_length(o);
     s.member = member;
@@ -89,7 +101,8 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
 
     // Events per sample: time advances q dx / L per landing.
     const double per_event = s.resolution.quantum * a.dx() / a.length();
-    const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(duration / o.samples / per_event)));
+    const auto chunk =
+        static_cast<std::uint64_t>(std::max(1.0, std::round(duration / o.samples / per_event)));
     std::vector<double> t, log_amp, phase;
     double last = std::arg(a.mode());
     const double start = std::abs(mode());
@@ -101,8 +114,12 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
         }
         const std::complex<double> z = mode();
         double ph = std::arg(z);
-        while (ph - last > M_PI) { ph -= 2 * M_PI; }
-        while (ph - last < -M_PI) { ph += 2 * M_PI; }
+        while (ph - last > M_PI) {
+            ph -= 2 * M_PI;
+        }
+        while (ph - last < -M_PI) {
+            ph += 2 * M_PI;
+        }
         last = ph;
         if (series) series->emplace_back(a.time(), z);
         out.final_slope = k * std::max(std::abs(a.mode()), b ? std::abs(b->mode()) : 0.0);
@@ -112,7 +129,7 @@ MemberGrowth grow_member(const TransportLaws& laws, const GrowthOptions& o, std:
             log_amp.push_back(std::log(std::abs(z)));
             phase.push_back(ph);
         }
-        if (out.final_slope * cot_n > o.max_nonlinearity) break;  // leaving the linear regime
+        if (out.final_slope * cot_n > o.max_nonlinearity) break;        // leaving the linear regime
         if (std::abs(z) < o.min_decay * start && t.size() >= 8) break;  // decayed into the noise
     }
     out.events = a.events() + (b ? b->events() : 0);
@@ -135,10 +152,13 @@ void plan(const TransportLaws& laws, const GrowthOptions& o, GrowthResult& r) {
     }
     r.duration = o.duration > 0 ? o.duration : 1.0 / sigma_max;
     // Landings per member: each advances the time by q dx / L.
-    const double events = 2.0 * r.duration * r.length / (o.settings.resolution.quantum * o.settings.resolution.dx);
+    const double events =
+        2.0 * r.duration * r.length / (o.settings.resolution.quantum * o.settings.resolution.dx);
     if (o.settings.resolution.quantum > 0 && o.settings.resolution.dx > 0 && !(events <= 1e14))
-        throw InputError("--duration", "--duration " + io::show_number(r.duration) + " d/phi0 is " + io::show_number(events) +
-                                           " landings per member: at most 1e14 (shorten it or coarsen --quantum)");
+        throw InputError("--duration",
+                         "--duration " + io::show_number(r.duration) + " d/phi0 is " +
+                             io::show_number(events) +
+                             " landings per member: at most 1e14 (shorten it or coarsen --quantum)");
     r.amplitude = o.slope * o.lambda / (2 * M_PI);
     r.target = o.target_error * sigma_max;
 }
@@ -206,7 +226,8 @@ public:
 private:
     void record(int i, const MemberGrowth& m, int end) {
         char text[160];
-        std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope, static_cast<unsigned long long>(m.events));
+        std::snprintf(text, sizeof text, "%a,%a,%a,%llu", m.sigma, m.c, m.final_slope,
+                      static_cast<unsigned long long>(m.events));
         std::lock_guard<std::mutex> g(lock_);
         r_.members[i] = m;
         done_[i] = 1;
@@ -215,7 +236,8 @@ private:
         events_run_ += m.events;
         if (!o_.progress) return;
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-        std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished_, end, events_run_ * 1e-6 / std::max(secs, 1e-9),
+        std::fprintf(stderr, "splash: %d/%d members, %.2f Mevents/s, ETA %.0f s\n", finished_, end,
+                     events_run_ * 1e-6 / std::max(secs, 1e-9),
                      secs / std::max(1, finished_) * (end - finished_));
     }
 
@@ -248,7 +270,8 @@ GrowthResult measure_growth(const TransportLaws& laws, const GrowthOptions& o) {
         r.target_reached = r.target > 0 && r.sigma_err <= r.target;
         if (r.target == 0 || r.target_reached || n >= o.max_members) break;
         if (o.progress)
-            std::fprintf(stderr, "splash: sigma_err %.2g > target %.2g after %d members: another round\n", r.sigma_err, r.target, n);
+            std::fprintf(stderr, "splash: sigma_err %.2g > target %.2g after %d members: another round\n",
+                         r.sigma_err, r.target, n);
     }
     r.members.resize(n);
     journal.remove();

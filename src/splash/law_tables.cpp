@@ -34,7 +34,8 @@ HopGrid hop_grid(const TransportLaws& laws) {
         g.l[i] = g.lo * std::exp(step * i);
         const double w = laws.hop_length_pdf(g.l[i]) * g.l[i];
         if (i == 0) {
-            const double b = 1.0 + std::log(laws.hop_length_pdf(g.l[0]) / laws.hop_length_pdf(2 * g.l[0])) / std::log(0.5);
+            const double b =
+                1.0 + std::log(laws.hop_length_pdf(g.l[0]) / laws.hop_length_pdf(2 * g.l[0])) / std::log(0.5);
             g.cdf[0] = g.from_zero && b > 0 ? w / b : 0.0;
         } else {
             g.cdf[i] = g.cdf[i - 1] + 0.5 * step * (w + prev);
@@ -43,7 +44,9 @@ HopGrid hop_grid(const TransportLaws& laws) {
     }
     g.ccdf.assign(n, 0.0);
     for (int i = n - 2; i >= 0; --i)
-        g.ccdf[i] = g.ccdf[i + 1] + 0.5 * step * (laws.hop_length_pdf(g.l[i]) * g.l[i] + laws.hop_length_pdf(g.l[i + 1]) * g.l[i + 1]);
+        g.ccdf[i] = g.ccdf[i + 1] +
+                    0.5 * step *
+                        (laws.hop_length_pdf(g.l[i]) * g.l[i] + laws.hop_length_pdf(g.l[i + 1]) * g.l[i + 1]);
     const double total = g.cdf.back();
     for (double& c : g.ccdf) c /= total;
     for (double& c : g.cdf) c /= total;
@@ -73,7 +76,8 @@ std::vector<Hop> quantile_table(const HopGrid& g, const TransportLaws& laws, int
 
 // Tail: l where ccdf = e^-v at nodes uniform in v, linear in ln ccdf between grid points (an
 // exponential tail is).
-std::vector<Hop> tail_table(const HopGrid& g, const TransportLaws& laws, int nodes, double v0, double inv_dv) {
+std::vector<Hop> tail_table(const HopGrid& g, const TransportLaws& laws, int nodes, double v0,
+                            double inv_dv) {
     std::vector<Hop> tail(nodes);
     const auto& l = g.l;
     const auto& ccdf = g.ccdf;
@@ -95,7 +99,8 @@ std::vector<Hop> tail_table(const HopGrid& g, const TransportLaws& laws, int nod
 
 }  // namespace
 
-LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid) : quantiles_(quantiles), grid_(grid) {
+LawTables::LawTables(const TransportLaws& laws, int quantiles, int grid)
+    : quantiles_(quantiles), grid_(grid) {
     lag_ = laws.lag_shape();
     const HopGrid g = hop_grid(laws);
     hops_ = quantile_table(g, laws, quantiles_);

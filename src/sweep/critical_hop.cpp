@@ -18,12 +18,15 @@ struct Data {
 };
 
 // Parameters: A, ln <l>_c, and gamma when free.
-double exponent_of(const gsl_vector* p, const Data& d) { return d.exponent_free ? gsl_vector_get(p, 2) : d.fixed_exponent; }
+double exponent_of(const gsl_vector* p, const Data& d) {
+    return d.exponent_free ? gsl_vector_get(p, 2) : d.fixed_exponent;
+}
 
 int residuals(const gsl_vector* p, void* data, gsl_vector* f) {
     const auto& d = *static_cast<Data*>(data);
     const double A = gsl_vector_get(p, 0), y = gsl_vector_get(p, 1), g = exponent_of(p, d);
-    for (std::size_t i = 0; i < d.x.size(); ++i) gsl_vector_set(f, i, A * std::expm1(g * (d.x[i] - y)) - d.c[i]);
+    for (std::size_t i = 0; i < d.x.size(); ++i)
+        gsl_vector_set(f, i, A * std::expm1(g * (d.x[i] - y)) - d.c[i]);
     return GSL_SUCCESS;
 }
 
@@ -64,7 +67,8 @@ std::optional<PowerLawFit> fit(Data d, double lc_guess) {
     gsl_vector_view p0 = gsl_vector_view_array(start.data(), np);
     gsl_multifit_nlinear_init(&p0.vector, &fdf, w.get());
     int info = 0;
-    if (gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w.get()) != GSL_SUCCESS)
+    if (gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w.get()) !=
+        GSL_SUCCESS)
         return std::nullopt;
     const gsl_vector* p = gsl_multifit_nlinear_position(w.get());
     PowerLawFit out;
@@ -80,7 +84,8 @@ std::optional<PowerLawFit> fit(Data d, double lc_guess) {
 
 }  // namespace
 
-CriticalHop find_critical_hop(const std::vector<double>& mean_hop, const std::vector<double>& speed, double fixed_exponent) {
+CriticalHop find_critical_hop(const std::vector<double>& mean_hop, const std::vector<double>& speed,
+                              double fixed_exponent) {
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < mean_hop.size(); ++i)
         if (std::isfinite(mean_hop[i]) && mean_hop[i] > 0 && std::isfinite(speed[i])) order.push_back(i);

@@ -8,7 +8,8 @@
 
 namespace ripples::sweep {
 namespace {
-const std::vector<std::string> kColumns = {"mean_hop", "lambda_max", "sigma_max", "c_at_lambda_max", "lambda_marginal", "eps_theta"};
+const std::vector<std::string> kColumns = {"mean_hop",        "lambda_max",      "sigma_max",
+                                           "c_at_lambda_max", "lambda_marginal", "eps_theta"};
 double value(std::optional<double> x) { return x ? *x : NAN; }
 
 // Vertex of the parabola through (x_i, y_i), i = 0..2, and its value; c interpolated at it.
@@ -17,7 +18,8 @@ struct Peak {
 };
 Peak parabola(const double x[3], const double y[3], const double c[3]) {
     // Lagrange form; vertex from the derivative.
-    const double d0 = (x[0] - x[1]) * (x[0] - x[2]), d1 = (x[1] - x[0]) * (x[1] - x[2]), d2 = (x[2] - x[0]) * (x[2] - x[1]);
+    const double d0 = (x[0] - x[1]) * (x[0] - x[2]), d1 = (x[1] - x[0]) * (x[1] - x[2]),
+                 d2 = (x[2] - x[0]) * (x[2] - x[1]);
     const double a = y[0] / d0 + y[1] / d1 + y[2] / d2;
     const double b = -(y[0] * (x[1] + x[2]) / d0 + y[1] * (x[0] + x[2]) / d1 + y[2] * (x[0] + x[1]) / d2);
     const double e = y[0] * x[1] * x[2] / d0 + y[1] * x[0] * x[2] / d1 + y[2] * x[0] * x[1] / d2;
@@ -26,10 +28,12 @@ Peak parabola(const double x[3], const double y[3], const double c[3]) {
     p.x = -b / (2 * a);
     p.y = e - b * b / (4 * a);
     auto lagrange = [&](const double v[3], double t) {
-        return v[0] * (t - x[1]) * (t - x[2]) / d0 + v[1] * (t - x[0]) * (t - x[2]) / d1 + v[2] * (t - x[0]) * (t - x[1]) / d2;
+        return v[0] * (t - x[1]) * (t - x[2]) / d0 + v[1] * (t - x[0]) * (t - x[2]) / d1 +
+               v[2] * (t - x[0]) * (t - x[1]) / d2;
     };
     p.c = lagrange(c, p.x);
-    if (y[0] < 0 && y[1] > 0) p.root = x[0] + (x[1] - x[0]) * y[0] / (y[0] - y[1]);  // shortest unstable, bracketed
+    if (y[0] < 0 && y[1] > 0)
+        p.root = x[0] + (x[1] - x[0]) * y[0] / (y[0] - y[1]);  // shortest unstable, bracketed
     return p;
 }
 }  // namespace
@@ -40,8 +44,12 @@ EngineSpec analytic_engine(io::LawsForm form, dispersion::Options options, dispe
     e.evaluate = [=](const io::Params& p, std::size_t) {
         const dispersion::DispersionRelation rel(p.laws(form), options);
         const dispersion::Summary s = dispersion::summarize(rel, range);
-        return std::vector<double>{s.mean_hop, value(s.lambda_max), value(s.sigma_max), value(s.c_at_lambda_max),
-                                   value(s.lambda_marginal), s.eps_theta};
+        return std::vector<double>{s.mean_hop,
+                                   value(s.lambda_max),
+                                   value(s.sigma_max),
+                                   value(s.c_at_lambda_max),
+                                   value(s.lambda_marginal),
+                                   s.eps_theta};
     };
     return e;
 }
@@ -49,11 +57,13 @@ EngineSpec analytic_engine(io::LawsForm form, dispersion::Options options, dispe
 EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
     EngineSpec e;
     e.columns = kColumns;
-    for (const char* c : {"lambda_max_err", "sigma_max_err", "c_at_lambda_max_err", "lambda_marginal_err"}) e.columns.push_back(c);
+    for (const char* c : {"lambda_max_err", "sigma_max_err", "c_at_lambda_max_err", "lambda_marginal_err"})
+        e.columns.push_back(c);
     e.evaluate = [=](const io::Params& p, std::size_t index) {
         const TransportLaws laws = p.laws(form);
         const dispersion::Summary guide = dispersion::summarize(splash::matching_theory(laws));
-        std::vector<double> out{laws.moments().mean_hop, NAN, NAN, NAN, NAN, laws.moments().eps_theta, NAN, NAN, NAN, NAN};
+        std::vector<double> out{laws.moments().mean_hop,  NAN, NAN, NAN, NAN,
+                                laws.moments().eps_theta, NAN, NAN, NAN, NAN};
         if (!guide.lambda_max) return out;
         double x[3], s[3], se[3], c[3], ce[3];
         const double factors[3] = {0.7, 1.0, 1.4};
@@ -65,7 +75,8 @@ EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
             g.target_error = 0;  // a fixed ensemble per point: sweep costs stay predictable
             g.slope = o.slope;
             g.settings = o.settings;
-            g.settings.seed = o.settings.seed ^ (0x9E3779B97F4A7C15ull * (index + 1)) ^ (std::uint64_t(j) << 56);
+            g.settings.seed =
+                o.settings.seed ^ (0x9E3779B97F4A7C15ull * (index + 1)) ^ (std::uint64_t(j) << 56);
             g.threads = 1;  // the sweep runner parallelises over points
             const splash::GrowthResult r = splash::measure_growth(laws, g);
             x[j] = std::log(g.lambda);
@@ -101,7 +112,9 @@ EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
                 }
         }
         for (int k = 0; k < 4; ++k)
-            out[6 + k] = n[k] > 10 ? std::sqrt(std::max(0.0, acc2[k] / n[k] - (acc[k] / n[k]) * (acc[k] / n[k]))) : NAN;
+            out[6 + k] = n[k] > 10
+                             ? std::sqrt(std::max(0.0, acc2[k] / n[k] - (acc[k] / n[k]) * (acc[k] / n[k])))
+                             : NAN;
         return out;
     };
     return e;

@@ -19,7 +19,8 @@ std::vector<double> Axis::values() const {
 
 Axis parse_axis(const std::string& spec) {
     const auto fail = [&](const std::string& why) -> Axis {
-        throw InputError("--vary", "--vary " + spec + ": " + why + " (form KEY=START:STOP[:log]:N, e.g. transport.mu=20:5000:log:40)");
+        throw InputError("--vary", "--vary " + spec + ": " + why +
+                                       " (form KEY=START:STOP[:log]:N, e.g. transport.mu=20:5000:log:40)");
     };
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0) return fail("no KEY=");
@@ -37,7 +38,8 @@ Axis parse_axis(const std::string& spec) {
     auto number = [&](const std::string& s, const char* what) {
         char* end = nullptr;
         const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || !std::isfinite(v)) fail(std::string(what) + " '" + s + "' is not a finite number");
+        if (s.empty() || *end != '\0' || !std::isfinite(v))
+            fail(std::string(what) + " '" + s + "' is not a finite number");
         return v;
     };
     a.start = number(parts[0], "START");

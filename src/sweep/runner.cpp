@@ -54,19 +54,25 @@ void validate_points(const Grid& grid, const io::Params& base, const RunOptions&
         } catch (const InputError& e) {
             std::string where;
             const auto c = grid.coordinates(i);
-            for (std::size_t j = 0; j < c.size(); ++j) where += (j ? ", " : "") + grid.axes()[j].key + "=" + csv_number(c[j]);
+            for (std::size_t j = 0; j < c.size(); ++j)
+                where += (j ? ", " : "") + grid.axes()[j].key + "=" + csv_number(c[j]);
             throw InputError("sweep point " + std::to_string(i) + " (" + where + "): " + e.what());
         }
     }
 }
 
 // One point's CSV row: its coordinates, then the engine's values.
-std::string row_text(const Grid& grid, const io::Params& base, const Engine& engine, std::size_t i, std::size_t result_columns) {
+std::string row_text(const Grid& grid, const io::Params& base, const Engine& engine, std::size_t i,
+                     std::size_t result_columns) {
     const std::vector<double> values = engine(point_params(grid, base, i), i);
-    if (values.size() != result_columns) throw std::logic_error("sweep engine returned the wrong number of values");
+    if (values.size() != result_columns)
+        throw std::logic_error("sweep engine returned the wrong number of values");
     std::string text;
     for (double c : grid.coordinates(i)) text += csv_number(c) + ",";
-    for (std::size_t j = 0; j < values.size(); ++j) text += (j ? "," : "") + csv_number(values[j]);
+    for (std::size_t j = 0; j < values.size(); ++j) {
+        if (j) text += ',';
+        text += csv_number(values[j]);
+    }
     return text;
 }
 
@@ -82,7 +88,8 @@ public:
         if (!on_ || !(now - last_ > std::chrono::seconds(1) || finished_ == mine_)) return;
         last_ = now;
         const double rate = fresh_ / std::max(std::chrono::duration<double>(now - t0_).count(), 1e-9);
-        std::fprintf(stderr, "sweep: %zu/%zu points, %.1f/s, ETA %.0f s\n", finished_, mine_, rate, (mine_ - finished_) / std::max(rate, 1e-9));
+        std::fprintf(stderr, "sweep: %zu/%zu points, %.1f/s, ETA %.0f s\n", finished_, mine_, rate,
+                     (mine_ - finished_) / std::max(rate, 1e-9));
     }
 
 private:
@@ -94,7 +101,8 @@ private:
 
 }  // namespace
 
-Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, const Engine& engine, const RunOptions& options) {
+Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, const Engine& engine,
+         const RunOptions& options) {
     const std::size_t n = grid.size();
     Rows rows;
     rows.text.assign(n, "");
@@ -111,7 +119,8 @@ Rows run(const Grid& grid, const io::Params& base, std::size_t result_columns, c
             done[i] = 1;
             ++resumed;
         }
-    if (resumed && options.progress) std::cerr << "sweep: resumed " << resumed << " points from " << options.checkpoint << "\n";
+    if (resumed && options.progress)
+        std::cerr << "sweep: resumed " << resumed << " points from " << options.checkpoint << "\n";
 
     std::mutex lock;
     std::atomic<std::size_t> next{0};

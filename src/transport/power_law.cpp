@@ -35,7 +35,8 @@ public:
                          m.eps_theta})
             if (!std::isfinite(v) || v < 0)
                 throw InputError("transport", "transport: the moments of these power laws overflow (mu = " +
-                                                  io::show_number(p_.mu) + ", exponents too large); use smaller mu or exponents");
+                                                  io::show_number(p_.mu) +
+                                                  ", exponents too large); use smaller mu or exponents");
     }
 
     double P0(double l) const override {
@@ -53,25 +54,36 @@ public:
     const PowerLawTransport* power_law() const override { return &p_; }
 
     // \int_{l_min}^inf l^{a-1} e^{-l/mu} dl = mu^a Gamma(a, l_min/mu). Not GSL's gamma_inc: for
-    // a < 0 it is off by up to ~4e-4 relative at small x (measured against quadrature, tests/unit/test_power_moment).
+    // a < 0 it is off by up to ~4e-4 relative at small x (measured against quadrature,
+    // tests/unit/test_power_moment).
     double moment(double a) const { return math::power_moment(a, 1.0 / p_.mu, p_.l_min).real(); }
 
 private:
     void validate() const {
-        const struct { const char* key; double v; } all[] = {
-            {"transport.mu", p_.mu},           {"transport.alpha", p_.alpha},
-            {"transport.l_min", p_.l_min},     {"transport.gamma_n", p_.gamma_n},
-            {"transport.gamma_eps", p_.gamma_eps}, {"transport.eps_1d", p_.eps_1d},
-            {"transport.gamma_theta", p_.gamma_theta}, {"transport.cot_theta_1d", p_.cot_theta_1d}};
+        const struct {
+            const char* key;
+            double v;
+        } all[] = {{"transport.mu", p_.mu},
+                   {"transport.alpha", p_.alpha},
+                   {"transport.l_min", p_.l_min},
+                   {"transport.gamma_n", p_.gamma_n},
+                   {"transport.gamma_eps", p_.gamma_eps},
+                   {"transport.eps_1d", p_.eps_1d},
+                   {"transport.gamma_theta", p_.gamma_theta},
+                   {"transport.cot_theta_1d", p_.cot_theta_1d}};
         for (const auto& e : all) require(std::isfinite(e.v), e.key, e.v, "must be a finite number");
-        require(p_.mu > 0 && p_.mu <= 1e7, "transport.mu", p_.mu, "the hop-length cut-off must be > 0 and at most 1e7 d");
+        require(p_.mu > 0 && p_.mu <= 1e7, "transport.mu", p_.mu,
+                "the hop-length cut-off must be > 0 and at most 1e7 d");
         require(p_.l_min >= 0, "transport.l_min", p_.l_min, "the shortest hop must be >= 0 (in d)");
-        require(p_.l_min < p_.mu * 700, "transport.l_min", p_.l_min, "must be far below 700 mu (no hops left)");
+        require(p_.l_min < p_.mu * 700, "transport.l_min", p_.l_min,
+                "must be far below 700 mu (no hops left)");
         require(p_.alpha > 0 || p_.l_min > 0, "transport.l_min", p_.l_min,
                 "must be > 0 when alpha <= 0 (alpha = " + io::show_number(p_.alpha) +
                     "): P0 ~ l^(alpha-1) is not normalisable at l -> 0; the paper uses l_min = 0.1");
-        require(p_.eps_1d >= 0 && p_.eps_1d <= 1e4, "transport.eps_1d", p_.eps_1d, "the mean lag at 1 d must lie in [0, 1e4] d (downwind)");
-        require(p_.cot_theta_1d > 0 && p_.cot_theta_1d <= 1e4, "transport.cot_theta_1d", p_.cot_theta_1d, "must be > 0 and at most 1e4");
+        require(p_.eps_1d >= 0 && p_.eps_1d <= 1e4, "transport.eps_1d", p_.eps_1d,
+                "the mean lag at 1 d must lie in [0, 1e4] d (downwind)");
+        require(p_.cot_theta_1d > 0 && p_.cot_theta_1d <= 1e4, "transport.cot_theta_1d", p_.cot_theta_1d,
+                "must be > 0 and at most 1e4");
         for (const auto& e : all)
             if (e.key != std::string("transport.mu") && e.key != std::string("transport.l_min") &&
                 e.key != std::string("transport.eps_1d") && e.key != std::string("transport.cot_theta_1d"))
@@ -79,19 +91,25 @@ private:
         if (p_.l_min > 0) return;
         // With l_min = 0 every moment \int l^{a-1} e^{-l/mu} dl needs a > 0 (Methods: the averages
         // of n_up, eps and cot theta, and the flux integrals of SI eq. Fup).
-        const struct { const char* what; double a; const char* key; } sums[] = {
+        const struct {
+            const char* what;
+            double a;
+            const char* key;
+        } sums[] = {
             {"<n_up> = <l^gamma_n>", p_.alpha + p_.gamma_n, "transport.gamma_n"},
             {"<eps>", p_.alpha + p_.gamma_eps, "transport.gamma_eps"},
             {"<cot theta>", p_.alpha + p_.gamma_theta, "transport.gamma_theta"},
             {"<cot theta>_n", p_.alpha + p_.gamma_n + p_.gamma_theta, "transport.gamma_theta"},
-            {"<eps cot theta>_n", p_.alpha + p_.gamma_n + p_.gamma_eps + p_.gamma_theta, "transport.gamma_eps"},
+            {"<eps cot theta>_n", p_.alpha + p_.gamma_n + p_.gamma_eps + p_.gamma_theta,
+             "transport.gamma_eps"},
             {"<eps n_up>", p_.alpha + p_.gamma_n + p_.gamma_eps, "transport.gamma_eps"},
         };
         for (const auto& s : sums)
             if (!(s.a > 0))
-                throw InputError(s.key, std::string(s.key) + ": with l_min = 0 the moment " + s.what +
-                                            " diverges at l -> 0 (alpha + exponents = " + io::show_number(s.a) +
-                                            " must be > 0); raise the exponents or set l_min > 0");
+                throw InputError(s.key,
+                                 std::string(s.key) + ": with l_min = 0 the moment " + s.what +
+                                     " diverges at l -> 0 (alpha + exponents = " + io::show_number(s.a) +
+                                     " must be > 0); raise the exponents or set l_min > 0");
     }
 
     PowerLawTransport p_;

@@ -22,7 +22,8 @@ namespace {
 class Column {
 public:
     Column(const std::vector<double>& log_l, const std::vector<double>& values)
-        : log_l_(log_l), log_values_(std::all_of(values.begin(), values.end(), [](double v) { return v > 0; })) {
+        : log_l_(log_l),
+          log_values_(std::all_of(values.begin(), values.end(), [](double v) { return v > 0; })) {
         y_.resize(values.size());
         for (std::size_t i = 0; i < values.size(); ++i) y_[i] = log_values_ ? std::log(values[i]) : values[i];
         interp_.reset(gsl_interp_alloc(gsl_interp_steffen, y_.size()));
@@ -57,28 +58,37 @@ void check_column(const std::vector<double>& v, std::size_t n, const std::string
                                   std::to_string(n) + "; every column needs one value per hop length");
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(v[i]) || !ok(v[i]))
-            throw InputError(key, key + "[" + std::to_string(i) + "] = " + io::show_number(v[i]) + ": " + allowed);
+            throw InputError(key,
+                             key + "[" + std::to_string(i) + "] = " + io::show_number(v[i]) + ": " + allowed);
 }
 
 class TabulatedForm final : public TransportLaws::Form {
 public:
     explicit TabulatedForm(const TransportTable& t) : t_(t) {
         const std::size_t n = t_.l.size();
-        if (n < 3) throw InputError("table.l", "table.l: " + std::to_string(n) + " hop lengths; need at least 3");
+        if (n < 3)
+            throw InputError("table.l", "table.l: " + std::to_string(n) + " hop lengths; need at least 3");
         for (std::size_t i = 0; i < n; ++i) {
             if (!std::isfinite(t_.l[i]) || t_.l[i] <= 0)
-                throw InputError("table.l", "table.l[" + std::to_string(i) + "] = " + io::show_number(t_.l[i]) +
+                throw InputError("table.l", "table.l[" + std::to_string(i) +
+                                                "] = " + io::show_number(t_.l[i]) +
                                                 ": hop lengths must be finite and > 0 (in d)");
             if (i > 0 && !(t_.l[i] > t_.l[i - 1]))
-                throw InputError("table.l", "table.l[" + std::to_string(i) + "] = " + io::show_number(t_.l[i]) +
+                throw InputError("table.l", "table.l[" + std::to_string(i) +
+                                                "] = " + io::show_number(t_.l[i]) +
                                                 ": hop lengths must be strictly increasing");
         }
-        check_column(t_.P0, n, "table.P0", [](double v) { return v >= 0; }, "must be >= 0");
-        check_column(t_.n_up, n, "table.n_up", [](double v) { return v >= 0; }, "must be >= 0");
-        check_column(t_.eps, n, "table.eps", [](double) { return true; }, "must be finite (in d)");
-        check_column(t_.cot_theta, n, "table.cot_theta", [](double v) { return v > 0; }, "must be > 0");
+        check_column(
+            t_.P0, n, "table.P0", [](double v) { return v >= 0; }, "must be >= 0");
+        check_column(
+            t_.n_up, n, "table.n_up", [](double v) { return v >= 0; }, "must be >= 0");
+        check_column(
+            t_.eps, n, "table.eps", [](double) { return true; }, "must be finite (in d)");
+        check_column(
+            t_.cot_theta, n, "table.cot_theta", [](double v) { return v > 0; }, "must be > 0");
         if (!t_.count.empty())
-            check_column(t_.count, n, "table.count", [](double v) { return v >= 0; }, "must be >= 0");
+            check_column(
+                t_.count, n, "table.count", [](double v) { return v >= 0; }, "must be >= 0");
 
         log_l_.resize(n);
         for (std::size_t i = 0; i < n; ++i) log_l_[i] = std::log(t_.l[i]);
@@ -90,7 +100,8 @@ public:
         p0_scale_ = 1.0;
         n_scale_ = 1.0;
         const double mass = integrate([this](double l) { return P0(l); });
-        if (!(mass > 0)) throw InputError("table.P0", "table.P0: all zero; the hop-length distribution needs mass");
+        if (!(mass > 0))
+            throw InputError("table.P0", "table.P0: all zero; the hop-length distribution needs mass");
         p0_scale_ = 1.0 / mass;
         const double mean_n = integrate([this](double l) { return P0(l) * n_up(l); });
         if (!(mean_n > 0))
@@ -127,7 +138,9 @@ private:
         std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)> table(
             gsl_integration_glfixed_table_alloc(10), &gsl_integration_glfixed_table_free);
         gsl_function F;
-        F.function = [](double x, void* p) { return (*static_cast<const std::function<double(double)>*>(p))(x); };
+        F.function = [](double x, void* p) {
+            return (*static_cast<const std::function<double(double)>*>(p))(x);
+        };
         F.params = const_cast<std::function<double(double)>*>(&f);
         double sum = 0;
         for (std::size_t i = 0; i + 1 < t_.l.size(); ++i)

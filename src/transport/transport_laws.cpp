@@ -8,8 +8,10 @@ namespace ripples {
 
 std::string to_string(LagShape s) {
     switch (s) {
-        case LagShape::exponential: return "exponential";
-        case LagShape::fixed: return "fixed";
+        case LagShape::exponential:
+            return "exponential";
+        case LagShape::fixed:
+            return "fixed";
     }
     return "?";
 }

@@ -94,7 +94,8 @@ TEST(DemMode, FrozenBedGivesTheImposedMode) {
     const ripples::io::SpaceTime surface = ripples::io::read_spacetime(o.out + "/surface.nc");
     const int n = 4;
     const auto series = mode_series(surface, n);
-    EXPECT_NEAR(std::abs(series.mode.back() - zk), 0.0, 1e-5 * std::abs(zk)) << "mode.csv and surface.nc disagree";
+    EXPECT_NEAR(std::abs(series.mode.back() - zk), 0.0, 1e-5 * std::abs(zk))
+        << "mode.csv and surface.nc disagree";
     double noise = 0;
     int count = 0;
     for (int m : {1, 2, 3, 5, 6, 7, 9, 10, 11}) {

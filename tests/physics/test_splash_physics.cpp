@@ -19,7 +19,8 @@ TransportLaws planet(const std::string& name) {
     return io::load_params(std::string(RIPPLES_SOURCE_DIR) + "/params/" + name).laws();
 }
 dispersion::Mode theory(const TransportLaws& laws, double lambda) {
-    return dispersion::DispersionRelation(laws, {.lag = dispersion::LagModel::exponential}).at_wavelength(lambda);
+    return dispersion::DispersionRelation(laws, {.lag = dispersion::LagModel::exponential})
+        .at_wavelength(lambda);
 }
 }  // namespace
 
@@ -32,12 +33,14 @@ TEST(SplashPhysics, FrozenBedFluxModulationsMatchTheory) {
         s.length = 1000;
         const auto f = splash::measure_flux_modulation(laws, s, 250, 0.04, 40'000'000);
         const auto m = theory(laws, 250);
-        EXPECT_LT(f.flux_down_err, 0.01 * std::abs(m.flux_down)) << name << ": the test must resolve 3 % at 3 standard errors";
+        EXPECT_LT(f.flux_down_err, 0.01 * std::abs(m.flux_down))
+            << name << ": the test must resolve 3 % at 3 standard errors";
         EXPECT_LT(f.flux_up_err, 0.01 * std::abs(m.flux_up)) << name;
         EXPECT_LT(std::abs(f.flux_down - m.flux_down), 3 * f.flux_down_err) << name;
         EXPECT_LT(std::abs(f.flux_up - m.flux_up), 3 * f.flux_up_err) << name;
         std::printf("%s: |dF_down| = %.2f, |dF_up| = %.2f standard errors\n", name,
-                    std::abs(f.flux_down - m.flux_down) / f.flux_down_err, std::abs(f.flux_up - m.flux_up) / f.flux_up_err);
+                    std::abs(f.flux_down - m.flux_down) / f.flux_down_err,
+                    std::abs(f.flux_up - m.flux_up) / f.flux_up_err);
     }
 }
 
@@ -53,8 +56,8 @@ TEST(SplashPhysics, RegulationDoesNotBiasTheModes) {
     const auto b = splash::measure_flux_modulation(laws, dense, 500, 0.02, 30'000'000);
     const double se = std::hypot(a.omega_err, b.omega_err);
     const auto omega_a = a.omega, omega_b = b.omega;
-    std::printf("Omega default %.4f%+.4fi, dense %.4f%+.4fi, combined standard error %.4f\n", omega_a.real(), omega_a.imag(),
-                omega_b.real(), omega_b.imag(), se);
+    std::printf("Omega default %.4f%+.4fi, dense %.4f%+.4fi, combined standard error %.4f\n", omega_a.real(),
+                omega_a.imag(), omega_b.real(), omega_b.imag(), se);
     EXPECT_LT(std::abs(omega_a - omega_b), 3 * se);
     // and both agree with SI eq. Omega(k)
     const auto m = theory(laws, 500);
@@ -75,7 +78,8 @@ TEST(SplashPhysics, GrowthRateAndSpeedMatchTheory) {
     o.duration = 250;
     const auto r = splash::measure_growth(laws, o);
     const auto m = theory(laws, 400);
-    std::printf("sigma %.4e +- %.1e (theory %.4e), c %+.4f +- %.4f (theory %+.4f)\n", r.sigma, r.sigma_err, m.sigma, r.c, r.c_err, m.c);
+    std::printf("sigma %.4e +- %.1e (theory %.4e), c %+.4f +- %.4f (theory %+.4f)\n", r.sigma, r.sigma_err,
+                m.sigma, r.c, r.c_err, m.c);
     EXPECT_LT(r.sigma_err, 0.1 / 3 * std::abs(m.sigma));
     EXPECT_LT(r.c_err, 0.3 / 3 * std::abs(m.c));
     EXPECT_LT(std::abs(r.sigma - m.sigma), 3 * r.sigma_err) << r.sigma << " vs " << m.sigma;

@@ -72,9 +72,12 @@ TEST(CalibrateLammps, CrossingsInterpolatedBetweenSnapshots) {
         const double heights[3] = {6.2, 9.2, 6.2};
         const double vy[3] = {2.0, 0.0, -2.0};
         for (int s = 0; s < 3; ++s) {
-            out << "ITEM: TIMESTEP\n" << s * 100 << "\nITEM: NUMBER OF ATOMS\n" << 241 << "\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 50\n-0.5 0.5\n"
+            out << "ITEM: TIMESTEP\n"
+                << s * 100 << "\nITEM: NUMBER OF ATOMS\n"
+                << 241 << "\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 50\n-0.5 0.5\n"
                 << "ITEM: ATOMS id type x y z vx vy vz radius\n";
-            for (int i = 0; i < 240; ++i) out << i + 1 << " 1 " << i % 40 + 0.5 << " " << i / 40 + 0.5 << " 0 0 0 0 0.5\n";
+            for (int i = 0; i < 240; ++i)
+                out << i + 1 << " 1 " << i % 40 + 0.5 << " " << i / 40 + 0.5 << " 0 0 0 0 0.5\n";
             out << "241 1 20.25 " << heights[s] << " 0 3 " << vy[s] << " 0 0.5\n";
         }
     }
@@ -99,12 +102,14 @@ TEST(CalibrateLammps, CrossingsInterpolatedBetweenSnapshots) {
 
 TEST(CalibrateLammps, MalformedDumpNamesTheLine) {
     const std::string path = ::testing::TempDir() + "ripples_bad.lammpstrj";
-    std::ofstream(path) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 50\n-0.5 0.5\nITEM: ATOMS id x y\n1 2 3\n";
+    std::ofstream(path) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff pp\n0 40\n0 "
+                           "50\n-0.5 0.5\nITEM: ATOMS id x y\n1 2 3\n";
     try {
         ripples::calibrate::read_lammps_dump(path, {});
         FAIL() << "no error";
     } catch (const ripples::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(":9: ITEM: ATOMS has no 'vx' column"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(":9: ITEM: ATOMS has no 'vx' column"), std::string::npos)
+            << e.what();
     }
     std::remove(path.c_str());
 }
@@ -196,7 +201,8 @@ TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
     calibrate::FitOptions exact = fo;
     exact.bootstrap = 0;
     const calibrate::Calibration truth = calibrate::calibrate(record, exact);
-    const calibrate::Calibration c = calibrate::calibrate(calibrate::measure(log, calibrate::LinkWindow{}), fo);
+    const calibrate::Calibration c =
+        calibrate::calibrate(calibrate::measure(log, calibrate::LinkWindow{}), fo);
     EXPECT_NEAR(c.fit.gamma_n, truth.fit.gamma_n, 3 * c.stderr_.gamma_n);
     EXPECT_NEAR(c.fit.gamma_eps, truth.fit.gamma_eps, 3 * c.stderr_.gamma_eps);
     EXPECT_NEAR(c.fit.eps_1d, truth.fit.eps_1d, 3 * c.stderr_.eps_1d);
@@ -245,7 +251,8 @@ TEST(Calibrate, BlockBootstrapWidensErrorsOfBurstyTransport) {
     so.ejection_delay = 1.0;
     so.burst_amplitude = 0.45;
     so.burst_time = 8;
-    const calibrate::Measurement m = calibrate::measure(calibrate::synthesize(laws, so), calibrate::LinkWindow{});
+    const calibrate::Measurement m =
+        calibrate::measure(calibrate::synthesize(laws, so), calibrate::LinkWindow{});
     calibrate::FitOptions fo;
     fo.bootstrap = 40;
     const calibrate::Calibration blocks = calibrate::calibrate(m, fo);
@@ -254,7 +261,8 @@ TEST(Calibrate, BlockBootstrapWidensErrorsOfBurstyTransport) {
     EXPECT_GT(blocks.rate_correlation_time, 1.0);
     EXPECT_GE(blocks.blocks, 20u);
     EXPECT_TRUE(blocks.block_time >= 4.0 * blocks.rate_correlation_time * (1 - 1e-9) || blocks.blocks <= 21)
-        << "block " << blocks.block_time << ", correlation time " << blocks.rate_correlation_time << ", " << blocks.blocks << " blocks";
+        << "block " << blocks.block_time << ", correlation time " << blocks.rate_correlation_time << ", "
+        << blocks.blocks << " blocks";
     EXPECT_GT(blocks.stderr_.alpha, 2.0 * single.stderr_.alpha);
     EXPECT_GT(blocks.stderr_.mu, 2.0 * single.stderr_.mu);
 }

@@ -34,33 +34,36 @@ double overlap(const Grains& g) {
 
 TEST(DemContact, BinaryCollisionRestitution) {
     for (bool portable : {true, false})
-    for (double e : {0.9, 0.5}) {
-        Simulation::use_portable_contacts(portable);  // both force passes (AVX-512 where the CPU has it)
-        SimulationConfig c = quiet_config();
-        c.contact.restitution = e;
-        Grains g;
-        g.add(20.0, 30.0, 0.5, Motion::awake);
-        g.add(21.2, 30.0, 0.45, Motion::awake);  // unequal sizes: the reduced mass matters
-        g.vx[0] = 1.0;
-        g.vx[1] = -1.0;
-        const double m0 = g.mass[0], m1 = g.mass[1];
-        c.time_step = c.contact.contact_time(m0 * m1 / (m0 + m1)) / 400;  // the law's restitution, not the integrator's error
-        Simulation sim(c, g);
-        bool touched = false;
-        for (int s = 0; s < 200000; ++s) {
-            sim.step();
-            if (overlap(sim.grains()) > 0) touched = true;
-            else if (touched) break;
+        for (double e : {0.9, 0.5}) {
+            Simulation::use_portable_contacts(portable);  // both force passes (AVX-512 where the CPU has it)
+            SimulationConfig c = quiet_config();
+            c.contact.restitution = e;
+            Grains g;
+            g.add(20.0, 30.0, 0.5, Motion::awake);
+            g.add(21.2, 30.0, 0.45, Motion::awake);  // unequal sizes: the reduced mass matters
+            g.vx[0] = 1.0;
+            g.vx[1] = -1.0;
+            const double m0 = g.mass[0], m1 = g.mass[1];
+            c.time_step = c.contact.contact_time(m0 * m1 / (m0 + m1)) /
+                          400;  // the law's restitution, not the integrator's error
+            Simulation sim(c, g);
+            bool touched = false;
+            for (int s = 0; s < 200000; ++s) {
+                sim.step();
+                if (overlap(sim.grains()) > 0)
+                    touched = true;
+                else if (touched)
+                    break;
+            }
+            ASSERT_TRUE(touched);
+            const Grains& a = sim.grains();
+            const double restitution = (a.vx[1] - a.vx[0]) / 2.0;
+            // The damping ratio is set for e_n without tension (Schwager & Poschel); with the dashpot
+            // allowed to pull, e = 0.5 would come out 0.44. Symplectic Euler at dt = t_c/400: 0.1 %.
+            EXPECT_NEAR(restitution, e, 0.005 * e) << "e_n = " << e << (portable ? " (portable passes)" : "");
+            // Momentum conserved exactly by the pair forces.
+            EXPECT_NEAR(a.mass[0] * a.vx[0] + a.mass[1] * a.vx[1], a.mass[0] - a.mass[1], 1e-9);
         }
-        ASSERT_TRUE(touched);
-        const Grains& a = sim.grains();
-        const double restitution = (a.vx[1] - a.vx[0]) / 2.0;
-        // The damping ratio is set for e_n without tension (Schwager & Poschel); with the dashpot
-        // allowed to pull, e = 0.5 would come out 0.44. Symplectic Euler at dt = t_c/400: 0.1 %.
-        EXPECT_NEAR(restitution, e, 0.005 * e) << "e_n = " << e << (portable ? " (portable passes)" : "");
-        // Momentum conserved exactly by the pair forces.
-        EXPECT_NEAR(a.mass[0] * a.vx[0] + a.mass[1] * a.vx[1], a.mass[0] - a.mass[1], 1e-9);
-    }
     Simulation::use_portable_contacts(false);
 }
 
@@ -115,7 +118,9 @@ TEST(DemDrag, FallingGrainReachesTerminalVelocity) {
     const double m = std::numbers::pi / 6.0;
     // Terminal speed: drag_coefficient(v) v = m g' (Brent root).
     gsl_function f;
-    struct P { double rho, nu, w; } p{k.fluid_density(), k.viscosity(), m * k.reduced_gravity()};
+    struct P {
+        double rho, nu, w;
+    } p{k.fluid_density(), k.viscosity(), m * k.reduced_gravity()};
     f.function = [](double v, void* q) {
         const auto* pp = static_cast<const P*>(q);
         return drag_coefficient(pp->rho, pp->nu, 1.0, v) * v - pp->w;
@@ -125,7 +130,9 @@ TEST(DemDrag, FallingGrainReachesTerminalVelocity) {
     gsl_root_fsolver_set(s, &f, 1e-6, 1e3);
     for (int it = 0; it < 200; ++it) {
         gsl_root_fsolver_iterate(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-12) == GSL_SUCCESS) break;
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-12) ==
+            GSL_SUCCESS)
+            break;
     }
     const double terminal = gsl_root_fsolver_root(s);
     gsl_root_fsolver_free(s);
@@ -151,7 +158,8 @@ TEST(DemWind, ClearFluidProfileFollowsLawOfTheWall) {
     }
     // Fluid stress equals rho u*^2 everywhere in the steady clear-fluid state.
     const std::vector<double> tau = w.fluid_stress(0.0);
-    for (std::size_t k = 1; k < tau.size(); k += 97) EXPECT_NEAR(tau[k], c.top_stress(), 0.02 * c.top_stress()) << k;
+    for (std::size_t k = 1; k < tau.size(); k += 97)
+        EXPECT_NEAR(tau[k], c.top_stress(), 0.02 * c.top_stress()) << k;
 }
 
 TEST(DemWind, VanDriestClosureFromAnOriginInsideTheBed) {
@@ -174,12 +182,15 @@ TEST(DemWind, VanDriestClosureFromAnOriginInsideTheBed) {
     EXPECT_NEAR(w.at(surface - 1 + h1), us * us * h1 / nu, 0.03 * us * us * h1 / nu);
     EXPECT_GT(w.at(surface), 0.5 * us);
     const double z = surface - 1 + 400 * nu / us, dz = 0.5;
-    EXPECT_NEAR((z - surface + 1) * (w.at(z + dz) - w.at(z - dz)) / (2 * dz), us / von_karman, 0.03 * us / von_karman);
+    EXPECT_NEAR((z - surface + 1) * (w.at(z + dz) - w.at(z - dz)) / (2 * dz), us / von_karman,
+                0.03 * us / von_karman);
     const std::vector<double> tau = w.fluid_stress(surface);
-    for (std::size_t k = 60; k < tau.size(); k += 97) EXPECT_NEAR(tau[k], c.top_stress(), 0.02 * c.top_stress()) << k;
+    for (std::size_t k = 60; k < tau.size(); k += 97)
+        EXPECT_NEAR(tau[k], c.top_stress(), 0.02 * c.top_stress()) << k;
     // Far more mixing next to the bed than the local closure's (l grows from 0 as z^2 there).
     WindColumn local(c, 600, 0.05);
-    EXPECT_GT(l[static_cast<std::size_t>((surface + 1) / 0.05)], 2 * local.mixing_length(surface)[static_cast<std::size_t>((surface + 1) / 0.05)] + 1e-9);
+    EXPECT_GT(l[static_cast<std::size_t>((surface + 1) / 0.05)],
+              2 * local.mixing_length(surface)[static_cast<std::size_t>((surface + 1) / 0.05)] + 1e-9);
     EXPECT_THROW(mixing_length_from_string("prandtl"), ripples::InputError);
 }
 
@@ -195,7 +206,8 @@ TEST(DemWind, TimeSteppingConvergesToTheClearFluidProfile) {
         input += b.top;
         out += b.wall;
     }
-    for (std::size_t k = 0; k < w.cells(); k += 20) EXPECT_NEAR(w.velocity()[k], ref.velocity()[k], 0.01 * ref.velocity()[k] + 1e-9) << k;
+    for (std::size_t k = 0; k < w.cells(); k += 20)
+        EXPECT_NEAR(w.velocity()[k], ref.velocity()[k], 0.01 * ref.velocity()[k] + 1e-9) << k;
     EXPECT_NEAR(change, input - out, 1e-9 * input);  // the step's budget closes
 }
 
@@ -220,7 +232,6 @@ TEST(DemBed, SinusoidalBedAndInputChecks) {
     b.amplitude = 9;
     EXPECT_THROW(make_bed(b), ripples::InputError);
 }
-
 
 // The memory order the kernel relies on for locality: columns kBedColumn wide along x, bottom to
 // top within each; the fixed bottom grains are in their columns too.
@@ -268,8 +279,9 @@ TEST_F(DemTransport, MomentumAndMassBookkeepingClose) {
     EXPECT_GT(sim.budget().top, 0.0);
     const MomentumBudget& b = sim.budget();
     EXPECT_LT(std::abs(sim.momentum_imbalance()), 1e-9 * sim.budget().top + 1e-12)
-        << "grains " << sim.grain_momentum() - b.grains0 << " fluid " << sim.fluid_momentum_change() << " top " << b.top << " wall " << b.wall
-        << " fixed " << b.fixed << " resting " << b.resting << " slept " << b.slept << " drag " << b.drag_on_fluid;
+        << "grains " << sim.grain_momentum() - b.grains0 << " fluid " << sim.fluid_momentum_change()
+        << " top " << b.top << " wall " << b.wall << " fixed " << b.fixed << " resting " << b.resting
+        << " slept " << b.slept << " drag " << b.drag_on_fluid;
     // (That contacts carry momentum across a plane near the surface is checked in steady transport:
     // validation/dem_stress; here, with the bed at rest, the part is only defined and finite.)
     const std::vector<double> contact = sim.plane_contact_momentum();
@@ -322,7 +334,8 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
         EXPECT_GT(sim.budget().fixed + sim.budget().resting, 0.0);  // contacts with fixed or resting grains
         std::vector<char> state = sim.save();
         for (const auto& e : sim.crossings()) {  // the crossing test is left to the portable code
-            for (const double v : {static_cast<double>(e.grain), e.t, e.x, e.z, e.vx, e.vz, static_cast<double>(e.direction)}) {
+            for (const double v : {static_cast<double>(e.grain), e.t, e.x, e.z, e.vx, e.vz,
+                                   static_cast<double>(e.direction)}) {
                 const char* bytes = reinterpret_cast<const char*>(&v);
                 state.insert(state.end(), bytes, bytes + sizeof v);
             }
@@ -331,7 +344,8 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
         return std::pair{state, sim.budget().resting};
     };
     {  // a fresh bed, one thread, the resting rule's bookkeeping on (nothing comes to rest this soon)
-        const auto portable = transport(config(1), nullptr, 1500, true), avx512 = transport(config(1), nullptr, 1500, false);
+        const auto portable = transport(config(1), nullptr, 1500, true),
+                   avx512 = transport(config(1), nullptr, 1500, false);
         EXPECT_TRUE(portable.first == avx512.first);
     }
     // A bed settled at rest, two threads, only grains 2 d down resting (the depth test is left to
@@ -345,7 +359,8 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
     SimulationConfig c = config(2);
     c.sleep.sleep_depth = 2;
     c.sleep.sleep_time = 0.05;
-    const auto portable = transport(c, &settle.grains(), 0, true), avx512 = transport(c, &settle.grains(), 0, false);
+    const auto portable = transport(c, &settle.grains(), 0, true),
+               avx512 = transport(c, &settle.grains(), 0, false);
     EXPECT_GT(portable.second, 0.0);
     EXPECT_TRUE(portable.first == avx512.first);
 }
@@ -366,7 +381,8 @@ TEST(DemContact, ForceLawMatchesReferenceFile) {
         for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
         ASSERT_EQ(v.size(), 12u) << line;
         const PairForce f = contact_force(v[0], v[1], v[2], v[3], v[4], v[5], v[6], 7.1e5, v[7], 0.5);
-        for (auto [got, want] : {std::pair{f.fx, v[8]}, {f.fz, v[9]}, {f.torque_arm_force, v[10]}, {f.normal, v[11]}})
+        for (auto [got, want] :
+             {std::pair{f.fx, v[8]}, {f.fz, v[9]}, {f.torque_arm_force, v[10]}, {f.normal, v[11]}})
             EXPECT_NEAR(got, want, 1e-12 * (1 + std::abs(want))) << line;
         ++rows;
     }
@@ -486,12 +502,14 @@ TEST(DemWind, ColumnFollowsTheSurface) {
         const std::vector<double>& phi = sim.phi();
         // every grain inside the column, none below its floor (under the crests the shift is 2 d)
         double volume = 0, in_column = 0;
-        for (std::size_t i = 0; i < sim.grains().size(); ++i) volume += 4.0 / 3.0 * std::numbers::pi * std::pow(sim.grains().radius[i], 3);
+        for (std::size_t i = 0; i < sim.grains().size(); ++i)
+            volume += 4.0 / 3.0 * std::numbers::pi * std::pow(sim.grains().radius[i], 3);
         for (double p : phi) in_column += p * c.bed.length * sim.wind().dz();
         if (frame == WindFrame::surface) {  // (level: the fixed grains reach below z = 0)
             EXPECT_NEAR(in_column, volume, 1e-9 * volume);
         }
-        const double bulk = phi[static_cast<std::size_t>(3.0 / sim.wind().dz())];  // 3 d up: inside the bed everywhere
+        const double bulk =
+            phi[static_cast<std::size_t>(3.0 / sim.wind().dz())];  // 3 d up: inside the bed everywhere
         double lo = -1, hi = -1;  // the highest cells where phi still exceeds 90 % and 10 % of the bulk
         for (std::size_t k = 0; k < phi.size(); ++k) {
             if (phi[k] > 0.9 * bulk) lo = (k + 0.5) * sim.wind().dz();
@@ -500,7 +518,8 @@ TEST(DemWind, ColumnFollowsTheSurface) {
         return hi - lo;
     };
     const double follows = transition(WindFrame::surface), level = transition(WindFrame::level);
-    std::printf("phi from 90 %% to 10 %% of the bed's over %.2f d (surface frame), %.2f d (level)\n", follows, level);
+    std::printf("phi from 90 %% to 10 %% of the bed's over %.2f d (surface frame), %.2f d (level)\n", follows,
+                level);
     EXPECT_LT(follows, 2.0);
     EXPECT_GT(level, 3.0);
 }

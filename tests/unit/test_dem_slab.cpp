@@ -35,8 +35,9 @@ double uniform(double lo, double hi) {
 }
 
 struct Totals {
-    std::array<double, 3> momentum{}, angular{};  // angular momentum about the centre of mass, with the grains' spins
-    double energy = 0;                            // kinetic energy in the centre-of-mass frame
+    std::array<double, 3> momentum{},
+        angular{};      // angular momentum about the centre of mass, with the grains' spins
+    double energy = 0;  // kinetic energy in the centre-of-mass frame
 };
 // Uniform gravity changes neither the angular momentum about the centre of mass nor the energy
 // in its frame. Positions with y unwrapped from y_ref (the grains stay within half a period of it).
@@ -57,13 +58,16 @@ Totals totals(const Grains& g, double y_ref) {
     for (int c = 0; c < 3; ++c) centre[c] /= mass;
     for (std::size_t i = 0; i < g.size(); ++i) {
         const double p[3] = {r[i][0] - centre[0], r[i][1] - centre[1], r[i][2] - centre[2]};
-        const double v[3] = {g.vx[i] - t.momentum[0] / mass, g.vy[i] - t.momentum[1] / mass, g.vz[i] - t.momentum[2] / mass};
-        const double w[3] = {g.spin_x[i], -g.spin[i], g.spin_z[i]};  // right-handed (the plane's spin is -w_y)
+        const double v[3] = {g.vx[i] - t.momentum[0] / mass, g.vy[i] - t.momentum[1] / mass,
+                             g.vz[i] - t.momentum[2] / mass};
+        const double w[3] = {g.spin_x[i], -g.spin[i],
+                             g.spin_z[i]};  // right-handed (the plane's spin is -w_y)
         const double m = g.mass[i], I = g.inertia[i];
         t.angular[0] += m * (p[1] * v[2] - p[2] * v[1]) + I * w[0];
         t.angular[1] += m * (p[2] * v[0] - p[0] * v[2]) + I * w[1];
         t.angular[2] += m * (p[0] * v[1] - p[1] * v[0]) + I * w[2];
-        t.energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * I * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        t.energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+                    0.5 * I * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
     }
     return t;
 }
@@ -81,9 +85,12 @@ Grains collide(SimulationConfig c, Grains g) {
         const Grains& a = sim.grains();
         double dy = a.y[0] - a.y[1];
         dy -= kSlabWidth * std::round(dy / kSlabWidth);
-        const double d = std::sqrt((a.x[0] - a.x[1]) * (a.x[0] - a.x[1]) + dy * dy + (a.z[0] - a.z[1]) * (a.z[0] - a.z[1]));
-        if (d < a.radius[0] + a.radius[1]) touched = true;
-        else if (touched) return a;
+        const double d = std::sqrt((a.x[0] - a.x[1]) * (a.x[0] - a.x[1]) + dy * dy +
+                                   (a.z[0] - a.z[1]) * (a.z[0] - a.z[1]));
+        if (d < a.radius[0] + a.radius[1])
+            touched = true;
+        else if (touched)
+            return a;
     }
     ADD_FAILURE() << "the grains did not touch and part";
     return sim.grains();
@@ -96,7 +103,8 @@ TEST(SlabContact, ReducesToThePlaneLawInTheXZPlane) {
     for (int i = 0; i < 20000; ++i) {
         const double angle = uniform(0, 2 * std::numbers::pi), nx = std::cos(angle), nz = std::sin(angle);
         const double delta = uniform(0, 0.01), vrx = uniform(-30, 30), vrz = uniform(-30, 30);
-        const double ri = uniform(0.4, 0.6), rj = uniform(0.4, 0.6), wi = uniform(-10, 10), wj = uniform(-10, 10), gamma = uniform(1, 50);
+        const double ri = uniform(0.4, 0.6), rj = uniform(0.4, 0.6), wi = uniform(-10, 10),
+                     wj = uniform(-10, 10), gamma = uniform(1, 50);
         const PairForce p = contact_force(nx, nz, delta, vrx, vrz, ri * wi, rj * wj, 7.1e5, gamma, 0.5);
         const double n[3] = {nx, 0, nz}, vr[3] = {vrx, 0, vrz}, w3i[3] = {0, -wi, 0}, w3j[3] = {0, -wj, 0};
         const SlabPairForce s = contact_force_slab(n, delta, vr, ri, w3i, rj, w3j, 7.1e5, gamma, 0.5);
@@ -120,7 +128,8 @@ TEST(SlabContact, NoTensionCoulombCapAndTorqueAcrossTheNormal) {
         const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         for (double& c : n) c /= norm;
         const double vr[3] = {uniform(-30, 30), uniform(-30, 30), uniform(-30, 30)};
-        const double wi[3] = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)}, wj[3] = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)};
+        const double wi[3] = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)},
+                     wj[3] = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)};
         const double delta = uniform(0, 0.01), gamma = uniform(1, 50), ri = 0.5, rj = 0.55;
         const SlabPairForce f = contact_force_slab(n, delta, vr, ri, wi, rj, wj, 7.1e5, gamma, 0.5);
         ASSERT_GE(f.normal, 0.0);
@@ -132,10 +141,12 @@ TEST(SlabContact, NoTensionCoulombCapAndTorqueAcrossTheNormal) {
         capped += ft_size > 0.5 * f.normal * (1 - 1e-9) && f.normal > 0;
         // Slip of the contact points: friction opposes it.
         const double a[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
-        const double slip[3] = {vr[0] - (a[1] * n[2] - a[2] * n[1]), vr[1] - (a[2] * n[0] - a[0] * n[2]), vr[2] - (a[0] * n[1] - a[1] * n[0])};
+        const double slip[3] = {vr[0] - (a[1] * n[2] - a[2] * n[1]), vr[1] - (a[2] * n[0] - a[0] * n[2]),
+                                vr[2] - (a[0] * n[1] - a[1] * n[0])};
         EXPECT_LE(ft[0] * slip[0] + ft[1] * slip[1] + ft[2] * slip[2], 1e-9);
         EXPECT_NEAR(f.torque[0] * n[0] + f.torque[1] * n[1] + f.torque[2] * n[2], 0.0, 1e-9 * (1 + ft_size));
-        const double torque = std::sqrt(f.torque[0] * f.torque[0] + f.torque[1] * f.torque[1] + f.torque[2] * f.torque[2]);
+        const double torque =
+            std::sqrt(f.torque[0] * f.torque[0] + f.torque[1] * f.torque[1] + f.torque[2] * f.torque[2]);
         EXPECT_NEAR(torque, ri * ft_size, 1e-9 * (1 + ft_size));
     }
     EXPECT_GT(capped, 1000);  // the sample reaches sliding contacts
@@ -161,19 +172,24 @@ TEST(SlabContact, ObliqueCollisionConservesMomentumAndAngularMomentum) {
         const Totals before = totals(g, 0.5);
         const Grains a = collide(c, g);
         const Totals after = totals(a, 0.5);
-        for (int k = 0; k < 2; ++k) EXPECT_NEAR(after.momentum[k], before.momentum[k], 1e-12) << "component " << k;  // z: gravity
+        for (int k = 0; k < 2; ++k)
+            EXPECT_NEAR(after.momentum[k], before.momentum[k], 1e-12) << "component " << k;  // z: gravity
         const double scale = std::hypot(before.angular[0], before.angular[1], before.angular[2]);
         for (int k = 0; k < 3; ++k) {
             // Not to round-off: the torque's lever arm is the radius, not the distance to the contact
             // point, so the pair's torques miss delta n x F_t (delta ~ 1e-3 d here, 2e-4 of |L|).
-            EXPECT_NEAR(after.angular[k], before.angular[k], 2e-3 * scale) << "component " << k << ", e_n " << e;
+            EXPECT_NEAR(after.angular[k], before.angular[k], 2e-3 * scale)
+                << "component " << k << ", e_n " << e;
         }
         EXPECT_LT(after.energy, before.energy * (1 + 1e-4));
-        if (e == 1.0) EXPECT_NEAR(after.energy, before.energy, 2e-3 * before.energy);
-        else EXPECT_LT(after.energy, 0.99 * before.energy);
+        if (e == 1.0)
+            EXPECT_NEAR(after.energy, before.energy, 2e-3 * before.energy);
+        else
+            EXPECT_LT(after.energy, 0.99 * before.energy);
         EXPECT_GT(std::abs(a.vy[1]), 0.01);  // the cross-wind offset does deflect
         if (mu > 0) {
-            EXPECT_GT(std::abs(a.spin_x[0]) + std::abs(a.spin_z[1]), 0.01);  // friction spins them about x and z
+            EXPECT_GT(std::abs(a.spin_x[0]) + std::abs(a.spin_z[1]),
+                      0.01);  // friction spins them about x and z
         }
     }
 }
@@ -208,11 +224,13 @@ TEST(SlabContact, LargeGrainsTouchThroughTwoImages) {
     c.time_step = 1e-5;
     Grains g;
     g.add(20.0, 30.0, 0.55, Motion::awake, 0.0);
-    g.add(20.9, 30.0, 0.55, Motion::awake, 0.45);  // images at dy = -0.45 and +0.55: distances 1.006, 1.054 < 1.1
+    g.add(20.9, 30.0, 0.55, Motion::awake,
+          0.45);  // images at dy = -0.45 and +0.55: distances 1.006, 1.054 < 1.1
     Simulation sim(c, g);
     sim.step();
     const Grains& a = sim.grains();
-    const double n1 = 1.1 - std::sqrt(0.81 + 0.45 * 0.45), n2 = 1.1 - std::sqrt(0.81 + 0.55 * 0.55);  // overlaps
+    const double n1 = 1.1 - std::sqrt(0.81 + 0.45 * 0.45),
+                 n2 = 1.1 - std::sqrt(0.81 + 0.55 * 0.55);  // overlaps
     const double k = 2e5, dt = 1e-5, m = a.mass[0];
     // Grain 0 at rest: after one step its velocity is the spring forces only (no dashpot yet).
     const double fx = k * (n1 * -0.9 / std::sqrt(0.81 + 0.2025) + n2 * -0.9 / std::sqrt(0.81 + 0.3025));
@@ -242,9 +260,10 @@ TEST(SlabBed, SettlesInsideTheSlabWithoutDeepOverlaps) {
         yspread += (g.y[i] - 0.5) * (g.y[i] - 0.5);
     }
     EXPECT_LT(sim.max_overlap(), 0.03);
-    EXPECT_LT(speed, 0.05);                        // at rest
-    EXPECT_GT(yspread / loose, 0.5 / 12.0);        // spread over the width (uniform: 1/12)
-    // About 8-9 loose grains per d of bed for an 8 d deep bed (the paper's slab: about 10 with its fixed layer).
+    EXPECT_LT(speed, 0.05);                  // at rest
+    EXPECT_GT(yspread / loose, 0.5 / 12.0);  // spread over the width (uniform: 1/12)
+    // About 8-9 loose grains per d of bed for an 8 d deep bed (the paper's slab: about 10 with its fixed
+    // layer).
     EXPECT_GT(static_cast<double>(loose) / c.bed.length, 7.0);
     EXPECT_LT(static_cast<double>(loose) / c.bed.length, 10.0);
     EXPECT_LT(top, 12.0);

@@ -39,8 +39,10 @@ TEST(Dispersion, ClosedFormAgreesWithQuadrature) {
         for (double lambda : log_range(20, 1e4, 80)) {
             const auto a = closed.at_wavelength(lambda), b = quad.at_wavelength(lambda);
             const double scale = std::abs(a.omega_over_kphi);
-            EXPECT_LT(std::abs(a.omega_over_kphi - b.omega_over_kphi), 1e-6 * scale) << name << " lambda=" << lambda;
-            EXPECT_LT(std::abs(a.flux_up - b.flux_up), 1e-6 * std::abs(a.flux_up)) << name << " lambda=" << lambda;
+            EXPECT_LT(std::abs(a.omega_over_kphi - b.omega_over_kphi), 1e-6 * scale)
+                << name << " lambda=" << lambda;
+            EXPECT_LT(std::abs(a.flux_up - b.flux_up), 1e-6 * std::abs(a.flux_up))
+                << name << " lambda=" << lambda;
         }
     }
 }
@@ -48,16 +50,19 @@ TEST(Dispersion, ClosedFormAgreesWithQuadrature) {
 TEST(Dispersion, AutomaticMethodChoice) {
     const TransportLaws laws = planet("earth.toml");
     EXPECT_EQ(DispersionRelation(laws).method(), Method::closed_form);
-    EXPECT_EQ(DispersionRelation(laws, {.lag = dispersion::LagModel::exponential}).method(), Method::quadrature);
-    EXPECT_THROW(DispersionRelation(laws, {.lag = dispersion::LagModel::exponential, .method = Method::closed_form}),
-                 InputError);
+    EXPECT_EQ(DispersionRelation(laws, {.lag = dispersion::LagModel::exponential}).method(),
+              Method::quadrature);
+    EXPECT_THROW(
+        DispersionRelation(laws, {.lag = dispersion::LagModel::exponential, .method = Method::closed_form}),
+        InputError);
 }
 
 TEST(Dispersion, TablesSampledFromPowerLawsGiveTheSameRelation) {
     for (const char* name : {"earth.toml", "venus.toml"}) {
         const TransportLaws laws = planet(name);
         TransportTable t;
-        const double lo = std::max(laws.support_lower(), 1e-8), hi = laws.support_lower() + 45 * laws.decay_length();
+        const double lo = std::max(laws.support_lower(), 1e-8),
+                     hi = laws.support_lower() + 45 * laws.decay_length();
         for (double l : log_range(lo, hi, 200)) {
             t.l.push_back(l);
             t.P0.push_back(laws.hop_length_pdf(l));
@@ -87,7 +92,8 @@ TEST(Dispersion, ExactLagTransformsReduceToFirstOrderAtLongWaves) {
         const double ke2 = std::pow(2 * M_PI * 2 / lambda, 2);
         for (const auto* other : {&expo, &fixed}) {
             const auto b = other->at_wavelength(lambda);
-            EXPECT_LT(std::abs(a.omega_over_kphi - b.omega_over_kphi), 30 * ke2 * std::abs(a.omega_over_kphi)) << lambda;
+            EXPECT_LT(std::abs(a.omega_over_kphi - b.omega_over_kphi), 30 * ke2 * std::abs(a.omega_over_kphi))
+                << lambda;
         }
     }
 }
@@ -109,7 +115,8 @@ TEST(Dispersion, LocalLimit) {
         const double tol = 2 * far.k * l_mean;
         EXPECT_NEAR(far.c, -l_mean * slope / (l_n + eps_n), tol * std::abs(far.c)) << name;
         EXPECT_GT(far.sigma, 0) << name;
-        EXPECT_NEAR(far.sigma / (far.k * far.k), farther.sigma / (farther.k * farther.k), tol * far.sigma / (far.k * far.k))
+        EXPECT_NEAR(far.sigma / (far.k * far.k), farther.sigma / (farther.k * farther.k),
+                    tol * far.sigma / (far.k * far.k))
             << name;
     }
 }
@@ -118,7 +125,8 @@ TEST(Dispersion, LocalLimit) {
 TEST(Dispersion, SaltonReptonGrowsAtEveryWavelength) {
     for (const char* name : {"mars.toml", "earth.toml", "titan.toml", "venus.toml", "extended-data.toml"}) {
         const DispersionRelation sr(planet(name), {.model = dispersion::Model::salton_repton});
-        for (double lambda : log_range(1.0, 1e6, 200)) EXPECT_GT(sr.at_wavelength(lambda).sigma, 0) << name << " " << lambda;
+        for (double lambda : log_range(1.0, 1e6, 200))
+            EXPECT_GT(sr.at_wavelength(lambda).sigma, 0) << name << " " << lambda;
         EXPECT_FALSE(dispersion::summarize(sr).lambda_max.has_value()) << "no wavelength selection";
     }
 }
@@ -134,11 +142,12 @@ TEST(Dispersion, PlanetarySummaries) {
         EXPECT_LT(*s.lambda_max, 400) << kPlanets[i];
         ASSERT_TRUE(s.lambda_marginal.has_value());
         EXPECT_LT(*s.lambda_marginal, *s.lambda_max);
-        EXPECT_NEAR(DispersionRelation(planet(kPlanets[i])).at_wavelength(*s.lambda_marginal).sigma, 0.0, 1e-10);
+        EXPECT_NEAR(DispersionRelation(planet(kPlanets[i])).at_wavelength(*s.lambda_marginal).sigma, 0.0,
+                    1e-10);
         c[i] = *s.c_at_lambda_max;
     }
-    EXPECT_GT(c[0], 0);                          // Mars
-    EXPECT_LT(c[3], 0);                          // Venus
+    EXPECT_GT(c[0], 0);                               // Mars
+    EXPECT_LT(c[3], 0);                               // Venus
     EXPECT_LT(std::abs(c[2]), 0.3 * std::abs(c[0]));  // Titan: small next to Mars
 }
 
@@ -176,7 +185,8 @@ TEST(Dispersion, IntervalsArePercentilesOverReplicates) {
     auto at = [&](double gamma_n) {
         PowerLawTransport p = base;
         p.gamma_n = gamma_n;
-        return dispersion::summarize(DispersionRelation(TransportLaws::power_law(p, LagShape::exponential), options));
+        return dispersion::summarize(
+            DispersionRelation(TransportLaws::power_law(p, LagShape::exponential), options));
     };
     ASSERT_TRUE(iv.lambda_max && iv.sigma_max);
     EXPECT_EQ(iv.replicates, 101u);

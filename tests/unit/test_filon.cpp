@@ -48,7 +48,9 @@ TEST(FilonLegendre, BesselArrayAgreesWithSingleOrders) {
         double arr[10];
         gsl_sf_bessel_jl_array(9, x, arr);
         for (int l = 0; l < 10; ++l)
-            EXPECT_NEAR(arr[l], gsl_sf_bessel_jl(l, x), 1e-10 * std::max(1e-30, std::abs(gsl_sf_bessel_jl(1, x)))) << x;
+            EXPECT_NEAR(arr[l], gsl_sf_bessel_jl(l, x),
+                        1e-10 * std::max(1e-30, std::abs(gsl_sf_bessel_jl(1, x))))
+                << x;
     }
 }
 
@@ -59,7 +61,8 @@ TEST(FilonLegendre, TaylorAndBesselBranchesAgree) {
         for (double w : {0.0, 1e-3, 0.7, 1.5, 2.0, 3.3, 5.0}) {
             rule.oscillatory_weights(w, a.data());
             rule.bessel_weights(w, b.data());
-            for (int q = 0; q < nodes; ++q) EXPECT_LT(std::abs(a[q] - b[q]), 2e-14) << "w=" << w << " q=" << q;
+            for (int q = 0; q < nodes; ++q)
+                EXPECT_LT(std::abs(a[q] - b[q]), 2e-14) << "w=" << w << " q=" << q;
         }
     }
 }
@@ -72,6 +75,7 @@ TEST(FilonLegendre, RecurrenceBranchMatchesGslBessel) {
         rule.bessel_weights(w, W.data());
         cd sum = 0;
         for (int q = 0; q < 10; ++q) sum += rule.abscissae()[q] * rule.abscissae()[q] * W[q];
-        EXPECT_LT(std::abs(sum - t_squared(w)), 1e-12 * std::max(1.0 / w, std::abs(t_squared(w)))) << "w=" << w;
+        EXPECT_LT(std::abs(sum - t_squared(w)), 1e-12 * std::max(1.0 / w, std::abs(t_squared(w))))
+            << "w=" << w;
     }
 }

@@ -13,7 +13,9 @@
 
 namespace ripples::test {
 
-inline std::string params_path(const std::string& name) { return std::string(RIPPLES_SOURCE_DIR) + "/params/" + name; }
+inline std::string params_path(const std::string& name) {
+    return std::string(RIPPLES_SOURCE_DIR) + "/params/" + name;
+}
 
 // \int_lo^hi f dl by GSL QAGS (or QAGIU for hi = inf), relative tolerance 1e-11.
 inline double integrate(const std::function<double(double)>& f, double lo, double hi) {
@@ -42,7 +44,8 @@ inline double average(const TransportLaws& laws, const std::function<double(doub
     }
     for (double a = lo; a < hi; a *= 10) {
         const double b = std::min(hi, a * 10);
-        sum += integrate([&](double l) { return f(l) * laws.hop_length_pdf(l); }, a, std::isinf(hi) && b > 1e6 ? INFINITY : b);
+        sum += integrate([&](double l) { return f(l) * laws.hop_length_pdf(l); }, a,
+                         std::isinf(hi) && b > 1e6 ? INFINITY : b);
         if (std::isinf(hi) && b > 1e6) break;
     }
     return sum;

@@ -20,7 +20,9 @@ namespace ripples::io {
 namespace {
 
 std::string temp_path(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("ripples_test_io_" + std::to_string(::getpid()) + "_" + name)).string();
+    return (std::filesystem::temp_directory_path() /
+            ("ripples_test_io_" + std::to_string(::getpid()) + "_" + name))
+        .string();
 }
 
 std::string read_all(const std::string& path) {
@@ -28,7 +30,9 @@ std::string read_all(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void write_all(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+void write_all(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
 
 TEST(Journal, ResumesFinishedItemsAndDropsALineCutShort) {
     const std::string path = temp_path("journal");

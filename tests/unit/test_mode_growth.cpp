@@ -22,7 +22,8 @@ io::SpaceTime synthetic_bed(double sigma, double c, double noise, std::uint64_t 
         s.t.push_back(t);
         for (double x : s.x) {
             const double transient = 1.5 * std::exp(-t / 5) * std::sin(k * x);
-            s.z.push_back(static_cast<float>(std::exp(sigma * t) * std::cos(k * (x - c * t)) + transient + gauss(rng)));
+            s.z.push_back(
+                static_cast<float>(std::exp(sigma * t) * std::cos(k * (x - c * t)) + transient + gauss(rng)));
         }
     }
     (void)length;
@@ -64,7 +65,8 @@ TEST(ModeGrowth, SkipsTheTransientAndStopsAtTheLinearRegime) {
     const ModeFit f = fit_mode(mode_series(s, 2), k);
     EXPECT_NEAR(f.sigma, 0.003, 1e-5);
     EXPECT_NEAR(f.c, -0.3, 1e-4);
-    EXPECT_GT(std::abs(biased.sigma - 0.003), 1e-4) << biased.sigma;  // the start-up disturbance, left in, biases the fit
+    EXPECT_GT(std::abs(biased.sigma - 0.003), 1e-4)
+        << biased.sigma;  // the start-up disturbance, left in, biases the fit
     FitWindow tight;
     tight.max_slope = 0.05;  // k A e^{sigma t} = 0.05 at t = 154
     EXPECT_LT(fit_mode(mode_series(s, 2), k, tight).t_end, 155.0);

@@ -80,17 +80,19 @@ TEST(Params, BadValuesNameKeyValueAndAllowed) {
     e = error_of(replace(kValid, "l_min = 0.1", "l_min = 0"));
     EXPECT_NE(e.find("transport.l_min = 0"), std::string::npos) << e;
     EXPECT_NE(e.find("test.toml:4:"), std::string::npos) << e;
-    e = error_of(replace(replace(replace(kValid, "alpha = 0", "alpha = 0.2"), "gamma_n = 0.4", "gamma_n = -0.3"),
-                         "l_min = 0.1", "l_min = 0"));
+    e = error_of(
+        replace(replace(replace(kValid, "alpha = 0", "alpha = 0.2"), "gamma_n = 0.4", "gamma_n = -0.3"),
+                "l_min = 0.1", "l_min = 0"));
     EXPECT_NE(e.find("diverges"), std::string::npos) << e;
     e = error_of(std::string(kValid) + "[lag]\nshape = \"gaussian\"\n");
     EXPECT_NE(e.find("allowed are \"exponential\" and \"fixed\""), std::string::npos) << e;
 }
 
 TEST(Params, TablesAreReadAndChecked) {
-    const std::string table = std::string(kValid) +
-                              "[table]\nl = [1, 2, 4]\nP0 = [1, 0.5, 0.25]\nn_up = [0.5, 1, 2]\neps = [1, 1.2, 1.4]\n"
-                              "cot_theta = [1, 1, 1]\n";
+    const std::string table =
+        std::string(kValid) +
+        "[table]\nl = [1, 2, 4]\nP0 = [1, 0.5, 0.25]\nn_up = [0.5, 1, 2]\neps = [1, 1.2, 1.4]\n"
+        "cot_theta = [1, 1, 1]\n";
     const io::Params p = io::parse_params(table, "t.toml");
     ASSERT_TRUE(p.table.has_value());
     EXPECT_EQ(p.table->l.size(), 3u);
@@ -104,7 +106,8 @@ TEST(Params, TablesAreReadAndChecked) {
 // laws (l_min from [transport]); unequal lengths, missing keys and unknown keys are errors.
 TEST(Params, ReplicatesAreReadAndChecked) {
     const std::string text = std::string(kValid) +
-                             "[replicates]\nmu = [700, 800]\nalpha = [0.01, -0.01]\ngamma_n = [0.38, 0.42]\ngamma_eps = [0.2, 0.3]\n"
+                             "[replicates]\nmu = [700, 800]\nalpha = [0.01, -0.01]\ngamma_n = [0.38, "
+                             "0.42]\ngamma_eps = [0.2, 0.3]\n"
                              "eps_1d = [0.9, 1.1]\ngamma_theta = [0.2, 0.28]\ncot_theta_1d = [0.9, 1.0]\n";
     const io::Params p = io::parse_params(text, "r.toml");
     ASSERT_EQ(p.replicates.size(), 2u);

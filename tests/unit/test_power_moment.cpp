@@ -21,7 +21,9 @@ complex by_quadrature(double a, complex s, double l0) {
     // GSL QAWO (finite part) and QAWF (tail): oscillatory quadrature with cos/sin weights.
     gsl_set_error_handler_off();
     const double k = s.imag(), mid = l0 + 40.0;
-    struct P { double a, decay; } par{a, s.real()};
+    struct P {
+        double a, decay;
+    } par{a, s.real()};
     gsl_function F;
     F.function = [](double l, void* p) {
         const auto* q = static_cast<P*>(p);
@@ -54,7 +56,8 @@ TEST(PowerMoment, RealArgumentMatchesGslForPositiveExponents) {
             for (double s : {1.0 / 4800, 1.0 / 63, 0.7, 5.0}) {
                 const double expected = std::pow(s, -a) * gsl_sf_gamma_inc(a, s * l0);
                 const complex got = power_moment(a, complex(s, 0.0), l0);
-                EXPECT_NEAR(got.real(), expected, 1e-11 * std::abs(expected)) << "a=" << a << " l0=" << l0 << " s=" << s;
+                EXPECT_NEAR(got.real(), expected, 1e-11 * std::abs(expected))
+                    << "a=" << a << " l0=" << l0 << " s=" << s;
                 EXPECT_NEAR(got.imag(), 0.0, 1e-11 * std::abs(expected));
             }
 }
@@ -65,7 +68,8 @@ TEST(PowerMoment, RealArgumentMatchesQuadratureForAnyExponent) {
             for (double s : {1.0 / 4800, 1.0 / 63, 0.7, 5.0}) {
                 const double expected = by_quadrature(a, complex(s, 0.0), l0).real();
                 const complex got = power_moment(a, complex(s, 0.0), l0);
-                EXPECT_NEAR(got.real(), expected, 1e-10 * std::abs(expected)) << "a=" << a << " l0=" << l0 << " s=" << s;
+                EXPECT_NEAR(got.real(), expected, 1e-10 * std::abs(expected))
+                    << "a=" << a << " l0=" << l0 << " s=" << s;
             }
 }
 
@@ -76,7 +80,8 @@ TEST(PowerMoment, ComplexArgumentMatchesQuadrature) {
                 const complex s(1.0 / 75, k);
                 const complex expected = by_quadrature(a, s, l0);
                 const complex got = power_moment(a, s, l0);
-                EXPECT_LT(std::abs(got - expected), 1e-8 * std::abs(expected)) << "a=" << a << " k=" << k << " l0=" << l0;
+                EXPECT_LT(std::abs(got - expected), 1e-8 * std::abs(expected))
+                    << "a=" << a << " k=" << k << " l0=" << l0;
             }
 }
 
@@ -86,7 +91,8 @@ TEST(PowerMoment, ZeroLowerLimitJoinsTheTruncatedBranch) {
     const double l0 = 1e-6;
     for (double a : {0.38, 1.0, 2.5}) {
         const complex head = std::pow(l0, a) / a - s * std::pow(l0, a + 1) / (a + 1);
-        EXPECT_LT(std::abs(power_moment(a, s, 0.0) - power_moment(a, s, l0) - head), 1e-12 * std::abs(power_moment(a, s, 0.0)));
+        EXPECT_LT(std::abs(power_moment(a, s, 0.0) - power_moment(a, s, l0) - head),
+                  1e-12 * std::abs(power_moment(a, s, 0.0)));
     }
 }
 
@@ -97,8 +103,9 @@ TEST(PowerMoment, DifferenceConvergesBelowZeroExponent) {
         const complex s1(s0, 0.1);
         auto re = [&](double l) { return std::pow(l, a - 1) * std::exp(-s0 * l) * (std::cos(0.1 * l) - 1); };
         auto im = [&](double l) { return -std::pow(l, a - 1) * std::exp(-s0 * l) * std::sin(0.1 * l); };
-        const complex expected(ripples::test::integrate(re, 0, 50) + ripples::test::integrate(re, 50, INFINITY),
-                               ripples::test::integrate(im, 0, 50) + ripples::test::integrate(im, 50, INFINITY));
+        const complex expected(
+            ripples::test::integrate(re, 0, 50) + ripples::test::integrate(re, 50, INFINITY),
+            ripples::test::integrate(im, 0, 50) + ripples::test::integrate(im, 50, INFINITY));
         const complex got = power_moment_difference(a, s1, s0, 0.0);
         EXPECT_LT(std::abs(got - expected), 1e-8 * std::abs(expected)) << "a=" << a;
     }

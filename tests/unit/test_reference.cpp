@@ -22,7 +22,8 @@ double tolerance(dispersion::LagModel lag) { return lag == dispersion::LagModel:
 void check_reference(const std::string& planet, dispersion::LagModel lag) {
     const std::string file = std::string(RIPPLES_SOURCE_DIR) + "/tests/reference/dispersion_" + planet + "_" +
                              dispersion::to_string(lag) + ".csv";
-    const dispersion::DispersionRelation rel(io::load_params(test::params_path(planet + ".toml")).laws(), {.lag = lag});
+    const dispersion::DispersionRelation rel(io::load_params(test::params_path(planet + ".toml")).laws(),
+                                             {.lag = lag});
     std::ifstream in(file);
     ASSERT_TRUE(in) << "missing reference file " << file;
     std::string line;

@@ -114,7 +114,8 @@ struct StageRun {
     std::int64_t grains;
     bool operator==(const StageRun&) const = default;
 };
-StageRun run_stage(bool portable, const Settings& s, const std::vector<double>& bed, double k, std::uint64_t events) {
+StageRun run_stage(bool portable, const Settings& s, const std::vector<double>& bed, double k,
+                   std::uint64_t events) {
     Automaton::use_portable_stage(portable);
     Automaton a(planet("venus.toml"), s);
     a.set_bed(bed);
@@ -130,7 +131,8 @@ TEST(Splash, AvxStageGivesTheSameBits) {
     Settings s;
     s.length = 400;
     const std::vector<double> bed = sine_bed(Automaton(planet("venus.toml"), s), 200, 2.0);
-    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 200, 400'000), run_stage(true, s, bed, 2 * M_PI / 200, 400'000));
+    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 200, 400'000),
+              run_stage(true, s, bed, 2 * M_PI / 200, 400'000));
 }
 
 TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
@@ -141,7 +143,8 @@ TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
     s.length = 6;
     s.resolution.dx = 1;
     const std::vector<double> bed{0.0, 0.4, 0.9, 0.5, 0.1, -0.2};
-    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 6, 100'000), run_stage(true, s, bed, 2 * M_PI / 6, 100'000));
+    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 6, 100'000),
+              run_stage(true, s, bed, 2 * M_PI / 6, 100'000));
 }
 
 TEST(Splash, RejectsBadBedRefresh) {
@@ -189,7 +192,7 @@ struct Stats {
     const TransportLaws* laws = nullptr;
     double edges[kBins + 1];
     double hops = 0, hop_sum = 0, hop_sq = 0;
-    double below[kBins + 1] = {};          // count of hops below each edge
+    double below[kBins + 1] = {};  // count of hops below each edge
     double n_sum[kBins] = {}, law_sum[kBins] = {}, impacts[kBins] = {};
     double eps_sum[kBins] = {}, eps_law_sum[kBins] = {}, eps_law_sq[kBins] = {}, ejecta_count[kBins] = {};
     std::vector<double> pending;  // lags of the impact whose landed() comes next
@@ -232,7 +235,8 @@ TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
         Stats st;
         st.laws = &laws;
         const double lo = std::max(laws.support_lower(), 0.05), hi = 20 * laws.moments().mean_hop;
-        for (int e = 0; e <= Stats::kBins; ++e) st.edges[e] = lo * std::pow(hi / lo, double(e) / Stats::kBins);
+        for (int e = 0; e <= Stats::kBins; ++e)
+            st.edges[e] = lo * std::pow(hi / lo, double(e) / Stats::kBins);
         const double n = 2'000'000;
         a.run(static_cast<std::uint64_t>(n), st);
 
@@ -241,14 +245,17 @@ TEST(SplashFlatBed, StatisticsReproduceTheLaws) {
         EXPECT_NEAR(mean, laws.moments().mean_hop, 5 * sd / std::sqrt(st.hops)) << name;
         // CDF at the bin edges against \int P0, binomial standard errors
         for (int e = 1; e < Stats::kBins; ++e) {
-            const double p = test::integrate([&](double l) { return laws.hop_length_pdf(l); }, laws.support_lower(), st.edges[e]);
-            EXPECT_NEAR(st.below[e] / st.hops, p, 5 * std::sqrt(p * (1 - p) / st.hops) + 2e-4) << name << " edge " << st.edges[e];
+            const double p = test::integrate([&](double l) { return laws.hop_length_pdf(l); },
+                                             laws.support_lower(), st.edges[e]);
+            EXPECT_NEAR(st.below[e] / st.hops, p, 5 * std::sqrt(p * (1 - p) / st.hops) + 2e-4)
+                << name << " edge " << st.edges[e];
         }
         // ejecta per impact against n_up(l) of the law, per bin of the actual hop: Poisson standard
         // errors, plus 1 % for the regulation factor f = M_target / M (mean 1, fluctuating by ~1/sqrt(M)).
         for (int b = 0; b < Stats::kBins; ++b) {
             if (st.impacts[b] < 1000) continue;
-            EXPECT_NEAR(st.n_sum[b], st.law_sum[b], 5 * std::sqrt(st.law_sum[b]) + 0.01 * st.law_sum[b]) << name << " bin " << b;
+            EXPECT_NEAR(st.n_sum[b], st.law_sum[b], 5 * std::sqrt(st.law_sum[b]) + 0.01 * st.law_sum[b])
+                << name << " bin " << b;
         }
         // <n_up> = 1 over all impacts (Methods: the steady-state constraint)
         double ejecta = 0, count = 0;
@@ -336,7 +343,8 @@ TEST(SplashRelaxation, AvalanchesCapTheSlopeAndConserveGrains) {
     a.run(200'000);
     EXPECT_EQ(a.conserved_grains(), before);
     const auto h = a.heights();
-    for (int i = 0; i < a.cells(); ++i) EXPECT_LE(std::abs(h[i] - h[(i + 1) % a.cells()]), 0.6 * a.dx() + 1e-9) << i;
+    for (int i = 0; i < a.cells(); ++i)
+        EXPECT_LE(std::abs(h[i] - h[(i + 1) % a.cells()]), 0.6 * a.dx() + 1e-9) << i;
     EXPECT_GT(a.avalanche_moves(), 0u);
 }
 

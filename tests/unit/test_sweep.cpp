@@ -24,8 +24,8 @@ TEST(SweepGrid, AxesAsWrittenAndTheLastVaryingFastest) {
     ASSERT_EQ(lg.size(), 3u);
     EXPECT_NEAR(lg[1], 100, 1e-9);
     EXPECT_NEAR(lg[2], 1000, 1e-9);
-    for (const char* bad : {"transport.mu", "transport.mu=1:2", "transport.mu=1:2:0", "transport.mu=0:10:log:4",
-                            "transport.mu=a:2:3", "=1:2:3"})
+    for (const char* bad : {"transport.mu", "transport.mu=1:2", "transport.mu=1:2:0",
+                            "transport.mu=0:10:log:4", "transport.mu=a:2:3", "=1:2:3"})
         EXPECT_THROW(parse_axis(bad), InputError) << bad;
     const Grid g({parse_axis("transport.mu=1:2:2"), parse_axis("transport.gamma_n=0.1:0.3:3")});
     ASSERT_EQ(g.size(), 6u);
@@ -40,7 +40,8 @@ TEST(SweepRunner, AKilledSweepResumesToTheSameRows) {
     const Grid g({parse_axis("transport.mu=100:1000:log:7"), parse_axis("transport.gamma_n=0.2:0.5:3")});
     // A deterministic engine of the point's params and index.
     const Engine engine = [](const io::Params& p, std::size_t i) {
-        return std::vector<double>{std::log(p.get_number("transport.mu")) * p.get_number("transport.gamma_n"), double(i)};
+        return std::vector<double>{std::log(p.get_number("transport.mu")) * p.get_number("transport.gamma_n"),
+                                   double(i)};
     };
     RunOptions o;
     o.progress = false;
@@ -48,7 +49,8 @@ TEST(SweepRunner, AKilledSweepResumesToTheSameRows) {
     const Rows straight = run(g, base, 2, engine, o);
 
     const std::string checkpoint = (std::filesystem::temp_directory_path() /
-                                    ("ripples_test_sweep_" + std::to_string(::getpid()) + ".journal")).string();
+                                    ("ripples_test_sweep_" + std::to_string(::getpid()) + ".journal"))
+                                       .string();
     o.checkpoint = checkpoint;
     o.fingerprint = "sweep-test";
     o.stop_after = 5;

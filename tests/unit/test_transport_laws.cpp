@@ -41,8 +41,10 @@ TEST(TransportLaws, PowerLawMomentsMatchQuadrature) {
         const TransportLaws laws = TransportLaws::power_law(p);
         const FlatBedMoments& m = laws.moments();
         EXPECT_NEAR(m.mean_hop, test::average(laws, [](double l) { return l; }), 1e-8 * m.mean_hop);
-        EXPECT_NEAR(m.mean_lag, test::average(laws, [&](double l) { return laws.mean_lag(l); }), 1e-8 * m.mean_lag);
-        const double cn = test::average(laws, [&](double l) { return laws.cot_impact_angle(l) * laws.replacement_capacity(l); });
+        EXPECT_NEAR(m.mean_lag, test::average(laws, [&](double l) { return laws.mean_lag(l); }),
+                    1e-8 * m.mean_lag);
+        const double cn = test::average(
+            laws, [&](double l) { return laws.cot_impact_angle(l) * laws.replacement_capacity(l); });
         const double ecn = test::average(laws, [&](double l) {
             return laws.mean_lag(l) * laws.cot_impact_angle(l) * laws.replacement_capacity(l);
         });
@@ -76,8 +78,10 @@ TEST(TransportLaws, TablesReproduceTheLawsTheyWereSampledFrom) {
     EXPECT_NEAR(tab.moments().raw_mean_replacement, 1.1, 1e-3);
     for (double l : {0.13, 2.7, 95.0, 1234.0}) {
         EXPECT_NEAR(tab.hop_length_pdf(l), laws.hop_length_pdf(l), 1e-4 * laws.hop_length_pdf(l)) << l;
-        EXPECT_NEAR(tab.replacement_capacity(l), laws.replacement_capacity(l), 1e-4 * laws.replacement_capacity(l));
-        EXPECT_NEAR(tab.mean_lag(l), laws.mean_lag(l), 1e-9 * laws.mean_lag(l));  // exact power law in log-log
+        EXPECT_NEAR(tab.replacement_capacity(l), laws.replacement_capacity(l),
+                    1e-4 * laws.replacement_capacity(l));
+        EXPECT_NEAR(tab.mean_lag(l), laws.mean_lag(l),
+                    1e-9 * laws.mean_lag(l));  // exact power law in log-log
         EXPECT_NEAR(tab.replacement_capacity_slope(l), laws.replacement_capacity_slope(l),
                     1e-3 * std::abs(laws.replacement_capacity_slope(l)));
     }

@@ -31,16 +31,17 @@ struct FitOptions {
 double integrated_autocorrelation_time(const std::vector<double>& t, double duration, double bin);
 
 struct Calibration {
-    PowerLawTransport fit;     // alpha, mu by maximum likelihood; gamma_n, eps, cot theta by weighted log-log fits
-    PowerLawTransport stderr_; // bootstrap standard errors of each field
+    PowerLawTransport
+        fit;  // alpha, mu by maximum likelihood; gamma_n, eps, cot theta by weighted log-log fits
+    PowerLawTransport stderr_;                  // bootstrap standard errors of each field
     std::vector<PowerLawTransport> replicates;  // the bootstrap refits themselves (for intervals downstream)
     TransportTable table;
     double mean_replacement = 0;  // <n_up> measured (1 in steady state)
     double mean_hop = 0, mean_lag = 0;
     double phi0 = 0;
     std::size_t impacts = 0;
-    double block_time = 0;     // of the bootstrap, sqrt(d/g)
-    std::size_t blocks = 0;    // blocks of the record resampled
+    double block_time = 0;             // of the bootstrap, sqrt(d/g)
+    std::size_t blocks = 0;            // blocks of the record resampled
     double rate_correlation_time = 0;  // integrated autocorrelation time of the impact rate, sqrt(d/g)
     // Bins left out of the table: mean cot theta <= 0 (the shortest hops of a bed-load regime can
     // end moving upwind), which the laws cannot take; the power-law fits use those hops.

@@ -17,9 +17,9 @@
 namespace ripples::calibrate {
 
 struct LammpsDumpOptions {
-    double timestep = 1;         // LAMMPS time per timestep, LAMMPS time units
-    double time_unit = 1;        // sqrt(d/g) in LAMMPS time units
-    double diameter = 1;         // d in LAMMPS length units
+    double timestep = 1;            // LAMMPS time per timestep, LAMMPS time units
+    double time_unit = 1;           // sqrt(d/g) in LAMMPS time units
+    double diameter = 1;            // d in LAMMPS length units
     std::string vertical = "auto";  // "y", "z" or "auto" (y when the z extent is below one diameter)
     double crossing_height = 0.7;   // d
     double surface_bin = 10;        // d

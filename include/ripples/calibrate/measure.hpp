@@ -33,10 +33,10 @@ struct LinkWindow {
 };
 
 struct Impact {
-    double l = 0;      // the hop that ended here (d)
-    double t = 0;      // when (sqrt(d/g))
+    double l = 0;           // the hop that ended here (d)
+    double t = 0;           // when (sqrt(d/g))
     bool censored = false;  // within dt of the end of the log: its ejecta may be missing
-    double cot = 0;    // cot theta = vx / |vz| at impact
+    double cot = 0;         // cot theta = vx / |vz| at impact
     double linked = 0;      // lift-offs attributed to it (ejecta + rebound; declustered: expected number)
     double lag_sum = 0;     // sum of their x_up - x_down (d), weighted alike
     double lag_weight = 0;  // the lift-offs in lag_sum
@@ -45,11 +45,12 @@ struct Impact {
 struct Measurement {
     std::vector<Impact> impacts;  // impacts that ended a complete hop
     std::size_t liftoffs = 0, unlinked = 0, rebounds = 0;
-    double phi0 = 0;              // impacts per d of bed per sqrt(d/g)
+    double phi0 = 0;  // impacts per d of bed per sqrt(d/g)
     double duration = 0, length = 0;
 };
 
 Measurement measure(const EventLog& log, const LinkWindow& window);
-Attribution attribution_from_string(const std::string&);  // most-energetic, most-recent, declustered; else InputError
+Attribution attribution_from_string(
+    const std::string&);  // most-energetic, most-recent, declustered; else InputError
 
 }  // namespace ripples::calibrate

@@ -1,12 +1,12 @@
 // Synthetic crossing events from known laws, to test the calibration: grains hop on a flat
 // bed in continuous time with ballistic flights (launch angle = impact angle, so the flight time
 // is sqrt(2 l tan theta) in sqrt(d/g)); each hop's cot theta scatters about the law cot theta(l)
-// by a log-normal factor of mean 1 (angle_scatter = its log standard deviation); each impact sends N ~ Poisson(f n_up(l))
-// grains (the first a rebound of the impactor with probability `rebound`) up at eps ~
-// lag distribution, within `ejection_delay` of the impact; f regulates the number in flight
-// towards a target that, with burst_amplitude > 0, drifts as exp(s y - s^2/2) with y an
-// Ornstein-Uhlenbeck process of unit variance and correlation time burst_time: transport in
-// bursts, as in a DEM (validation/dem_model/event_statistics.txt).
+// by a log-normal factor of mean 1 (angle_scatter = its log standard deviation); each impact sends N ~
+// Poisson(f n_up(l)) grains (the first a rebound of the impactor with probability `rebound`) up at eps ~ lag
+// distribution, within `ejection_delay` of the impact; f regulates the number in flight towards a target
+// that, with burst_amplitude > 0, drifts as exp(s y - s^2/2) with y an Ornstein-Uhlenbeck process of unit
+// variance and correlation time burst_time: transport in bursts, as in a DEM
+// (validation/dem_model/event_statistics.txt).
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
@@ -19,14 +19,14 @@ namespace ripples::calibrate {
 // grains in flight per d, ejecta up to 1 sqrt(d/g) after their impact, bursts with the DEM's Fano
 // factor.
 struct SyntheticOptions {
-    double length = 20000;           // d
+    double length = 20000;  // d
     std::uint64_t impacts = 200000;
-    double flight_density = 0.089;   // grains in flight per d
-    double rebound = 0.6;            // probability that the first of the N is the impactor itself
-    double ejection_delay = 1.0;     // ejecta leave uniformly within this time after the impact, sqrt(d/g)
-    double angle_scatter = 0.4;      // log standard deviation of a hop's cot theta about cot theta(l)
-    double burst_amplitude = 0.45;   // s: log standard deviation of the number in flight's target (0 = steady)
-    double burst_time = 8;           // correlation time of the target, sqrt(d/g)
+    double flight_density = 0.089;  // grains in flight per d
+    double rebound = 0.6;           // probability that the first of the N is the impactor itself
+    double ejection_delay = 1.0;    // ejecta leave uniformly within this time after the impact, sqrt(d/g)
+    double angle_scatter = 0.4;     // log standard deviation of a hop's cot theta about cot theta(l)
+    double burst_amplitude = 0.45;  // s: log standard deviation of the number in flight's target (0 = steady)
+    double burst_time = 8;          // correlation time of the target, sqrt(d/g)
     std::uint64_t seed = 1;
 };
 

@@ -15,11 +15,11 @@
 namespace ripples::dem {
 
 struct BedSpec {
-    double length = 1000;        // periodic length L, d
-    double depth = 8;            // mean thickness of the loose bed, d
-    double polydispersity = 0.2; // half-width of the uniform diameter distribution, d
-    double wavelength = 0;       // sinusoidal top: wavelength (d); 0 = flat
-    double amplitude = 0;        // and amplitude (d)
+    double length = 1000;         // periodic length L, d
+    double depth = 8;             // mean thickness of the loose bed, d
+    double polydispersity = 0.2;  // half-width of the uniform diameter distribution, d
+    double wavelength = 0;        // sinusoidal top: wavelength (d); 0 = flat
+    double amplitude = 0;         // and amplitude (d)
     std::uint64_t seed = 1;
     Geometry geometry = Geometry::plane;
     void validate() const;

@@ -26,13 +26,19 @@ public:
     }
     void insert(int grain, int cell);
     void remove(int grain, int cell);
-    void move(int grain, int from, int to) { remove(grain, from); insert(grain, to); }
+    void move(int grain, int from, int to) {
+        remove(grain, from);
+        insert(grain, to);
+    }
     int head(int cell) const { return head_[static_cast<std::size_t>(cell)]; }
     int next(int grain) const { return next_[static_cast<std::size_t>(grain)]; }
     int cell(int grain) const { return cell_[static_cast<std::size_t>(grain)]; }
 
     // The 9 cells around `cell` with the x shift (0, +L, -L) to add to a neighbour's x.
-    struct Neighbour { int cell; double shift; };
+    struct Neighbour {
+        int cell;
+        double shift;
+    };
     int neighbours(int cell, Neighbour (&out)[9]) const {
         const int cx = cell % nx_, cz = cell / nx_;
         const int left = cx == 0 ? nx_ - 1 : cx - 1, right = cx == nx_ - 1 ? 0 : cx + 1;

@@ -8,17 +8,19 @@
 
 #include <string>
 
-namespace ripples::io { struct Params; }
+namespace ripples::io {
+struct Params;
+}
 
 namespace ripples::dem {
 
 struct Conditions {
     double density_ratio = 2000, galileo = 10, shields = 0.017;
 
-    double fluid_density() const { return 1.0 / density_ratio; }                 // rho_f / rho_p
-    double reduced_gravity() const { return 1.0 - 1.0 / density_ratio; }         // buoyancy: g (1 - rho_f/rho_p)
-    double viscosity() const;                                                     // nu, d sqrt(g d)
-    double shear_velocity() const;                                                // u*, sqrt(g d)
+    double fluid_density() const { return 1.0 / density_ratio; }          // rho_f / rho_p
+    double reduced_gravity() const { return 1.0 - 1.0 / density_ratio; }  // buoyancy: g (1 - rho_f/rho_p)
+    double viscosity() const;                                             // nu, d sqrt(g d)
+    double shear_velocity() const;                                        // u*, sqrt(g d)
     double top_stress() const { return fluid_density() * shear_velocity() * shear_velocity(); }  // rho_f u*^2
 
     void validate() const;  // throws InputError naming the key, value and allowed range

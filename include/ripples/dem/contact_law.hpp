@@ -13,12 +13,13 @@
 namespace ripples::dem {
 
 struct ContactLaw {
-    double stiffness = 0;       // k_n, (rho_p d^3) g / d; 0 = chosen from the conditions
-    double restitution = 0.9;   // e_n, normal restitution
-    double friction = 0.5;      // mu_c, Coulomb cap of the tangential force
-    static constexpr double kLargestDampingRatio = 0.7;  // below 1/sqrt(2), where the force always returns to zero
-    static double lowest_restitution();                  // e_n at the largest damping ratio (0.21)
-    double damping_ratio() const;  // zeta with the no-tension restitution equal to e_n
+    double stiffness = 0;      // k_n, (rho_p d^3) g / d; 0 = chosen from the conditions
+    double restitution = 0.9;  // e_n, normal restitution
+    double friction = 0.5;     // mu_c, Coulomb cap of the tangential force
+    static constexpr double kLargestDampingRatio =
+        0.7;                             // below 1/sqrt(2), where the force always returns to zero
+    static double lowest_restitution();  // e_n at the largest damping ratio (0.21)
+    double damping_ratio() const;        // zeta with the no-tension restitution equal to e_n
     // Dashpot gamma_n = 2 zeta sqrt(m_eff k_n); tangential dashpot gamma_t = gamma_n.
     double dashpot(double reduced_mass) const;
     double contact_time(double reduced_mass) const;  // duration of a collision, sqrt(d/g)
@@ -38,8 +39,8 @@ struct PairForce {
     double fx, fz, torque_arm_force;  // torque on i = -r_i * torque_arm_force
     double normal;                    // F_n, for the wake rule
 };
-inline PairForce contact_force(double nx, double nz, double delta, double vrx, double vrz, double spin_i, double spin_j, double k,
-                               double gamma, double mu) {
+inline PairForce contact_force(double nx, double nz, double delta, double vrx, double vrz, double spin_i,
+                               double spin_j, double k, double gamma, double mu) {
     const double spring_dashpot = k * delta - gamma * (vrx * nx + vrz * nz);
     const double fn = spring_dashpot > 0 ? spring_dashpot : 0.0;
     const double vt = -vrx * nz + vrz * nx - spin_i - spin_j;
@@ -58,8 +59,9 @@ struct SlabPairForce {
     double f[3], torque[3];  // on i
     double normal;           // F_n
 };
-inline SlabPairForce contact_force_slab(const double n[3], double delta, const double vr[3], double ri, const double wi[3], double rj,
-                                        const double wj[3], double k, double gamma, double mu) {
+inline SlabPairForce contact_force_slab(const double n[3], double delta, const double vr[3], double ri,
+                                        const double wi[3], double rj, const double wj[3], double k,
+                                        double gamma, double mu) {
     const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
     const double spring_dashpot = k * delta - gamma * vn;
     const double fn = spring_dashpot > 0 ? spring_dashpot : 0.0;

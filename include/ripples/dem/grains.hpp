@@ -22,9 +22,11 @@ Geometry parse_geometry(const std::string& name);  // "plane" or "slab"; InputEr
 
 struct Grains {
     std::vector<double> x, z, vx, vz, spin;  // spin: angular velocity about y (1/sqrt(d/g))
-    std::vector<double> y, vy, spin_x, spin_z;  // cross-wind position and velocity, spin about x and z: 0 in the plane
+    std::vector<double> y, vy, spin_x,
+        spin_z;  // cross-wind position and velocity, spin about x and z: 0 in the plane
     std::vector<double> radius, mass, inertia;
-    std::vector<std::int32_t> image;  // periodic images crossed: x + image * length is continuous along the path
+    std::vector<std::int32_t>
+        image;  // periodic images crossed: x + image * length is continuous along the path
     std::vector<Motion> motion;
     std::vector<float> calm_time;  // how long the grain has been slow and supported
 

@@ -15,24 +15,24 @@
 namespace ripples::dem {
 
 struct ImpactOptions {
-    SimulationConfig config;     // bed and contacts; the wind is switched off
-    double speed = 20;           // launch speed, 1.5 d above the plane, sqrt(g d)
-    double angle = 12;           // impact angle below the horizontal, degrees
-    int shots = 100;             // impacts, each at its own random place on the same settled bed
-    double settle_time = 20;     // settling of the bed before the first shot, sqrt(d/g)
-    double follow_time = 3;      // each shot is followed this long after its impact, sqrt(d/g)
-    int threads = 1;             // shots in parallel (results do not depend on it)
+    SimulationConfig config;  // bed and contacts; the wind is switched off
+    double speed = 20;        // launch speed, 1.5 d above the plane, sqrt(g d)
+    double angle = 12;        // impact angle below the horizontal, degrees
+    int shots = 100;          // impacts, each at its own random place on the same settled bed
+    double settle_time = 20;  // settling of the bed before the first shot, sqrt(d/g)
+    double follow_time = 3;   // each shot is followed this long after its impact, sqrt(d/g)
+    int threads = 1;          // shots in parallel (results do not depend on it)
     std::uint64_t seed = 1;
     void validate() const;
 };
 
 struct ImpactShot {
-    double x = 0;                       // aimed at (d)
-    double v_in = 0, angle_in = 0;      // at the crossing plane: speed (sqrt(g d)), angle (degrees)
+    double x = 0;                   // aimed at (d)
+    double v_in = 0, angle_in = 0;  // at the crossing plane: speed (sqrt(g d)), angle (degrees)
     bool rebound = false;
-    double v_out = 0, angle_out = 0;    // the rebound's speed and angle above the horizontal (degrees)
+    double v_out = 0, angle_out = 0;  // the rebound's speed and angle above the horizontal (degrees)
     int ejecta = 0;
-    double ejecta_speed = 0;            // mean speed of this shot's ejecta (sqrt(g d)); 0 if none
+    double ejecta_speed = 0;               // mean speed of this shot's ejecta (sqrt(g d)); 0 if none
     double energy_in = 0, energy_out = 0;  // kinetic energy through the plane, in and out (rho_p d^4 g)
 };
 

@@ -22,8 +22,8 @@
 namespace ripples::dem {
 
 struct ModeSeries {
-    std::vector<double> t;                    // snapshot times (sqrt(d/g))
-    std::vector<std::complex<double>> mode;   // Z^_n(t) (d)
+    std::vector<double> t;                   // snapshot times (sqrt(d/g))
+    std::vector<std::complex<double>> mode;  // Z^_n(t) (d)
 };
 
 // Z^_n(t) for mode n (k = 2 pi n / L) of every snapshot; the x grid must be uniform and periodic.
@@ -37,7 +37,8 @@ public:
     ~SurfaceModes();
     SurfaceModes(const SurfaceModes&) = delete;
     SurfaceModes& operator=(const SurfaceModes&) = delete;
-    template <class Real> const std::vector<std::complex<double>>& of(const Real* heights) {
+    template <class Real>
+    const std::vector<std::complex<double>>& of(const Real* heights) {
         for (std::size_t i = 0; i < cells_; ++i) in_[i] = static_cast<double>(heights[i]);
         return transform();
     }
@@ -68,8 +69,8 @@ ModeFit fit_mode(const ModeSeries& series, double k, const FitWindow& window = {
 
 struct EnsembleFit {
     std::vector<ModeFit> runs;
-    double sigma = 0, sigma_err = 0, c = 0, c_err = 0;  // mean over runs; errors: scatter of the runs / sqrt(n) (n >= 2),
-                                                        // else the single run's own error
+    double sigma = 0, sigma_err = 0, c = 0, c_err = 0;  // mean over runs; errors: scatter of the runs /
+                                                        // sqrt(n) (n >= 2), else the single run's own error
     bool errors_from_runs = false;
 };
 
@@ -82,16 +83,16 @@ EnsembleFit combine(std::vector<ModeFit> runs);
 // a hop of length in each log bin. Errors: the standard error of the mean of the N terms.
 struct Modulation {
     std::complex<double> value;
-    double err = 0;   // of each component
+    double err = 0;  // of each component
     std::size_t events = 0;
 };
 struct FluxModulations {
     Modulation impacts, liftoffs;
-    std::vector<double> hop_lo, hop_hi;   // bin edges (d)
-    std::vector<Modulation> by_hop;       // A(l) per bin
+    std::vector<double> hop_lo, hop_hi;  // bin edges (d)
+    std::vector<Modulation> by_hop;      // A(l) per bin
 };
-FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSeries& series, double k, double t_begin, double t_end,
-                                 int hop_bins = 12);
+FluxModulations flux_modulations(const calibrate::EventLog& log, const ModeSeries& series, double k,
+                                 double t_begin, double t_end, int hop_bins = 12);
 
 // The mean over runs of one modulation (which = &FluxModulations::impacts or ::liftoffs); its error
 // from the runs' scatter (the larger component's) / sqrt(n) with >= 2 runs, else the run's own.

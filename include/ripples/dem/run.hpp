@@ -31,7 +31,7 @@ struct RunOptions {
     std::string command;             // the command line, for headers and the fingerprint
     std::string params_source;
     bool progress = true;
-    bool force = false;              // discard another command's checkpoint in `out`
+    bool force = false;                  // discard another command's checkpoint in `out`
     std::uint64_t stop_after_steps = 0;  // testing: stop (as if killed) after this many steps
     void validate() const;
 };
@@ -49,8 +49,9 @@ struct RunSummary {
     // phi0: the impact flux through the crossing plane in bed height (grain volume / packing per d
     // of bed, d per sqrt(d/g)) over the averaging window; error from 10 time blocks
     double impact_flux = 0, impact_flux_err = 0;
-    double stress_balance_max_deviation = 0;  // max over the stress planes of |tau_f + tau_g + storage - rho u*^2| / rho u*^2
-    double momentum_imbalance = 0;            // relative to the momentum put in at the top
+    double stress_balance_max_deviation =
+        0;  // max over the stress planes of |tau_f + tau_g + storage - rho u*^2| / rho u*^2
+    double momentum_imbalance = 0;  // relative to the momentum put in at the top
     bool resumed = false, finished = false;
     io::JsonObject json(const RunOptions& o) const;
 };

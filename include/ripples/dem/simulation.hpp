@@ -62,7 +62,8 @@ inline constexpr std::size_t kMaxStressPlanes = 16;
 struct AwakeBlock {
     std::int32_t first;
     std::uint32_t awake;
-    std::int32_t entry_begin = 0, entry_count = 0;  // their neighbour lists laid end to end (Simulation::lay_out_lists)
+    std::int32_t entry_begin = 0,
+                 entry_count = 0;  // their neighbour lists laid end to end (Simulation::lay_out_lists)
 };
 
 struct SimulationConfig {
@@ -70,33 +71,34 @@ struct SimulationConfig {
     ContactLaw contact;
     BedSpec bed;
     SleepRule sleep;
-    double max_overlap = 0.03;     // target for the automatic stiffness, d
-    double time_step = 0;          // sqrt(d/g); 0 = contact time / 20
+    double max_overlap = 0.03;  // target for the automatic stiffness, d
+    double time_step = 0;       // sqrt(d/g); 0 = contact time / 20
     bool wind = true;
-    double wind_height = 0;        // d; 0 = automatic (100 d; 300 d if Ga < 5, Mars-like)
+    double wind_height = 0;  // d; 0 = automatic (100 d; 300 d if Ga < 5, Mars-like)
     // The wind starts from the clear-fluid profile at this fraction of u*. Surface grains are not
     // lifted by the fluid, so transport that dies never restarts; below u* the launched grains can
     // die before the wind has spun up (Venus 300 d at 0.7: no impact after t = 60 sqrt(d/g)).
     double wind_start = 1.0;
-    double wind_dz = 0.5;          // d
-    WindClosure wind_closure;      // mixing-length form (wind.hpp)
+    double wind_dz = 0.5;      // d
+    WindClosure wind_closure;  // mixing-length form (wind.hpp)
     // Heights in the wind column: above the local coarse-grained surface (the column draped over
     // the bed, as the linear theory's unperturbed wind) or above the mean surface (a horizontal
     // column: crests 2 d high stick into the near-bed wind and take ~20 % of Venus' transport).
     WindFrame wind_frame = WindFrame::surface;
-    double wind_interval = 0.02;   // longest time between wind updates, sqrt(d/g) (shortened for stability, see update_wind)
-    double surface_bin = 10;       // coarse-graining of the surface Z(x), d
-    double surface_interval = 0.1; // sqrt(d/g)
-    double crossing_height = 0.7;  // crossing plane above the local surface, d
-    double launch_spacing = 20;    // at t = 0 one surface grain per this length is launched; 0 = none
-    std::vector<double> stress_planes;  // heights above the mean surface where the grain-borne stress is measured (increasing, at most 16)
+    double wind_interval =
+        0.02;  // longest time between wind updates, sqrt(d/g) (shortened for stability, see update_wind)
+    double surface_bin = 10;            // coarse-graining of the surface Z(x), d
+    double surface_interval = 0.1;      // sqrt(d/g)
+    double crossing_height = 0.7;       // crossing plane above the local surface, d
+    double launch_spacing = 20;         // at t = 0 one surface grain per this length is launched; 0 = none
+    std::vector<double> stress_planes;  // heights above the mean surface where the grain-borne stress is
+                                        // measured (increasing, at most 16)
     int threads = 1;
 
-    double stiffness() const;      // contact.stiffness or the automatic choice
-    double step_length() const;    // time_step or the automatic choice
+    double stiffness() const;    // contact.stiffness or the automatic choice
+    double step_length() const;  // time_step or the automatic choice
     void validate() const;
 };
-
 
 // x-momentum (per unit cross-wind width 1 d) put in and taken out since t = 0, so that
 // (grains + fluid momentum now) - (when the wind started) = top - wall - fixed - resting - slept.
@@ -107,16 +109,19 @@ struct MomentumBudget {
     double fixed = 0;    // pushed into the fixed bottom layer by contacts
     double resting = 0;  // into resting (asleep) grains by contacts and by the wind's drag
     double slept = 0;    // carried by grains when they fell asleep
-    double drag_on_fluid = 0;  // the grains' drag fed back to the fluid (equals the drag impulse on the grains)
+    double drag_on_fluid =
+        0;  // the grains' drag fed back to the fluid (equals the drag impulse on the grains)
 };
 
 class Simulation {
 public:
-    explicit Simulation(const SimulationConfig& config);             // bed from config.bed
-    Simulation(const SimulationConfig& config, Grains grains);       // given grains (tests)
+    explicit Simulation(const SimulationConfig& config);        // bed from config.bed
+    Simulation(const SimulationConfig& config, Grains grains);  // given grains (tests)
 
     void step();
-    void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
+    void run(std::uint64_t steps) {
+        for (std::uint64_t s = 0; s < steps; ++s) step();
+    }
     void update_wind();
     void start_wind();  // clear-fluid profile over the current surface; zeroes the budget
     void set_wind(bool on) { config_.wind = on; }
@@ -137,7 +142,9 @@ public:
     double max_overlap() const { return max_overlap_; }
     void reset_max_overlap() { max_overlap_ = 0; }
     double packing() const { return packing_; }
-    const std::vector<double>& phi() const { return phi_; }  // grain volume fraction per wind cell (last wind update)
+    const std::vector<double>& phi() const {
+        return phi_;
+    }  // grain volume fraction per wind cell (last wind update)
     MomentumBudget budget() const;
     double grain_momentum() const;
     double fluid_momentum_change() const { return fluid_change_; }
@@ -146,8 +153,9 @@ public:
 
     // Crossings since the last drain (the caller logs them), x unwrapped along each grain's path.
     std::vector<calibrate::Crossing>& crossings() { return crossings_; }
-    // Grain-borne shear stress: x-momentum carried down through each stress plane so far (per unit width): grains crossing it
-    // (m vx down minus up) plus the x-forces of contacts straddling it, integrated over time.
+    // Grain-borne shear stress: x-momentum carried down through each stress plane so far (per unit width):
+    // grains crossing it (m vx down minus up) plus the x-forces of contacts straddling it, integrated over
+    // time.
     std::vector<double> plane_momentum() const;
     std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
 
@@ -157,7 +165,7 @@ public:
     static constexpr int kListCapacity = 24;  // neighbour list entries per grain (a multiple of 8)
     static void use_portable_contacts(bool portable);
 
-    std::vector<char> save() const;          // the complete state, for checkpoints
+    std::vector<char> save() const;  // the complete state, for checkpoints
     void restore(const std::vector<char>& state);
 
 private:
@@ -174,7 +182,8 @@ private:
     void compute_forces_slab();  // slab.cpp
     void forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band);
     void forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band);
-    double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band, double overlap);
+    double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
+                        double overlap);
     struct StepBounds;
     StepBounds step_bounds() const;
     void integrate();
@@ -182,7 +191,8 @@ private:
     void finish_pending(std::size_t i, const StepBounds& b);
     void integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad);
     double integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad);
-    std::uint8_t step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w, const StepBounds& b);
+    std::uint8_t step_flags(std::size_t i, double x0, double z0, double vx, double vz, double w,
+                            const StepBounds& b);
     void bookkeeping();
     void rebuild_awake();
     void allocate_work_arrays();
@@ -202,7 +212,8 @@ private:
     WindColumn wind_;
     Surface surface_;
     double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
-    std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1, next_wind_ = 1;  // wind_every_: the longest wind interval
+    std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1,
+                  next_wind_ = 1;  // wind_every_: the longest wind interval
     std::vector<int> awake_;
     std::vector<AwakeBlock> blocks_;  // awake_ in blocks of eight ids, remade when awake_ changes
     bool blocks_stale_ = true;
@@ -216,13 +227,16 @@ private:
     double max_radius_ = 0.5;
     bool slab_ = false;  // config_.bed.geometry == Geometry::slab
     std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
-    std::vector<double> fy_, torque_x_, torque_z_, ref_y_;  // the slab's cross-wind force, torques about x and z, list reference y
-    std::vector<double> wind_shift_;  // per grain: local surface minus mean surface (WindFrame::surface), else 0; set at wind updates
-    std::vector<double> drag_sum_, fixed_sum_, resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
+    std::vector<double> fy_, torque_x_, torque_z_,
+        ref_y_;                       // the slab's cross-wind force, torques about x and z, list reference y
+    std::vector<double> wind_shift_;  // per grain: local surface minus mean surface (WindFrame::surface),
+                                      // else 0; set at wind updates
+    std::vector<double> drag_sum_, fixed_sum_,
+        resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
     std::vector<std::uint8_t> contacts_, flags_;
     std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
     std::vector<int> neighbours_, list_count_, woken_;
-    std::vector<double> list_gamma_;  // per list entry: the pair's dashpot
+    std::vector<double> list_gamma_;   // per list entry: the pair's dashpot
     std::vector<DragConstants> drag_;  // per grain, from its diameter (drag_constants)
     bool lists_stale_ = true, slept_any_ = false;
     std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell

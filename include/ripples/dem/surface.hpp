@@ -14,7 +14,7 @@ class Surface {
 public:
     Surface() = default;
     Surface(double length, double bin);
-    void update(const Grains& g, double packing);   // packing: phi_b
+    void update(const Grains& g, double packing);  // packing: phi_b
     void set_flat(double height);
     double at(double x) const {  // x in [0, length)
         const double s = x * inv_bin_ - 0.5;
@@ -29,7 +29,10 @@ public:
     double highest() const { return highest_; }
     double bin() const { return bin_; }
     const std::vector<double>& heights() const { return z_; }
-    void set_heights(const std::vector<double>& z) { z_ = z; refresh(); }
+    void set_heights(const std::vector<double>& z) {
+        z_ = z;
+        refresh();
+    }
 
     // phi_b of a bed: the grains' volume fraction in the slab between 2 d above the bottom and
     // 2 d below the top grain centres' mean (per unit width 1 d).

@@ -55,11 +55,11 @@ public:
     std::size_t cells() const { return u_.size(); }
     double dz() const { return dz_; }
     double height() const { return dz_ * static_cast<double>(u_.size()); }
-    const std::vector<double>& velocity() const { return u_; }       // at cell centres (k + 1/2) dz
+    const std::vector<double>& velocity() const { return u_; }  // at cell centres (k + 1/2) dz
     std::vector<double>& velocity() { return u_; }
-    double at(double z) const;                                       // linear interpolation, constant above the top
-    std::vector<double> mixing_length(double surface) const;        // at the faces k dz, k = 0..cells
-    std::vector<double> fluid_stress(double surface) const;         // tau at the faces
+    double at(double z) const;                                // linear interpolation, constant above the top
+    std::vector<double> mixing_length(double surface) const;  // at the faces k dz, k = 0..cells
+    std::vector<double> fluid_stress(double surface) const;   // tau at the faces
     // The steady clear-fluid profile over a surface at z_s (u = 0 below it): integrates
     // (nu + l^2 u') u' = u*^2 together with the mixing-length equation (law of the wall).
     void set_clear_fluid_profile(double surface, double shear_velocity_fraction = 1.0);
@@ -67,8 +67,8 @@ public:
     // One implicit step of length dt. phi: volume fraction per cell; force: mean drag on
     // moving grains per unit volume over the step (x); resting: per-cell coefficient beta
     // with resting-grain drag = beta u (per unit volume).
-    WindStepBudget step(double dt, double surface, const std::vector<double>& phi, const std::vector<double>& force,
-              const std::vector<double>& resting);
+    WindStepBudget step(double dt, double surface, const std::vector<double>& phi,
+                        const std::vector<double>& force, const std::vector<double>& resting);
 
     double wall_stress() const;  // tau at z = 0, from the last profile
     const Conditions& conditions() const { return c_; }

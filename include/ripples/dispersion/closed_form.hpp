@@ -23,7 +23,7 @@ private:
     private:
         math::PowerMoment moment_;
         double a_, s0_, l0_;
-        complex at_s0_;          // l0 > 0
+        complex at_s0_;           // l0 > 0
         double gamma_a1_s0_ = 0;  // l0 = 0: Gamma(a+1) s0^{-a}
     };
 

@@ -49,11 +49,11 @@ struct ModeIntegrals {
 
 struct Mode {
     double lambda = 0, k = 0;
-    double sigma = 0;     // growth rate (phi0/d)
-    double c = 0;         // propagation speed (phi0), > 0 downwind
+    double sigma = 0;         // growth rate (phi0/d)
+    double c = 0;             // propagation speed (phi0), > 0 downwind
     complex omega_over_kphi;  // Omega/(k phi0)
-    complex flux_up;      // F_up = phi_up^ / (phi0 k Z^), SI eq. def of F mod rates
-    complex flux_down;    // F_down = F_up + Omega/(k phi0)
+    complex flux_up;          // F_up = phi_up^ / (phi0 k Z^), SI eq. def of F mod rates
+    complex flux_down;        // F_down = F_up + Omega/(k phi0)
 };
 
 // Source of ModeIntegrals; one per evaluation method.

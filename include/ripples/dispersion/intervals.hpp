@@ -23,13 +23,14 @@ struct SummaryIntervals {
     std::size_t replicates = 0;
 };
 
-SummaryIntervals replicate_intervals(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options,
-                                     const SearchRange& range = {});
+SummaryIntervals replicate_intervals(const std::vector<PowerLawTransport>& replicates, LagShape lag,
+                                     const Options& options, const SearchRange& range = {});
 
 // Per wavelength: sigma and c of every replicate, as {p2.5, p16, p84, p97.5}.
 struct Band {
     std::vector<std::array<double, 4>> sigma, c;
 };
-Band replicate_band(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options, const std::vector<double>& lambdas);
+Band replicate_band(const std::vector<PowerLawTransport>& replicates, LagShape lag, const Options& options,
+                    const std::vector<double>& lambdas);
 
 }  // namespace ripples::dispersion

@@ -39,7 +39,7 @@ private:
     std::vector<Node> nodes_;         // rule_.nodes() per panel
     // Integrand below the first panel when the support starts at l = 0 (power-law end).
     bool end_correction_ = false;
-    Node end_a_{}, end_b_{};          // at l_start and l_start/2
+    Node end_a_{}, end_b_{};  // at l_start and l_start/2
 };
 
 }  // namespace ripples::dispersion

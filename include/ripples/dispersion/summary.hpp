@@ -16,8 +16,8 @@ struct SearchRange {
 };
 
 struct Summary {
-    double mean_hop = 0;    // <l> (d)
-    double eps_theta = 0;   // <eps_theta>_n (d)
+    double mean_hop = 0;   // <l> (d)
+    double eps_theta = 0;  // <eps_theta>_n (d)
     // Empty where no interior maximum (or no stable short wavelength) exists in the range.
     std::optional<double> lambda_max, sigma_max, c_at_lambda_max;
     std::optional<double> lambda_marginal;  // smallest unstable wavelength (d)
@@ -33,7 +33,7 @@ Summary summarize(const DispersionRelation& relation, const SearchRange& range =
 struct SummaryErrors {
     std::optional<double> lambda_max, sigma_max, c_at_lambda_max;
 };
-SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTransport& stderr_, LagShape lag, const Options& options,
-                               const SearchRange& range = {});
+SummaryErrors propagate_errors(const PowerLawTransport& laws, const PowerLawTransport& stderr_, LagShape lag,
+                               const Options& options, const SearchRange& range = {});
 
 }  // namespace ripples::dispersion

@@ -18,11 +18,13 @@ namespace ripples::io {
 
 class BinaryWriter {
 public:
-    template <class T> void scalar(const T& v) {
+    template <class T>
+    void scalar(const T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
         raw(&v, sizeof v);
     }
-    template <class T> void array(const std::vector<T>& v) {
+    template <class T>
+    void array(const std::vector<T>& v) {
         scalar<std::uint64_t>(v.size());
         raw(v.data(), v.size() * sizeof(T));
     }
@@ -40,14 +42,17 @@ private:
 class BinaryReader {
 public:
     BinaryReader(const std::vector<char>& in, std::string source) : in_(in), source_(std::move(source)) {}
-    template <class T> void scalar(T& v) {
+    template <class T>
+    void scalar(T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
         raw(&v, sizeof v);
     }
-    template <class T> void array(std::vector<T>& v) {
+    template <class T>
+    void array(std::vector<T>& v) {
         std::uint64_t n = 0;
         scalar(n);
-        if (n > (in_.size() - pos_) / sizeof(T)) throw InputError(source_ + ": corrupt checkpoint (array length); delete it to start afresh");
+        if (n > (in_.size() - pos_) / sizeof(T))
+            throw InputError(source_ + ": corrupt checkpoint (array length); delete it to start afresh");
         v.resize(n);
         raw(v.data(), n * sizeof(T));
     }
@@ -61,7 +66,8 @@ public:
 
 private:
     void raw(void* p, std::size_t n) {
-        if (pos_ + n > in_.size()) throw InputError(source_ + ": truncated checkpoint; delete it to start afresh");
+        if (pos_ + n > in_.size())
+            throw InputError(source_ + ": truncated checkpoint; delete it to start afresh");
         if (n) std::memcpy(p, in_.data() + pos_, n);
         pos_ += n;
     }
@@ -70,10 +76,12 @@ private:
     std::size_t pos_ = 0;
 };
 
-void write_checkpoint(const std::string& path, const std::string& tag, const std::string& fingerprint, const std::vector<char>& payload);
+void write_checkpoint(const std::string& path, const std::string& tag, const std::string& fingerprint,
+                      const std::vector<char>& payload);
 // The payload, or nothing if there is no such file. A file of another command (or layout) is
 // refused with InputError unless `discard_foreign`: another run's work is never lost silently.
-std::optional<std::vector<char>> read_checkpoint(const std::string& path, const std::string& tag, const std::string& fingerprint,
+std::optional<std::vector<char>> read_checkpoint(const std::string& path, const std::string& tag,
+                                                 const std::string& fingerprint,
                                                  bool discard_foreign = false);
 
 // The InputError for another command's progress file at `path` (first line `head`).

@@ -11,7 +11,7 @@ struct SpaceTime {
     std::vector<double> x;  // cell centres (d)
     std::vector<double> t;  // snapshot times (d/phi0 for the automaton, sqrt(d/g) for the DEM)
     std::string time_long_name = "time in units of d/phi0 (surface-model time)";
-    std::vector<float> z;   // bed heights (d), t.size() rows of x.size()
+    std::vector<float> z;                           // bed heights (d), t.size() rows of x.size()
     std::map<std::string, std::string> attributes;  // global attributes (units, parameters, seed, ...)
 };
 

@@ -46,7 +46,7 @@ public:
     JsonObject& add(const std::string& key, const std::optional<JsonObject>& value);  // null when empty
     JsonObject& add(const std::string& key, const std::vector<double>& values);
     JsonObject& merge(const JsonObject& other);  // other's keys appended (or replaced) in its order
-    std::string str() const;  // one line
+    std::string str() const;                     // one line
 
 private:
     struct Value;

@@ -4,8 +4,8 @@
 //   [transport]  mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d  (lengths in d)
 //   [lag]        shape = "exponential" | "fixed"
 //   [planet]     name, density_ratio (rho_p/rho_f), galileo (Ga), shields (Theta), mean_cot_theta
-//   [fit]        sigma_dem_over_pred; from calibration: <key>_stderr, mean_replacement, phi0, impacts, mean_hop, mean_lag
-//   [table]      l, P0, n_up, eps, cot_theta, count  (arrays on a hop-length grid, d)
+//   [fit]        sigma_dem_over_pred; from calibration: <key>_stderr, mean_replacement, phi0, impacts,
+//   mean_hop, mean_lag [table]      l, P0, n_up, eps, cot_theta, count  (arrays on a hop-length grid, d)
 //   [replicates] mu, alpha, gamma_n, gamma_eps, eps_1d, gamma_theta, cot_theta_1d  (arrays of equal length:
 //                the calibration's bootstrap refits; l_min is [transport]'s)
 //   [provenance] source, command, version, date, note
@@ -37,8 +37,9 @@ struct Params {
     LagShape lag = LagShape::exponential;
     std::optional<Planet> planet;
     std::optional<double> sigma_dem_over_pred;
-    std::map<std::string, double> fit_statistics;  // [fit] *_stderr, mean_replacement, phi0, ... from calibration
-    std::vector<PowerLawTransport> replicates;     // [replicates]: bootstrap refits of [transport]
+    std::map<std::string, double>
+        fit_statistics;  // [fit] *_stderr, mean_replacement, phi0, ... from calibration
+    std::vector<PowerLawTransport> replicates;  // [replicates]: bootstrap refits of [transport]
     std::map<std::string, std::string> provenance;
     std::map<std::string, std::string> locations;  // dotted key -> "file:line:col"
 

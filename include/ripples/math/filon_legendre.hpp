@@ -38,7 +38,8 @@ private:
     // taylor_[m * nodes_ + q] = (-1)^{floor(m/2)} \int l_q(t) t^m dt / m!
     std::vector<double> taylor_;
     static constexpr int kTaylorTerms = 56;
-    static constexpr double kTaylorReach = 5.0;  // largest w for the series: terms up to 5^5/5! ~ 26, so ~1e-14
+    static constexpr double kTaylorReach =
+        5.0;  // largest w for the series: terms up to 5^5/5! ~ 26, so ~1e-14
 };
 
 }  // namespace ripples::math

@@ -47,7 +47,7 @@ enum class Surface {
     smoothed,  // linear, averaged over a window of cells
 };
 Surface surface_from_string(const std::string&);  // throws InputError
-void check_bed_refresh(int events);  // Settings::bed_refresh in 1..64, else InputError (exit 2)
+void check_bed_refresh(int events);               // Settings::bed_refresh in 1..64, else InputError (exit 2)
 std::string to_string(Surface);
 
 struct Resolution {
@@ -61,11 +61,11 @@ struct Resolution {
     // Events per unit time scale as 1/q; the noise variance of Z as q.
     double quantum = 0.001;
     Surface surface = Surface::linear;
-    int window = 1;          // cells averaged for Surface::smoothed
+    int window = 1;  // cells averaged for Surface::smoothed
 };
 
 struct Settings {
-    double length = 1000;           // domain length L (d), periodic; rounded to whole cells
+    double length = 1000;  // domain length L (d), periodic; rounded to whole cells
     Resolution resolution;
     // Target grains in flight per d of bed (M_target = flight_density L). f = M_target/M correlates with
     // where the current impacts are at order 1/M: with M ~ 50 this biased Venus' F_up by ~1 % and its
@@ -73,7 +73,7 @@ struct Settings {
     // +0.004 at 4 and within 1.2 standard errors at 16 (validation/splash_convergence/venus_knobs.txt).
     // The grains in flight cost memory only (8 bytes each), not time: each landing is one event.
     double flight_density = 16.0;
-    bool frozen_bed = false;        // no bed update: for the flux-modulation test
+    bool frozen_bed = false;  // no bed update: for the flux-modulation test
     // Angle-of-repose relaxation: where the slope between neighbouring cells exceeds this, grains
     // roll downhill until it does not (0 = off). tan 31 deg ~ 0.6. Far steeper than any slope of
     // the linear regime, it only stops the grain-scale pits that ejections dig where landing
@@ -82,7 +82,7 @@ struct Settings {
     // Events between refreshes of the bed (and of f) seen by landings; 1..64, 1 = strictly sequential.
     int bed_refresh = 64;
     std::uint64_t seed = 1;
-    std::uint32_t member = 0;       // ensemble member: its own random stream
+    std::uint32_t member = 0;  // ensemble member: its own random stream
 };
 
 // Optional per-event hooks, inlined through a template parameter (HOOMD-style analyzers).
@@ -120,10 +120,10 @@ public:
     void track_mode(double k);
     std::complex<double> mode() const { return mode_sum_ * (2.0 * quantum_ / cells_); }
 
-    double time() const { return time_; }            // d/phi0
+    double time() const { return time_; }             // d/phi0
     std::uint64_t events() const { return events_; }  // landings so far
     std::size_t in_flight() const { return queue_size_; }
-    std::int64_t conserved_grains() const;           // bed grains + grains in flight
+    std::int64_t conserved_grains() const;                   // bed grains + grains in flight
     std::uint64_t steep_landings() const { return steep_; }  // landings where the ray search hit its cap
     std::uint64_t avalanche_moves() const { return avalanches_; }  // grains moved by relaxation
     int cells() const { return cells_; }
@@ -147,7 +147,8 @@ private:
         const double fu = yu - static_cast<double>(iu);
         const double z_up = (1.0 - fu) * z[iu] + fu * z[iu + 1];
         double flat = x_up + l0;
-        flat -= length_ * static_cast<double>(fast_floor(flat * inv_length_));  // within rounding of [0, L): images
+        flat -= length_ *
+                static_cast<double>(fast_floor(flat * inv_length_));  // within rounding of [0, L): images
         const double y = flat * inv_dx_ - 0.5;
         const auto i = fast_floor(y);
         const double f = y - static_cast<double>(i);
@@ -166,22 +167,25 @@ private:
         const bool in_first = (h1 * step >= 0) & (l0 + t1 > 0) & (h0 != h1);
         const bool in_second = (h2 * step >= 0) & (l0 + t2 > 0) & (h1 != h2);
         const std::uint64_t pick = 0 - static_cast<std::uint64_t>(in_first);
-        l = std::bit_cast<double>((std::bit_cast<std::uint64_t>(first) & pick) | (std::bit_cast<std::uint64_t>(second) & ~pick));
+        l = std::bit_cast<double>((std::bit_cast<std::uint64_t>(first) & pick) |
+                                  (std::bit_cast<std::uint64_t>(second) & ~pick));
         return in_first | in_second;
     }
     // land_linear for the grains listed in `which` (indices into the arrays), four at a time: the
     // walk's first kWindow nodes with AVX2 gathers and the walk's operations in its order, so the
     // same bits; the walk itself for grains whose landing lies further (automaton_stage_avx2.cpp).
-    void land_window_avx2(const double* x_up, const double* l0, const double* cot, double* l, const int* which,
-                          std::size_t count) const;
+    void land_window_avx2(const double* x_up, const double* l0, const double* cot, double* l,
+                          const int* which, std::size_t count) const;
     // land_near for the first n - n % 4 of n grains, four at a time with AVX2 gathers, the same
     // operations in the same order (automaton_stage_avx2.cpp only); returns how many it did.
     std::size_t land_near_avx2(const double* x_up, const double* l0, const double* cot, double* l, bool* near,
                                std::size_t n) const;
     double surface(double x) const;
-    static constexpr int kWindow = 16;     // nodes land_window_avx2 looks at
-    static constexpr int kPad = kWindow;   // periodic images on each side of seen_ (its reach)
-    double node_height(int i) const { return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad]; }
+    static constexpr int kWindow = 16;    // nodes land_window_avx2 looks at
+    static constexpr int kPad = kWindow;  // periodic images on each side of seen_ (its reach)
+    double node_height(int i) const {
+        return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad];
+    }
     void refresh_seen(int cell) { seen_[cell + kPad] = quantum_ * static_cast<double>(count_[cell]); }
     void refresh_ghosts() {
         // cells -kPad .. -1 and N .. N + kPad, from the interior
@@ -193,9 +197,9 @@ private:
             for (int c = 0; c <= kPad; ++c) seen_[cells_ + kPad + c] = seen_[kPad + c % cells_];
         }
     }
-    void refresh_all();             // the bed seen by landings := the bed
-    void begin_interval();          // refresh the bed seen by landings and f
-    void stage(std::size_t n);      // landings and draws of the next n events (n <= queue size)
+    void refresh_all();                  // the bed seen by landings := the bed
+    void begin_interval();               // refresh the bed seen by landings and f
+    void stage(std::size_t n);           // landings and draws of the next n events (n <= queue size)
     void stage_portable(std::size_t n);  // the same, for the x86-64 baseline and for AVX2:
     void stage_avx2(std::size_t n);      // src/splash/automaton_stage.inc, bit-identical
 public:
@@ -218,8 +222,10 @@ private:
     }
     bool steeper_than_repose(int c) const {
         const std::int64_t z = count_[c];
-        const std::int64_t left = count_[c == 0 ? cells_ - 1 : c - 1], right = count_[c + 1 == cells_ ? 0 : c + 1];
-        return z - left > repose_quanta_ || left - z > repose_quanta_ || z - right > repose_quanta_ || right - z > repose_quanta_;
+        const std::int64_t left = count_[c == 0 ? cells_ - 1 : c - 1],
+                           right = count_[c + 1 == cells_ ? 0 : c + 1];
+        return z - left > repose_quanta_ || left - z > repose_quanta_ || z - right > repose_quanta_ ||
+               right - z > repose_quanta_;
     }
     void relax(int cell);  // avalanches around a changed cell
     void move_grain(int from, int to);
@@ -266,15 +272,16 @@ private:
     // Heights q count_ as at the last refresh, what landings see; cell c at c + kPad, with the
     // periodic images of cells -2, -1 and N, N + 1, N + 2 around them.
     std::vector<double> seen_;
-    std::vector<int> changed_;         // cells changed since then
+    std::vector<int> changed_;  // cells changed since then
     std::uint64_t refresh_;
-    double f_ = 1;                     // regulation factor as at the last refresh
-    std::vector<double> queue_;        // ring buffer of take-off positions
+    double f_ = 1;               // regulation factor as at the last refresh
+    std::vector<double> queue_;  // ring buffer of take-off positions
     std::size_t head_ = 0, queue_size_ = 0;
     double time_ = 0;
     std::uint64_t events_ = 0;
     mutable std::uint64_t steep_ = 0;  // counted inside the const landing search
-    static constexpr int kBatch = 64;  // random blocks generated at once, the largest stage (check_bed_refresh bound)
+    static constexpr int kBatch =
+        64;  // random blocks generated at once, the largest stage (check_bed_refresh bound)
     std::uint32_t batch_[4][kBatch] = {};
     std::uint64_t batch_base_ = ~std::uint64_t{0};
     // The staged events (index j = event - events_): take-off, flat-bed hop, actual hop, landing

@@ -19,8 +19,9 @@ void Automaton::run(std::uint64_t count, Observer&& observer) {
             push(x);
         }
         // n <= queue size: every take-off of the stage is already in the queue
-        const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(
-            {count, refresh_ - into, static_cast<std::uint64_t>(queue_size_), static_cast<std::uint64_t>(kBatch)}));
+        const std::size_t n = static_cast<std::size_t>(
+            std::min<std::uint64_t>({count, refresh_ - into, static_cast<std::uint64_t>(queue_size_),
+                                     static_cast<std::uint64_t>(kBatch)}));
         stage(n);
         for (std::size_t j = 0; j < n; ++j) {
             pop();
@@ -35,7 +36,9 @@ void Automaton::run(std::uint64_t count, Observer&& observer) {
                     eps = eps_mean * staged_.lag[k][j];
                 } else {
                     if ((k - 2) % 4 == 0) extra = stream_.block(events_, 1 + (k - 2) / 4);
-                    eps = tables_->lag_shape() == LagShape::exponential ? -eps_mean * std::log(to_unit(extra[(k - 2) % 4])) : eps_mean;
+                    eps = tables_->lag_shape() == LagShape::exponential
+                              ? -eps_mean * std::log(to_unit(extra[(k - 2) % 4]))
+                              : eps_mean;
                 }
                 const double x_new = wrap(x_down + eps);
                 erode(cell_of(x_new));

@@ -13,16 +13,16 @@
 namespace ripples::splash {
 
 struct EmergenceOptions {
-    Settings settings;            // settings.length: the domain (d)
-    double duration = 0;          // d/phi0; 0: 5 / sigma_max of the analytic relation
+    Settings settings;    // settings.length: the domain (d)
+    double duration = 0;  // d/phi0; 0: 5 / sigma_max of the analytic relation
     int snapshots = 200;
     double late_fraction = 0.25;  // the spectrum averages the last quarter of the snapshots
     std::string checkpoint;       // state file for resume ("" = none)
     std::string fingerprint;
-    bool force = false;           // discard another command's checkpoint
-    int checkpoint_every = 10;    // snapshots between checkpoints
+    bool force = false;         // discard another command's checkpoint
+    int checkpoint_every = 10;  // snapshots between checkpoints
     bool progress = false;
-    int stop_after = 0;           // testing: checkpoint and exit (status 3, as if killed) after this snapshot
+    int stop_after = 0;  // testing: checkpoint and exit (status 3, as if killed) after this snapshot
 };
 
 struct EmergenceResult {

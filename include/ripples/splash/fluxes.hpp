@@ -12,14 +12,14 @@
 namespace ripples::splash {
 
 struct FluxModulation {
-    std::complex<double> flux_down, flux_up;  // F_down, F_up
+    std::complex<double> flux_down, flux_up;    // F_down, F_up
     double flux_down_err = 0, flux_up_err = 0;  // standard errors of |F|
-    std::complex<double> omega;                 // F_down - F_up = Omega/(k phi0), per batch: their noise is shared
+    std::complex<double> omega;  // F_down - F_up = Omega/(k phi0), per batch: their noise is shared
     double omega_err = 0;
     std::uint64_t events = 0;
 };
 
-FluxModulation measure_flux_modulation(const TransportLaws& laws, Settings settings, double lambda, double slope,
-                                       std::uint64_t events, int batches = 20);
+FluxModulation measure_flux_modulation(const TransportLaws& laws, Settings settings, double lambda,
+                                       double slope, std::uint64_t events, int batches = 20);
 
 }  // namespace ripples::splash

@@ -71,13 +71,14 @@ private:
     }
     int quantiles_, grid_;
     std::vector<Hop> hops_;  // quantiles_ + 1 entries, used below kTailStart
-    std::vector<Hop> tail_;  // kTailNodes entries, uniform in v = -ln(1 - u) from ln 64 to ln 2^33 (the largest u of 32 bits)
+    std::vector<Hop> tail_;  // kTailNodes entries, uniform in v = -ln(1 - u) from ln 64 to ln 2^33 (the
+                             // largest u of 32 bits)
     double tail_v0_ = 0, tail_inv_dv_ = 0;
     struct Ejection {
         double n_up, eps;
     };
     double log_lo_ = 0, inv_step_ = 0;  // in pseudo_log2 units
-    std::vector<Ejection> ejection_;   // grid_ entries
+    std::vector<Ejection> ejection_;    // grid_ entries
     LagShape lag_;
 };
 

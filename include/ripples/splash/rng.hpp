@@ -69,7 +69,9 @@ public:
     Stream(std::uint64_t seed, std::uint32_t member)
         : key_{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}, member_(member) {}
     Block block(std::uint64_t event, std::uint32_t word) const {
-        return philox4x32_10({static_cast<std::uint32_t>(event), static_cast<std::uint32_t>(event >> 32), word, member_}, key_);
+        return philox4x32_10(
+            {static_cast<std::uint32_t>(event), static_cast<std::uint32_t>(event >> 32), word, member_},
+            key_);
     }
 
     template <int lanes>

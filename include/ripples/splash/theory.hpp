@@ -9,7 +9,8 @@ namespace ripples::splash {
 
 inline dispersion::DispersionRelation matching_theory(const TransportLaws& laws) {
     return dispersion::DispersionRelation(
-        laws, {.lag = laws.lag_shape() == LagShape::exponential ? dispersion::LagModel::exponential : dispersion::LagModel::fixed});
+        laws, {.lag = laws.lag_shape() == LagShape::exponential ? dispersion::LagModel::exponential
+                                                                : dispersion::LagModel::fixed});
 }
 
 // Growth rate of the fastest mode of that theory; InputError if nothing grows (for default durations).
