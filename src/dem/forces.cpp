@@ -236,9 +236,9 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
                chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) \
-    reduction(max                                                      \
-              : overlap) if (awake_.size() > 512)
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (awake_.size() > 512)
+    // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
@@ -288,9 +288,9 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
 void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     const auto n_awake = static_cast<long>(awake_.size());
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) \
-    reduction(max                                                      \
-              : overlap) if (n_awake > 512)
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+    // clang-format on
     for (long a = 0; a < n_awake; ++a)
         overlap =
             grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
@@ -420,9 +420,9 @@ void Simulation::integrate() {
         integrate_avx512(b, moved, bad);
     } else {
         const auto n_awake = static_cast<long>(awake_.size());
-#pragma omp parallel for schedule(static) num_threads(config_.threads) \
-    reduction(max                                                      \
-              : moved, bad) if (n_awake > 512)
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
+        // clang-format on
         for (long a = 0; a < n_awake; ++a)
             integrate_grain(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), b, moved, bad);
     }
@@ -478,9 +478,9 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     const long chunks = (blocks + chunk - 1) / chunk;
     double m = moved;
     long worst = bad;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) \
-    reduction(max                                                      \
-              : m, worst) if (awake_.size() > 512)
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (awake_.size() > 512)
+    // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         int* pending = pending_.data() + b0 * 8;

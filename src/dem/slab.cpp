@@ -9,16 +9,58 @@
 
 namespace ripples::dem {
 
-void Simulation::compute_forces_slab() {
-    const double k = stiffness_, mu = config_.contact.friction;
+// One grain: gravity, drag (the fluid moves along x only) and its contacts; returns the largest overlap so
+// far.
+[[gnu::always_inline]] inline double Simulation::grain_forces_slab(std::size_t si,
+                                                                   const kernel::ContactInputs& in,
+                                                                   const StressPlaneBand& band,
+                                                                   double overlap) {
+    const kernel::SlabInputs slab{g_.y.data(), g_.vy.data(), g_.spin_x.data(), g_.spin_z.data()};
     const double gr = config_.conditions.reduced_gravity();
-    const double dt = dt_, L = config_.bed.length, half = 0.5 * L;
-    const bool wind = config_.wind;
-    const double wake_force = config_.sleep.wake_force * gr;
-    const auto n_awake = static_cast<long>(awake_.size());
-    const StressPlaneBand band = stress_plane_band();
+    const double vxi = g_.vx[si], vyi = g_.vy[si], vzi = g_.vz[si], zi = g_.z[si], mi = g_.mass[si];
+    kernel::GrainContacts c;
+    c.xi = g_.x[si];
+    c.zi = zi;
+    c.vxi = vxi;
+    c.vzi = vzi;
+    c.ri = g_.radius[si];
+    c.sums.fz = -mi * gr;
+    c.sums.overlap = overlap;
+    kernel::SlabGrain sg;
+    sg.yi = g_.y[si];
+    sg.vyi = vyi;
+    sg.wi[0] = g_.spin_x[si];
+    sg.wi[1] = -g_.spin[si];
+    sg.wi[2] = g_.spin_z[si];
+    const double rx = (config_.wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, ry = -vyi, rz = -vzi;
+    const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + ry * ry + rz * rz));
+    c.sums.fx += cd * rx;
+    sg.fy += cd * ry;
+    c.sums.fz += cd * rz;
+    drag_sum_[si] += cd * rx;
+    c.wake_force = config_.sleep.wake_force * gr * mi;
     const std::size_t planes = band.count;
-    double* PLANE_CONTACT = plane_contact_.data();
+    c.near_planes = planes && zi > band.lo && zi < band.hi;
+    for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
+    kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity],
+                          list_count_[si], c, sg);
+    if (c.near_planes)
+        for (std::size_t p = 0; p < planes; ++p) plane_contact_[si * planes + p] += c.carried[p] * dt_;
+    fx_[si] = c.sums.fx;
+    fy_[si] = sg.fy;
+    fz_[si] = c.sums.fz;
+    torque_[si] = c.sums.torque;
+    torque_x_[si] = sg.torque_x;
+    torque_z_[si] = sg.torque_z;
+    fixed_sum_[si] += c.sums.fixed_x * dt_;
+    resting_sum_[si] += c.sums.resting_x * dt_;
+    contacts_[si] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
+    wake_mask_[si] = 0;  // nothing rests in the slab
+    return c.sums.overlap;
+}
+
+void Simulation::compute_forces_slab() {
+    const StressPlaneBand band = stress_plane_band();
     const kernel::ContactInputs in{g_.x.data(),
                                    g_.z.data(),
                                    g_.vx.data(),
@@ -26,61 +68,20 @@ void Simulation::compute_forces_slab() {
                                    g_.spin.data(),
                                    g_.radius.data(),
                                    g_.motion.data(),
-                                   k,
-                                   mu,
-                                   L,
-                                   half,
-                                   planes,
+                                   stiffness_,
+                                   config_.contact.friction,
+                                   config_.bed.length,
+                                   0.5 * config_.bed.length,
+                                   band.count,
                                    band.z};
-    const kernel::SlabInputs slab{g_.y.data(), g_.vy.data(), g_.spin_x.data(), g_.spin_z.data()};
+    const auto n_awake = static_cast<long>(awake_.size());
     double overlap = max_overlap_;
-#pragma omp parallel for schedule(static) num_threads(config_.threads) \
-    reduction(max                                                      \
-              : overlap) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) {
-        const auto si = static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]);
-        const double vxi = g_.vx[si], vyi = g_.vy[si], vzi = g_.vz[si], zi = g_.z[si], mi = g_.mass[si];
-        kernel::GrainContacts c;
-        c.xi = g_.x[si];
-        c.zi = zi;
-        c.vxi = vxi;
-        c.vzi = vzi;
-        c.ri = g_.radius[si];
-        c.sums.fz = -mi * gr;
-        c.sums.overlap = overlap;
-        kernel::SlabGrain sg;
-        sg.yi = g_.y[si];
-        sg.vyi = vyi;
-        sg.wi[0] = g_.spin_x[si];
-        sg.wi[1] = -g_.spin[si];
-        sg.wi[2] = g_.spin_z[si];
-        {  // drag: the fluid moves along x only
-            const double rx = (wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, ry = -vyi, rz = -vzi;
-            const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + ry * ry + rz * rz));
-            c.sums.fx += cd * rx;
-            sg.fy += cd * ry;
-            c.sums.fz += cd * rz;
-            drag_sum_[si] += cd * rx;
-        }
-        c.wake_force = wake_force * mi;
-        c.near_planes = planes && zi > band.lo && zi < band.hi;
-        for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-        kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity],
-                              list_count_[si], c, sg);
-        overlap = c.sums.overlap;
-        if (c.near_planes)
-            for (std::size_t p = 0; p < planes; ++p) PLANE_CONTACT[si * planes + p] += c.carried[p] * dt;
-        fx_[si] = c.sums.fx;
-        fy_[si] = sg.fy;
-        fz_[si] = c.sums.fz;
-        torque_[si] = c.sums.torque;
-        torque_x_[si] = sg.torque_x;
-        torque_z_[si] = sg.torque_z;
-        fixed_sum_[si] += c.sums.fixed_x * dt;
-        resting_sum_[si] += c.sums.resting_x * dt;
-        contacts_[si] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
-        wake_mask_[si] = 0;  // nothing rests in the slab
-    }
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
+    // clang-format on
+    for (long a = 0; a < n_awake; ++a)
+        overlap = grain_forces_slab(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band,
+                                    overlap);
     max_overlap_ = overlap;
 }
 

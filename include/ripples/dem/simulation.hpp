@@ -180,6 +180,8 @@ private:
     StressPlaneBand stress_plane_band() const;
     void compute_forces();
     void compute_forces_slab();  // slab.cpp
+    double grain_forces_slab(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
+                             double overlap);
     void forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band);
     void forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band);
     double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
