@@ -55,6 +55,38 @@ double SimulationConfig::step_length() const {
     return law.contact_time(0.5 * m) / 20.0;
 }
 
+namespace {
+
+void check_resting(const SleepRule& sleep) {
+    if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10))
+        io::reject("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
+    if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100))
+        io::reject("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
+    if (!(sleep.wake_speed >= sleep.sleep_speed && sleep.wake_speed < 10))
+        io::reject("wake-speed", sleep.wake_speed, "in [sleep-speed, 10) sqrt(g d)");
+    if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6))
+        io::reject("wake-force", sleep.wake_force, "in (0, 1e6] weights");
+    if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3))
+        io::reject("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
+    if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3))
+        io::reject("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
+    if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3))
+        io::reject("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
+}
+
+void check_planes(const std::vector<double>& stress_planes) {
+    if (stress_planes.size() > kMaxStressPlanes)
+        io::reject("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
+    for (std::size_t p = 0; p < stress_planes.size(); ++p) {
+        if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4))
+            io::reject("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
+        if (p > 0 && !(stress_planes[p] > stress_planes[p - 1]))
+            io::reject("stress-planes", stress_planes[p], "increasing");
+    }
+}
+
+}  // namespace
+
 void SimulationConfig::validate() const {
     conditions.validate();
     contact.validate();
@@ -72,33 +104,17 @@ void SimulationConfig::validate() const {
         io::reject("surface-bin", surface_bin, "in [2 d, length]");
     if (!(launch_spacing >= 0)) io::reject("launch-spacing", launch_spacing, ">= 0 d");
     if (!(threads >= 1 && threads <= 256)) io::reject("threads", threads, "in [1, 256]");
-    if (!(sleep.sleep_speed >= 0 && sleep.sleep_speed < 10))
-        io::reject("sleep-speed", sleep.sleep_speed, "in [0, 10) sqrt(g d)");
-    if (!(sleep.sleep_time > 0 && sleep.sleep_time <= 100))
-        io::reject("sleep-time", sleep.sleep_time, "in (0, 100] sqrt(d/g)");
-    if (!(sleep.wake_speed >= sleep.sleep_speed && sleep.wake_speed < 10))
-        io::reject("wake-speed", sleep.wake_speed, "in [sleep-speed, 10) sqrt(g d)");
-    if (!(sleep.wake_force > 0 && sleep.wake_force <= 1e6))
-        io::reject("wake-force", sleep.wake_force, "in (0, 1e6] weights");
-    if (!(sleep.wake_drag > 0 && sleep.wake_drag <= 1e3))
-        io::reject("wake-drag", sleep.wake_drag, "in (0, 1e3] weights");
-    if (!(sleep.wake_depth >= 0 && sleep.wake_depth <= 1e3))
-        io::reject("wake-depth", sleep.wake_depth, "in [0, 1e3] d (0 = no limit)");
-    if (!(sleep.sleep_depth >= 0 && sleep.sleep_depth <= 1e3))
-        io::reject("sleep-depth", sleep.sleep_depth, "in [0, 1e3] d (0 = any depth)");
+    check_resting(sleep);
     if (bed.geometry == Geometry::slab && sleep.enabled)
         throw InputError("sleep", "--sleep is for the plane geometry: in the slab every grain is integrated");
-    if (stress_planes.size() > kMaxStressPlanes)
-        io::reject("stress-planes", static_cast<double>(stress_planes.size()), "at most 16 planes");
-    for (std::size_t p = 0; p < stress_planes.size(); ++p) {
-        if (!(stress_planes[p] > 0 && stress_planes[p] <= 1e4))
-            io::reject("stress-planes", stress_planes[p], "in (0, 1e4] d above the surface");
-        if (p > 0 && !(stress_planes[p] > stress_planes[p - 1]))
-            io::reject("stress-planes", stress_planes[p], "increasing");
-    }
+    check_planes(stress_planes);
     if (!(wind_height <= 1e4)) io::reject("wind-height", wind_height, "at most 1e4 d");
-    // Derived quantities: the stiffness, the time step and the grains' drag response must be finite
-    // and the explicit integration stable, whatever combination of inputs produced them.
+    check_derived();
+}
+
+// Derived quantities: the stiffness, the time step and the grains' drag response must be finite
+// and the explicit integration stable, whatever combination of inputs produced them.
+void SimulationConfig::check_derived() const {
     const double k = stiffness(), dt = step_length();
     if (!(std::isfinite(k) && k > 0 && k <= 1e12))
         io::reject(

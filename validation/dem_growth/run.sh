@@ -2,9 +2,10 @@
 # DEM growth campaign: Venus (antiripples) beds started as A cos(2 pi x / lambda), plane geometry,
 # every grain integrated, L = 600 d, 4000 sqrt(d/g) each, and the flat bed of the same conditions
 # (its events calibrate the laws the predictions use; its impact flux is phi0).
-#   lambda (d) / A (d): 150 / 2, 300 / 3, 75 / 1, 600 / 4 (k A <= 0.084: the hop changes
-#   cot theta k A ~ 0.3 stay small; at 75 d / 2 d the bed carried 21 % less than the flat one);
-#   DEM-calibrated lambda_max 119 d from tables, 148 d from fits (validation/dem_calibration).
+#   lambda (d) / A (d): 150 / 2, 300 / 3, 600 / 4, 120 / 1.5 (k A <= 0.084: the hop changes
+#   cot theta k A ~ 0.3 stay small); the flat run's own calibration (venus/laws.toml) puts
+#   lambda_max at 228 d (tables) and 192 d (fits), so the modes span 0.5x to 3x of it (a mode of
+#   4x would need L >= 800 d).
 # The wind column follows the coarse-grained surface (--wind-frame surface, the default).
 # One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
@@ -22,10 +23,10 @@ declare -A options=(
   [lambda-150]="--wavelength 150 --amplitude 2"
   [flat]=""
   [lambda-300]="--wavelength 300 --amplitude 3"
-  [lambda-75]="--wavelength 75 --amplitude 1"
   [lambda-600]="--wavelength 600 --amplitude 4"
+  [lambda-120]="--wavelength 120 --amplitude 1.5"
 )
-for name in ${RUNS:-lambda-150 flat lambda-300 lambda-75 lambda-600}; do
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120}; do
   out=$here/venus/$name
   mkdir -p "$out"
   [[ -s $out/summary.json ]] && continue

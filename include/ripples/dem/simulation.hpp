@@ -98,6 +98,7 @@ struct SimulationConfig {
     double stiffness() const;    // contact.stiffness or the automatic choice
     double step_length() const;  // time_step or the automatic choice
     void validate() const;
+    void check_derived() const;  // stiffness, time step, drag relaxation
 };
 
 // x-momentum (per unit cross-wind width 1 d) put in and taken out since t = 0, so that
