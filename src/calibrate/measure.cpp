@@ -28,79 +28,109 @@ struct Candidate {
 // Expectation-maximisation of the branching model: a lift-off (not a rebound) at lag eps and delay
 // tau after impact i came from it at rate n(b_i) g_b(eps) h(tau), or from the background at rate
 // mu; b_i the hop-length bin of the impact (one more bin for impacts that end no complete hop),
-// g_b (one per bin: the lag depends on the hop) and h histograms over the window. Returns each
-// impact's expected ejecta and lag sum.
-void decluster(const std::vector<int>& bin_of, std::size_t bins,
-               const std::vector<std::vector<Candidate>>& parents, const LinkWindow& w, double area,
-               std::vector<double>& ejecta, std::vector<double>& lag_sum) {
-    // Lag bins uniform in asinh(lag / a): a tenth of a d wide near zero, where the ejecta land
-    // (a lag density resolved more coarsely than eps(l) varies cannot tell an impact's own ejecta
-    // from a neighbour's, and shares them out, flattening eps(l)), wider towards the window's edge.
-    const int nx = 40, nt = 20;
-    const double a = 0.25, u_max = std::asinh(w.dx / a), du = 2 * u_max / nx;
-    std::vector<double> width(nx);
-    for (int i = 0; i < nx; ++i)
-        width[static_cast<std::size_t>(i)] =
-            a * (std::sinh(-u_max + (i + 1) * du) - std::sinh(-u_max + i * du));
-    std::vector<double> n(bins, 1.0), h(nt, 1.0 / w.dt);
-    std::vector<std::vector<double>> g(bins, std::vector<double>(nx, 1.0 / (2 * w.dx)));
-    std::vector<double> per_bin(bins, 0.0);
-    for (const int b : bin_of) per_bin[static_cast<std::size_t>(b)] += 1;
-    double mu = static_cast<double>(parents.size()) / area;
-    auto gx = [&](double lag) {
-        return std::clamp(static_cast<int>((std::asinh(lag / a) + u_max) / du), 0, nx - 1);
-    };
-    auto ht = [&](double delay) { return std::min(nt - 1, static_cast<int>(delay / w.dt * nt)); };
-    std::vector<double> prob;
-    for (int iteration = 0; iteration < 60; ++iteration) {
-        std::vector<double> n_new(bins, 0.0), h_new(nt, 0.0);
-        std::vector<std::vector<double>> g_new(bins, std::vector<double>(nx, 0.0));
+// g_b (one per bin: the lag depends on the hop) and h histograms over the window.
+class BranchingModel {
+public:
+    BranchingModel(const std::vector<int>& bin_of, std::size_t bins, const LinkWindow& w, double area,
+                   std::size_t liftoffs)
+        : bin_of_(bin_of),
+          bins_(bins),
+          w_(w),
+          area_(area),
+          u_max_(std::asinh(w.dx / kA)),
+          du_(2 * u_max_ / kLagBins),
+          width_(kLagBins),
+          n_(bins, 1.0),
+          h_(kDelayBins, 1.0 / w.dt),
+          g_(bins, std::vector<double>(kLagBins, 1.0 / (2 * w.dx))),
+          per_bin_(bins, 0.0),
+          mu_(static_cast<double>(liftoffs) / area) {
+        for (int i = 0; i < kLagBins; ++i)
+            width_[i] = kA * (std::sinh(-u_max_ + (i + 1) * du_) - std::sinh(-u_max_ + i * du_));
+        for (const int b : bin_of) per_bin_[static_cast<std::size_t>(b)] += 1;
+    }
+
+    // One iteration; on the last, each impact's expected ejecta and lag sum.
+    void iterate(const std::vector<std::vector<Candidate>>& parents, std::vector<double>* ejecta,
+                 std::vector<double>* lag_sum) {
+        std::vector<double> n_new(bins_, 0.0), h_new(kDelayBins, 0.0);
+        std::vector<std::vector<double>> g_new(bins_, std::vector<double>(kLagBins, 0.0));
         double background = 0;
-        const bool last = iteration == 59;
-        if (last) {
-            ejecta.assign(bin_of.size(), 0.0);
-            lag_sum.assign(bin_of.size(), 0.0);
-        }
         for (const auto& cands : parents) {
-            prob.resize(cands.size());
-            double total = mu;
+            prob_.resize(cands.size());
+            double total = mu_;
             for (std::size_t c = 0; c < cands.size(); ++c) {
                 const Candidate& k = cands[c];
-                const auto b = static_cast<std::size_t>(bin_of[k.impact]);
-                prob[c] = n[b] * g[b][static_cast<std::size_t>(gx(k.lag))] *
-                          h[static_cast<std::size_t>(ht(k.delay))];
-                total += prob[c];
+                const auto b = static_cast<std::size_t>(bin_of_[k.impact]);
+                prob_[c] = n_[b] * g_[b][lag_bin(k.lag)] * h_[delay_bin(k.delay)];
+                total += prob_[c];
             }
-            background += mu / total;
+            background += mu_ / total;
             for (std::size_t c = 0; c < cands.size(); ++c) {
                 const Candidate& k = cands[c];
-                const double p = prob[c] / total;
-                const auto b = static_cast<std::size_t>(bin_of[k.impact]);
+                const double p = prob_[c] / total;
+                const auto b = static_cast<std::size_t>(bin_of_[k.impact]);
                 n_new[b] += p;
-                g_new[b][static_cast<std::size_t>(gx(k.lag))] += p;
-                h_new[static_cast<std::size_t>(ht(k.delay))] += p;
-                if (last) {
-                    ejecta[k.impact] += p;
-                    lag_sum[k.impact] += p * k.lag;
+                g_new[b][lag_bin(k.lag)] += p;
+                h_new[delay_bin(k.delay)] += p;
+                if (ejecta) {
+                    (*ejecta)[k.impact] += p;
+                    (*lag_sum)[k.impact] += p * k.lag;
                 }
             }
         }
+        update(n_new, g_new, h_new, background);
+    }
+
+private:
+    // Lag bins uniform in asinh(lag / a): a tenth of a d wide near zero, where the ejecta land
+    // (a lag density resolved more coarsely than eps(l) varies cannot tell an impact's own ejecta
+    // from a neighbour's, and shares them out, flattening eps(l)), wider towards the window's edge.
+    static constexpr int kLagBins = 40, kDelayBins = 20;
+    static constexpr double kA = 0.25;
+
+    std::size_t lag_bin(double lag) const {
+        return static_cast<std::size_t>(
+            std::clamp(static_cast<int>((std::asinh(lag / kA) + u_max_) / du_), 0, kLagBins - 1));
+    }
+    std::size_t delay_bin(double delay) const {
+        return static_cast<std::size_t>(
+            std::min(kDelayBins - 1, static_cast<int>(delay / w_.dt * kDelayBins)));
+    }
+
+    void update(const std::vector<double>& n_new, const std::vector<std::vector<double>>& g_new,
+                const std::vector<double>& h_new, double background) {
         double hs = 0;
         for (double v : h_new) hs += v;
-        for (std::size_t b = 0; b < bins; ++b) {
-            n[b] = per_bin[b] > 0 ? n_new[b] / per_bin[b] : 0.0;
+        for (std::size_t b = 0; b < bins_; ++b) {
+            n_[b] = per_bin_[b] > 0 ? n_new[b] / per_bin_[b] : 0.0;
             double gs = 0;
             for (double v : g_new[b]) gs += v;
-            for (int i = 0; i < nx; ++i)
-                g[b][static_cast<std::size_t>(i)] =
-                    gs > 0 ? g_new[b][static_cast<std::size_t>(i)] / gs / width[static_cast<std::size_t>(i)]
-                           : 0.0;
+            for (int i = 0; i < kLagBins; ++i) g_[b][i] = gs > 0 ? g_new[b][i] / gs / width_[i] : 0.0;
         }
-        for (int i = 0; i < nt; ++i)
-            h[static_cast<std::size_t>(i)] =
-                hs > 0 ? h_new[static_cast<std::size_t>(i)] / hs * nt / w.dt : 0.0;
-        mu = std::max(background, 1e-9) / area;
+        for (int i = 0; i < kDelayBins; ++i) h_[i] = hs > 0 ? h_new[i] / hs * kDelayBins / w_.dt : 0.0;
+        mu_ = std::max(background, 1e-9) / area_;
     }
+
+    const std::vector<int>& bin_of_;
+    const std::size_t bins_;
+    const LinkWindow& w_;
+    const double area_, u_max_, du_;
+    std::vector<double> width_, n_, h_;
+    std::vector<std::vector<double>> g_;
+    std::vector<double> per_bin_, prob_;
+    double mu_;
+};
+
+// Each impact's expected ejecta and lag sum after 60 iterations.
+void decluster(const std::vector<int>& bin_of, std::size_t bins,
+               const std::vector<std::vector<Candidate>>& parents, const LinkWindow& w, double area,
+               std::vector<double>& ejecta, std::vector<double>& lag_sum) {
+    BranchingModel model(bin_of, bins, w, area, parents.size());
+    for (int iteration = 0; iteration < 59; ++iteration) model.iterate(parents, nullptr, nullptr);
+    ejecta.assign(bin_of.size(), 0.0);
+    lag_sum.assign(bin_of.size(), 0.0);
+    model.iterate(parents, &ejecta, &lag_sum);
 }
 
 // One pass over the crossings in time order: each impact ends its grain's hop, each lift-off is
