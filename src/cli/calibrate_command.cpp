@@ -186,6 +186,78 @@ void run(const CalibrateArgs& a) {
     if (a.summary) print_summary(c, m, src, fo);
 }
 
+// Where the events come from: an event log or a LAMMPS dump.
+void add_input_options(CLI::App* c, CalibrateArgs& a) {
+    c->add_option("--events", a.events, "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
+    c->add_option("--format", a.format,
+                  "ripples: event log (ripples dem); lammps: text dump 'id x y z vx vy vz [radius]', "
+                  "crossings interpolated between snapshots")
+        ->capture_default_str();
+    c->add_option("--lammps-dt", a.lammps.timestep, "lammps: LAMMPS time per timestep (LAMMPS time units)")
+        ->capture_default_str();
+    c->add_option("--lammps-time-unit", a.lammps.time_unit, "lammps: sqrt(d/g) in LAMMPS time units")
+        ->capture_default_str();
+    c->add_option("--diameter", a.lammps.diameter, "lammps: the grain diameter d in LAMMPS length units")
+        ->capture_default_str();
+    c->add_option("--vertical", a.lammps.vertical,
+                  "lammps: vertical axis y, z or auto (y when the box is thinner than d in z)")
+        ->capture_default_str();
+}
+
+// Events synthesised from known laws (ground truth for the estimator).
+void add_synthetic_options(CLI::App* c, CalibrateArgs& a) {
+    c->add_option("--synthetic", a.synthetic,
+                  "instead of --events: synthesise events from the laws of this params file");
+    c->add_option("--impacts", a.impacts, "synthetic: number of impacts")->capture_default_str();
+    c->add_option("--length", a.length, "synthetic: domain length (d)")->capture_default_str();
+    c->add_option("--ejection-delay", a.ejection_delay,
+                  "synthetic: ejecta leave within this time after the impact (sqrt(d/g))")
+        ->capture_default_str();
+    c->add_option("--angle-scatter", a.angle_scatter,
+                  "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")
+        ->capture_default_str();
+    c->add_option("--burst-amplitude", a.burst_amplitude,
+                  "synthetic: log standard deviation of the slowly drifting number in flight (transport in "
+                  "bursts; 0 = steady)")
+        ->capture_default_str();
+    c->add_option("--burst-time", a.burst_time, "synthetic: correlation time of that drift (sqrt(d/g))")
+        ->capture_default_str();
+    c->add_option("--flight-density", a.flight_density,
+                  "synthetic: grains in flight per d (overlapping linking windows grow with it)")
+        ->capture_default_str();
+    c->add_option("--events-out", a.events_out, "synthetic or lammps: also write the event log here");
+}
+
+// Linking, tables, fits and their errors; the outputs.
+void add_fit_options(CLI::App* c, CalibrateArgs& a) {
+    c->add_option("--window-dx", a.window_dx, "linking window in x (d)")->capture_default_str();
+    c->add_option("--window-dt", a.window_dt, "linking window in time (sqrt(d/g))")->capture_default_str();
+    c->add_option(
+         "--attribution", a.attribution,
+         "declustered: each lift-off shared among the impacts in the window with the probabilities of a "
+         "fitted branching model (no rule); most-energetic (the paper's rule) or most-recent impactor in the "
+         "window, for comparison (biased where windows overlap: validation/calibration_coverage)")
+        ->capture_default_str();
+    c->add_option("--bins", a.bins, "log bins of the tables")->capture_default_str();
+    c->add_option("--block-time", a.block_time,
+                  "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport "
+                  "comes in bursts; 0 = 4 integrated "
+                  "autocorrelation times of the impact rate, at most a twentieth of the record")
+        ->capture_default_str();
+    c->add_option("--min-hop", a.min_hop,
+                  "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws "
+                  "start at 0.1 d")
+        ->capture_default_str();
+    c->add_option("--bootstrap", a.bootstrap, "bootstrap resamples for the standard errors")
+        ->capture_default_str();
+    add_seed_option(c, a.seed, "seed (bootstrap, synthetic events)");
+    c->add_option("--out", a.out, "params TOML to write (atomically); stdout if absent");
+    c->add_flag("--summary", a.summary,
+                "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with "
+                "--synthetic the laws its events hold fitted alike from the generator's own record (true_*), "
+                "bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
+}
+
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, int argc, char** argv) {
@@ -197,69 +269,9 @@ void add_calibrate_command(CLI::App& app, int argc, char** argv) {
                                      "in a params file (lengths in d, time in sqrt(d/g)). Hops give P0(l), "
                                      "cot theta(l); lift-offs linked to impacts "
                                      "within the window give n_up(l), eps(l).");
-    c->add_option("--events", args->events,
-                  "event log (CSV: grain,t,x,z,vx,vz,direction; '# length: L' header)");
-    c->add_option("--format", args->format,
-                  "ripples: event log (ripples dem); lammps: text dump 'id x y z vx vy vz [radius]', "
-                  "crossings interpolated between snapshots")
-        ->capture_default_str();
-    c->add_option("--lammps-dt", args->lammps.timestep,
-                  "lammps: LAMMPS time per timestep (LAMMPS time units)")
-        ->capture_default_str();
-    c->add_option("--lammps-time-unit", args->lammps.time_unit, "lammps: sqrt(d/g) in LAMMPS time units")
-        ->capture_default_str();
-    c->add_option("--diameter", args->lammps.diameter, "lammps: the grain diameter d in LAMMPS length units")
-        ->capture_default_str();
-    c->add_option("--vertical", args->lammps.vertical,
-                  "lammps: vertical axis y, z or auto (y when the box is thinner than d in z)")
-        ->capture_default_str();
-    c->add_option("--synthetic", args->synthetic,
-                  "instead of --events: synthesise events from the laws of this params file");
-    c->add_option("--impacts", args->impacts, "synthetic: number of impacts")->capture_default_str();
-    c->add_option("--length", args->length, "synthetic: domain length (d)")->capture_default_str();
-    c->add_option("--ejection-delay", args->ejection_delay,
-                  "synthetic: ejecta leave within this time after the impact (sqrt(d/g))")
-        ->capture_default_str();
-    c->add_option("--angle-scatter", args->angle_scatter,
-                  "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")
-        ->capture_default_str();
-    c->add_option("--burst-amplitude", args->burst_amplitude,
-                  "synthetic: log standard deviation of the slowly drifting number in flight (transport in "
-                  "bursts; 0 = steady)")
-        ->capture_default_str();
-    c->add_option("--burst-time", args->burst_time, "synthetic: correlation time of that drift (sqrt(d/g))")
-        ->capture_default_str();
-    c->add_option("--flight-density", args->flight_density,
-                  "synthetic: grains in flight per d (overlapping linking windows grow with it)")
-        ->capture_default_str();
-    c->add_option("--events-out", args->events_out, "synthetic or lammps: also write the event log here");
-    c->add_option("--window-dx", args->window_dx, "linking window in x (d)")->capture_default_str();
-    c->add_option("--window-dt", args->window_dt, "linking window in time (sqrt(d/g))")
-        ->capture_default_str();
-    c->add_option(
-         "--attribution", args->attribution,
-         "declustered: each lift-off shared among the impacts in the window with the probabilities of a "
-         "fitted branching model (no rule); most-energetic (the paper's rule) or most-recent impactor in the "
-         "window, for comparison (biased where windows overlap: validation/calibration_coverage)")
-        ->capture_default_str();
-    c->add_option("--bins", args->bins, "log bins of the tables")->capture_default_str();
-    c->add_option("--block-time", args->block_time,
-                  "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport "
-                  "comes in bursts; 0 = 4 integrated "
-                  "autocorrelation times of the impact rate, at most a twentieth of the record")
-        ->capture_default_str();
-    c->add_option("--min-hop", args->min_hop,
-                  "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws "
-                  "start at 0.1 d")
-        ->capture_default_str();
-    c->add_option("--bootstrap", args->bootstrap, "bootstrap resamples for the standard errors")
-        ->capture_default_str();
-    add_seed_option(c, args->seed, "seed (bootstrap, synthetic events)");
-    c->add_option("--out", args->out, "params TOML to write (atomically); stdout if absent");
-    c->add_flag("--summary", args->summary,
-                "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with "
-                "--synthetic the laws its events hold fitted alike from the generator's own record (true_*), "
-                "bootstrap_block_time, bootstrap_blocks, rate_correlation_time (sqrt(d/g))");
+    add_input_options(c, *args);
+    add_synthetic_options(c, *args);
+    add_fit_options(c, *args);
     c->callback([args] { run(*args); });
 }
 
