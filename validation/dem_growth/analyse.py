@@ -49,6 +49,24 @@ def dispersion_at(params, laws, lambdas, band=False):
     return {float(r[col["lambda"]]): tuple(float(r[col[k]]) for k in keys) for r in rows}
 
 
+def block_errors(run, lam, t_begin, t_end, phi0, blocks=4):
+    """Standard errors of sigma and c (phi0 units) from the scatter of separate fits over `blocks`
+    equal time blocks of the fit window: the bed's noise is correlated in time, so the single fit's
+    regression errors understate them."""
+    rows = [l.split(",") for l in open(os.path.join(run, "mode.csv")) if l[0].isdigit()]
+    t = np.array([float(r[0]) for r in rows])
+    z = np.array([complex(float(r[1]), float(r[2])) for r in rows])
+    keep = (t >= t_begin) & (t <= t_end)
+    t, z = t[keep], z[keep]
+    phase = np.unwrap(np.angle(z))
+    k = 2 * math.pi / lam
+    sig, c = [], []
+    for part in np.array_split(np.arange(len(t)), blocks):
+        sig.append(np.polyfit(t[part], np.log(np.abs(z[part])), 1)[0] / phi0)
+        c.append(-np.polyfit(t[part], phase[part], 1)[0] / k / phi0)
+    return np.std(sig, ddof=1) / math.sqrt(blocks), np.std(c, ddof=1) / math.sqrt(blocks)
+
+
 nan = float("nan")
 flat = finished("flat")
 missing = []
@@ -74,6 +92,11 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
     # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084); the default skip (10 % of the run)
     fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
                   "--summary")
+    # the honest error: the larger of the single fit's and the time blocks'
+    fit["sigma_err_blocks"], fit["c_err_blocks"] = block_errors(run, lam, fit["t_begin"], fit["t_end"], phi0)
+    fit["sigma_phi0_err_fit"], fit["c_phi0_err_fit"] = fit["sigma_phi0_err"], fit["c_phi0_err"]
+    fit["sigma_phi0_err"] = max(fit["sigma_phi0_err"], fit["sigma_err_blocks"])
+    fit["c_phi0_err"] = max(fit["c_phi0_err"], fit["c_err_blocks"])
     measured.append(dict(name=name, lam=lam, phi0=phi0, phi0_err=summary["impact_flux_err"], fit=fit))
 measured.sort(key=lambda m: m["lam"])
 
@@ -104,11 +127,14 @@ if lambdas:
         pred["automaton"] = {lam: (auto[f"{lam:g}"][0], auto[f"{lam:g}"][2]) for lam in lambdas}
 
 columns = ["planet", "lambda", "sigma", "sigma_err", "c", "c_err", "sigma_pred_tables", "c_pred_tables", "sigma_pred_fits",
-           "c_pred_fits", "sigma_pred_automaton", "c_pred_automaton", "sigma_pred_table_m1", "c_pred_table_m1", "phi0", "t_begin", "t_end"]
+           "c_pred_fits", "sigma_pred_automaton", "c_pred_automaton", "sigma_pred_table_m1", "c_pred_table_m1", "phi0", "t_begin", "t_end",
+           "sigma_err_fit", "sigma_err_blocks", "c_err_fit", "c_err_blocks"]
 with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
     f.write(f"# ripples {version}: DEM growth campaign (validation/dem_growth/run.sh) against its predictions\n")
     f.write("# units: lambda in d; sigma in phi0/d, c in phi0, phi0 = each run's impact flux in bed height (d/sqrt(d/g)), "
             "t_begin/t_end (fit window) in sqrt(d/g)\n")
+    f.write("# errors: sigma_err, c_err = the larger of the single fit's regression error (*_err_fit) and the scatter of "
+            "fits over 4 time blocks of the window (*_err_blocks)\n")
     f.write("# predictions: dispersion relation (first-order lag) from the flat run's calibrated tables and power-law fits "
             "(venus/laws.toml), the automaton with those fits (8 antithetic members, q = 0.0025 d), Table M1's laws\n")
     f.write(",".join(columns) + "\n")
@@ -117,7 +143,8 @@ with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
         row = [planet, f"{lam:g}", fit["sigma_phi0"], fit["sigma_phi0_err"], fit["c_phi0"], fit["c_phi0_err"]]
         for key in ("tables", "fits", "automaton", "table_m1"):
             row += list(pred[key][lam][:2]) if key in pred else [nan, nan]
-        row += [m["phi0"], fit.get("t_begin", nan), fit.get("t_end", nan)]
+        row += [m["phi0"], fit.get("t_begin", nan), fit.get("t_end", nan), fit["sigma_phi0_err_fit"], fit["sigma_err_blocks"],
+                fit["c_phi0_err_fit"], fit["c_err_blocks"]]
         f.write(",".join(x if isinstance(x, str) else f"{x:.6g}" for x in row) + "\n")
 os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"))
 
