@@ -170,6 +170,23 @@ Simulation::StressPlaneBand Simulation::stress_plane_band() const {
     return b;
 }
 
+// What every contact pass reads: the grains' state, the contact law, the period and the stress planes.
+kernel::ContactInputs Simulation::contact_inputs(const StressPlaneBand& band) const {
+    return {g_.x.data(),
+            g_.z.data(),
+            g_.vx.data(),
+            g_.vz.data(),
+            g_.spin.data(),
+            g_.radius.data(),
+            g_.motion.data(),
+            stiffness_,
+            config_.contact.friction,
+            config_.bed.length,
+            0.5 * config_.bed.length,
+            band.count,
+            band.z};
+}
+
 void Simulation::compute_forces() {
     if (lists_stale_) rebuild_lists();
     if (slab_) {
@@ -181,19 +198,7 @@ void Simulation::compute_forces() {
     // integrated, else by the upper one (under --sleep, contacts between two resting grains are
     // not evaluated and carry nothing).
     const StressPlaneBand band = stress_plane_band();
-    const kernel::ContactInputs in{g_.x.data(),
-                                   g_.z.data(),
-                                   g_.vx.data(),
-                                   g_.vz.data(),
-                                   g_.spin.data(),
-                                   g_.radius.data(),
-                                   g_.motion.data(),
-                                   stiffness_,
-                                   config_.contact.friction,
-                                   config_.bed.length,
-                                   0.5 * config_.bed.length,
-                                   band.count,
-                                   band.z};
+    const kernel::ContactInputs in = contact_inputs(band);
     if (kernel::avx512_enabled())
         forces_avx512(in, band);
     else

@@ -61,19 +61,7 @@ namespace ripples::dem {
 
 void Simulation::compute_forces_slab() {
     const StressPlaneBand band = stress_plane_band();
-    const kernel::ContactInputs in{g_.x.data(),
-                                   g_.z.data(),
-                                   g_.vx.data(),
-                                   g_.vz.data(),
-                                   g_.spin.data(),
-                                   g_.radius.data(),
-                                   g_.motion.data(),
-                                   stiffness_,
-                                   config_.contact.friction,
-                                   config_.bed.length,
-                                   0.5 * config_.bed.length,
-                                   band.count,
-                                   band.z};
+    const kernel::ContactInputs in = contact_inputs(band);
     const auto n_awake = static_cast<long>(awake_.size());
     double overlap = max_overlap_;
 // clang-format off

@@ -179,6 +179,7 @@ private:
         double lo = 0, hi = 0;
     };
     StressPlaneBand stress_plane_band() const;
+    kernel::ContactInputs contact_inputs(const StressPlaneBand& band) const;
     void compute_forces();
     void compute_forces_slab();  // slab.cpp
     double grain_forces_slab(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
