@@ -7,7 +7,8 @@
 # exact, so the automaton's standard error is the combined one; the allowances are small enough
 # that a 3 % bias in c shows at every point with |c| >= 0.1 phi0), and sigma_err <= 0.05 sigma_max.
 # Outputs (committed): agreement.csv, agreement.txt, agreement.png and cache/ (the --summary JSON
-# of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes;
+# of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes
+# (a point cut short, from its finished members);
 # PLOT_ONLY=1 tabulates what cache/ holds.
 # Rerun: bash validation/splash_agreement/run.sh
 set -euo pipefail
@@ -25,7 +26,9 @@ mkdir -p "$cache"
     file=$cache/$planet-$lambda.json
     [[ -s $file ]] && continue
     start=$(date +%s.%N)
-    "$bin" splash --params "$root/params/$planet.toml" --lambda $lambda --seed 1 --summary 2>/dev/null > "$file.tmp"
+    # the point's members are journalled: a point killed half-way resumes with the members it finished
+    "$bin" splash --params "$root/params/$planet.toml" --lambda $lambda --seed 1 --checkpoint "$cache/$planet-$lambda.checkpoint" \
+      --summary 2>/dev/null > "$file.tmp"
     secs=$(echo "$(date +%s.%N) - $start" | bc)
     "$py" -c "import json,sys; j=json.load(open(sys.argv[1])); j['seconds']=float(sys.argv[2]); print(json.dumps(j))" "$file.tmp" "$secs" > "$file"
     rm -f "$file.tmp"
