@@ -149,8 +149,7 @@ EventLog read_lammps_dump(const std::string& path, const LammpsDumpOptions& o) {
     for (const auto& [key, v] : {std::pair{"--lammps-dt", o.timestep},
                                  {"--lammps-time-unit", o.time_unit},
                                  {"--diameter", o.diameter}})
-        if (!(v > 0 && std::isfinite(v)))
-            throw InputError(key, std::string(key) + " = " + io::show_number(v) + ": must be > 0");
+        io::require(key, v, v > 0 && std::isfinite(v), "> 0");
     DumpReader reader(path, o);
     EventLog log;
     log.source = path;

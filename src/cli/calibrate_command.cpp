@@ -40,26 +40,23 @@ void check(const CalibrateArgs& a) {
     if (a.format != "ripples" && a.format != "lammps")
         throw InputError("--format",
                          "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
-    auto require = [](const char* key, double v, bool ok, const char* allowed) {
-        if (!ok) throw InputError(key, std::string(key) + " " + io::show_number(v) + ": must be " + allowed);
-    };
-    require("--bins", a.bins, a.bins >= 4 && a.bins <= 10000, "in [4, 10000]");
-    require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000,
-            "in [0, 100000] (0 = no errors)");
-    require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
-    require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
-    require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time),
-            ">= 0 sqrt(d/g) (0 = automatic)");
-    require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
+    io::require("--bins", a.bins, a.bins >= 4 && a.bins <= 10000, "in [4, 10000]");
+    io::require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000,
+                "in [0, 100000] (0 = no errors)");
+    io::require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
+    io::require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
+    io::require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time),
+                ">= 0 sqrt(d/g) (0 = automatic)");
+    io::require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
     if (a.synthetic.empty()) return;
-    require("--impacts", a.impacts,
-            a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts),
-            "a whole number in [1000, 1e9]");
-    require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
-    require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100,
-            "in (0, 100] grains per d");
-    require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3,
-            "in [0, 1e3] sqrt(d/g)");
+    io::require("--impacts", a.impacts,
+                a.impacts >= 1000 && a.impacts <= 1e9 && a.impacts == std::floor(a.impacts),
+                "a whole number in [1000, 1e9]");
+    io::require("--length", a.length, a.length >= 100 && a.length <= 1e9, "in [100, 1e9] d");
+    io::require("--flight-density", a.flight_density, a.flight_density > 0 && a.flight_density <= 100,
+                "in (0, 100] grains per d");
+    io::require("--ejection-delay", a.ejection_delay, a.ejection_delay >= 0 && a.ejection_delay <= 1e3,
+                "in [0, 1e3] sqrt(d/g)");
     // Per impact about 2 crossings of 56 B, plus the linked impacts and bootstrap copies.
     io::require_memory("--impacts", 400.0 * a.impacts, io::show_number(a.impacts) + " synthetic impacts");
 }

@@ -106,11 +106,8 @@ void check(const SplashArgs& a) {
         throw InputError("--lambda",
                          "give exactly one of --lambda L (growth or, with --frozen, fluxes) and --flat");
     if (a.frozen && a.flat) throw InputError("--frozen", "--frozen goes with --lambda, not --flat");
-    if (!(a.length >= 0 && a.length <= 1e12))
-        throw InputError(
-            "--length", "--length " + io::show_number(a.length) + ": must be > 0 d (0 = the mode's default)");
-    if (!(a.events >= 1000 && a.events <= 1e13))
-        throw InputError("--events", "--events " + io::show_number(a.events) + ": must lie in [1000, 1e13]");
+    io::require("--length", a.length, a.length >= 0 && a.length <= 1e12, "> 0 d (0 = the mode's default)");
+    io::require("--events", a.events, a.events >= 1000 && a.events <= 1e13, "in [1000, 1e13]");
     if (a.frozen && !(a.lambda >= 4 * a.dx))
         throw InputError("--lambda", "--lambda " + io::show_number(a.lambda) +
                                          ": the mode must span at least 4 lattice cells (--dx " +

@@ -15,9 +15,7 @@ double Conditions::shear_velocity() const { return std::sqrt(shields * (density_
 
 void Conditions::validate() const {
     auto check = [](const char* key, double v, bool ok, const char* allowed) {
-        if (!ok)
-            throw InputError(std::string("planet.") + key, std::string("planet.") + key + " = " +
-                                                               io::show_number(v) + ": must be " + allowed);
+        io::require(std::string("planet.") + key, v, ok, allowed);
     };
     check("density_ratio", density_ratio, density_ratio > 1.0 && density_ratio <= 1e15,
           "> 1 and at most 1e15 (rho_p/rho_f)");

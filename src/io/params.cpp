@@ -322,10 +322,10 @@ void Params::set_number(const std::string& key, double value) {
     if (!slot)
         throw InputError(
             key, key + ": not a numeric key of the params schema (e.g. transport.mu, planet.shields)");
-    if (!std::isfinite(value)) throw InputError(key, key + " = " + show_number(value) + ": must be finite");
+    require(key, value, std::isfinite(value), "finite");
     // The rules of the file itself ([planet] and [fit] values > 0; [transport] when the laws are built).
-    if ((key.rfind("planet.", 0) == 0 || key == "fit.sigma_dem_over_pred") && !(value > 0))
-        throw InputError(key, key + " = " + show_number(value) + ": must be > 0");
+    if (key.rfind("planet.", 0) == 0 || key == "fit.sigma_dem_over_pred")
+        require(key, value, value > 0, "> 0");
     *slot = value;
 }
 

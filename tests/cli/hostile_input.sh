@@ -24,7 +24,7 @@ expect_exit 2 'duration 1e\+19 d/phi0 is .* landings per member: at most 1e14' -
 expect_exit 2 'lambda 0.001: the mode must span at least 4 lattice cells' -- "$bin" splash --params "$EA" --frozen --lambda 1e-3 --summary
 
 # Values quietly replaced or meaningless
-expect_exit 2 'length -5: must be > 0 d' -- "$bin" splash --params "$EA" --lambda 200 --length -5 --summary
+expect_exit 2 'length = -5: must be > 0 d' -- "$bin" splash --params "$EA" --lambda 200 --length -5 --summary
 expect_exit 2 'planet.density_ratio = -5: must be > 0' -- "$bin" sweep --params "$EX" --vary planet.density_ratio=-5:0:2 --out o/s1
 sed 's/^mu = .*/mu = 1e308/' "$EA" > far.toml
 expect_exit 2 'far.toml:[0-9]+:[0-9]+: transport.mu = 1e\+308: .*at most 1e7' -- "$bin" dispersion --params far.toml --summary
@@ -35,11 +35,11 @@ expect_exit 2 'flat.toml:[0-9]+:[0-9]+: transport.cot_theta_1d = 1e\+308' -- "$b
 sed 's/^mu = .*/mu = "far"/' "$EA" > text.toml
 expect_exit 2 'transport.mu = .far.: must be a number' -- "$bin" dispersion --params text.toml --summary
 expect_exit 2 'lambda-max 1e\+170: need 0 < min < max <= 1e8' -- "$bin" sweep --params "$EX" --vary transport.mu=20:200:3 --lambda-max 1e170 --out o/s2
-expect_exit 2 'flight-density -1: must be in \(0, 100\]' -- "$bin" calibrate --synthetic "$EA" --flight-density -1
-expect_exit 2 'flight-density nan: must be' -- "$bin" calibrate --synthetic "$EA" --flight-density nan
-expect_exit 2 'ejection-delay -1: must be' -- "$bin" calibrate --synthetic "$EA" --ejection-delay -1
-expect_exit 2 'ejection-delay nan: must be' -- "$bin" calibrate --synthetic "$EA" --ejection-delay nan
-expect_exit 2 'bootstrap -1: must be in \[0, 100000\]' -- "$bin" calibrate --synthetic "$EA" --bootstrap -1
+expect_exit 2 'flight-density = -1: must be in \(0, 100\]' -- "$bin" calibrate --synthetic "$EA" --flight-density -1
+expect_exit 2 'flight-density = nan: must be' -- "$bin" calibrate --synthetic "$EA" --flight-density nan
+expect_exit 2 'ejection-delay = -1: must be' -- "$bin" calibrate --synthetic "$EA" --ejection-delay -1
+expect_exit 2 'ejection-delay = nan: must be' -- "$bin" calibrate --synthetic "$EA" --ejection-delay nan
+expect_exit 2 'bootstrap = -1: must be in \[0, 100000\]' -- "$bin" calibrate --synthetic "$EA" --bootstrap -1
 expect_exit 2 'seed -1: must be a whole number' -- "$bin" splash --params "$EA" --lambda 200 --seed -1 --summary
 expect_exit 2 'seed 18446744073709551616: must be a whole number' -- "$bin" dem --params "$EA" --out o/seed --seed 18446744073709551616
 expect_exit 2 'seed 9223372036854775808: must be a whole number' -- "$bin" calibrate --synthetic "$EA" --seed 9223372036854775808
@@ -49,13 +49,13 @@ expect_exit 2 'unknown subcommand .bogus.; allowed: dispersion, sweep, splash, c
 expect_exit 2 'nothing would be written' -- "$bin" splash --params "$EA" --frozen --lambda 250
 
 # Oversized requests refused at once, naming the size
-expect_exit 2 'impacts -5: must be a whole number in \[1000, 1e9\]' -- "$bin" calibrate --synthetic "$EA" --impacts -5
-expect_exit 2 'impacts nan: must be a whole number' -- "$bin" calibrate --synthetic "$EA" --impacts nan
-expect_exit 2 'bins 2000000000: must be in \[4, 10000\]' -- "$bin" calibrate --synthetic "$EA" --bins 2000000000
+expect_exit 2 'impacts = -5: must be a whole number in \[1000, 1e9\]' -- "$bin" calibrate --synthetic "$EA" --impacts -5
+expect_exit 2 'impacts = nan: must be a whole number' -- "$bin" calibrate --synthetic "$EA" --impacts nan
+expect_exit 2 'bins = 2000000000: must be in \[4, 10000\]' -- "$bin" calibrate --synthetic "$EA" --bins 2000000000
 expect_exit 2 'wind-height = 1000000000: must be at most 1e4 d' -- "$bin" dem --params "$EA" --out o/wh --wind-height 1e9
 expect_exit 2 'needs about [0-9.]+ GiB of memory; this machine has' -- "$bin" dem --params "$EA" --out o/big --length 1e6 --bed-depth 200
 expect_exit 2 'landings per member: at most 1e14' -- "$bin" splash --params "$EA" --lambda 1e9 --summary
-expect_exit 2 'length 1e\+13: must be > 0 d' -- "$bin" splash --params "$EA" --lambda 200 --length 1e13 --summary
+expect_exit 2 'length = 1e\+13: must be > 0 d' -- "$bin" splash --params "$EA" --lambda 200 --length 1e13 --summary
 expect_exit 2 'cells: at most 1e9' -- "$bin" splash --params "$EA" --frozen --lambda 200 --dx 1e-9 --events 1000 --summary
 
 expect_exit 2 'a sweep of 100000000 points needs about' -- "$bin" sweep --params "$EX" --vary transport.mu=20:2000:10000 --vary transport.gamma_n=0.1:0.7:10000 --out o/huge

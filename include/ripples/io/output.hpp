@@ -56,6 +56,10 @@ std::string format_number(double v);  // shortest round-trip-ish, "null" for non
 std::string show_number(double v);    // for messages: %.10g, and nan, inf, -inf as such
 // InputError(key): "key = value: must be <allowed>", the one form of every range check's message.
 [[noreturn]] void reject(const std::string& key, double value, const std::string& allowed);
+// The range check itself: reject(key, value, allowed) unless `ok` (write `ok` so that NaN fails it).
+inline void require(const std::string& key, double value, bool ok, const std::string& allowed) {
+    if (!ok) reject(key, value, allowed);
+}
 
 // Refuse, before any allocation, a request whose estimated memory exceeds 80 % of this
 // machine's physical memory: InputError(key) saying how much it needs and what the machine has.
