@@ -21,14 +21,23 @@ int log_bin(double l, double lo, double hi, int B) {
 
 // Per log bin of the hop: hops, cot theta (all impacts), ejecta per impact and lags (uncensored impacts).
 struct BinnedImpacts {
-    std::vector<double> hops, n_sum, n_cnt, e_sum, e_cnt, c_sum, c_cnt;
-    double linked = 0, counted = 0, lag_total = 0, lag_count = 0, hop_total = 0;
+    std::vector<double> hops, weighted_hops, n_sum, n_cnt, e_sum, e_cnt, c_sum, c_cnt;
+    double linked = 0, counted = 0, lag_total = 0, lag_count = 0, hop_total = 0, weight_total = 0;
     BinnedImpacts(const std::vector<const Impact*>& impacts, double lo, double hi, int B)
-        : hops(B, 0), n_sum(B, 0), n_cnt(B, 0), e_sum(B, 0), e_cnt(B, 0), c_sum(B, 0), c_cnt(B, 0) {
+        : hops(B, 0),
+          weighted_hops(B, 0),
+          n_sum(B, 0),
+          n_cnt(B, 0),
+          e_sum(B, 0),
+          e_cnt(B, 0),
+          c_sum(B, 0),
+          c_cnt(B, 0) {
         for (const Impact* i : impacts) {
             const int b = log_bin(i->l, lo, hi, B);
             hops[b] += 1;
-            hop_total += i->l;
+            weighted_hops[b] += i->weight;
+            hop_total += i->weight * i->l;
+            weight_total += i->weight;
             if (std::isfinite(i->cot)) {
                 c_sum[b] += i->cot;
                 c_cnt[b] += 1;
@@ -46,7 +55,8 @@ struct BinnedImpacts {
     }
 };
 
-// -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf); params (alpha, ln mu).
+// -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf), each hop counted by its
+// record weight (Impact::weight); params (alpha, ln mu).
 struct Likelihood {
     double mean_log, mean_l, l_min;
 };
@@ -62,12 +72,14 @@ double minus_log_likelihood(const gsl_vector* v, void* p) {
 void fit_once(const std::vector<const Impact*>& impacts, double l_min, const FitOptions& o,
               PowerLawTransport& out, double* mean_replacement) {
     Likelihood d{0, 0, l_min};
+    double weights = 0;
     for (const Impact* i : impacts) {
-        d.mean_log += std::log(i->l);
-        d.mean_l += i->l;
+        d.mean_log += i->weight * std::log(i->l);
+        d.mean_l += i->weight * i->l;
+        weights += i->weight;
     }
-    d.mean_log /= impacts.size();
-    d.mean_l /= impacts.size();
+    d.mean_log /= weights;
+    d.mean_l /= weights;
     gsl_multimin_function f{&minus_log_likelihood, 2, &d};
     std::unique_ptr<gsl_multimin_fminimizer, decltype(&gsl_multimin_fminimizer_free)> s(
         gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 2), &gsl_multimin_fminimizer_free);
@@ -149,7 +161,7 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibr
     double hi = 0;
     for (const Impact* i : all) hi = std::max(hi, i->l);
     const BinnedImpacts bins(all, l_min, hi, B);
-    c.mean_hop = bins.hop_total / all.size();
+    c.mean_hop = bins.hop_total / bins.weight_total;
     c.mean_lag = bins.lag_total / std::max(bins.lag_count, 1.0);
     const auto& hop = bins.hops;
     for (int b = 0; b < B; ++b) {
@@ -162,7 +174,7 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibr
         const double a = l_min * std::pow(hi / l_min, double(b) / B),
                      z = l_min * std::pow(hi / l_min, double(b + 1) / B);
         c.table.l.push_back(std::sqrt(a * z));
-        c.table.P0.push_back(hop[b] / (all.size() * (z - a)));
+        c.table.P0.push_back(bins.weighted_hops[b] / (bins.weight_total * (z - a)));
         c.table.n_up.push_back(bins.n_sum[b] / bins.n_cnt[b]);
         c.table.eps.push_back(bins.e_sum[b] / bins.e_cnt[b]);
         c.table.cot_theta.push_back(bins.c_sum[b] / bins.c_cnt[b]);

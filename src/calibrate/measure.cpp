@@ -158,6 +158,7 @@ public:
         for (Impact& imp : m_.impacts) imp.censored = imp.t > t_end - w_.dt;
         m_.duration = t_end - t_begin;
         m_.phi0 = m_.duration > 0 ? all_impacts_ / (log_.length * m_.duration) : NAN;
+        weigh_by_record(m_);
         return std::move(m_);
     }
 
@@ -182,6 +183,7 @@ private:
             imp.l = c.x - it->second.x;
             imp.t = c.t;
             imp.cot = std::abs(c.vz) > 0 ? c.vx / std::abs(c.vz) : NAN;
+            imp.flight = c.t - it->second.t;
             m_.impacts.push_back(imp);
             index = static_cast<long>(m_.impacts.size()) - 1;
             in_flight_.erase(it);
@@ -279,6 +281,12 @@ private:
 };
 
 }  // namespace
+
+void weigh_by_record(Measurement& m) {
+    for (Impact& i : m.impacts)
+        i.weight =
+            m.duration > 0 && i.flight < 0.9 * m.duration ? m.duration / (m.duration - i.flight) : 10.0;
+}
 
 Measurement measure(const EventLog& log, const LinkWindow& window) {
     if (!(window.dx > 0) || !(window.dt > 0))

@@ -1,11 +1,13 @@
 #include "ripples/calibrate/synthetic.hpp"
 
 #include "ripples/error.hpp"
+#include "ripples/io/output.hpp"
 #include "ripples/splash/law_tables.hpp"
 #include "ripples/splash/rng.hpp"
 
 #include <gsl/gsl_cdf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -15,15 +17,11 @@ namespace {
 
 void check(const SyntheticOptions& o) {
     if (!(o.length > 0) || o.impacts < 1) throw InputError("synthetic: need length > 0 and impacts >= 1");
-    if (!(o.burst_amplitude >= 0 && o.burst_amplitude <= 3))
-        throw InputError("--burst-amplitude",
-                         "--burst-amplitude " + std::to_string(o.burst_amplitude) + ": must lie in [0, 3]");
-    if (!(o.burst_time > 0 && o.burst_time <= 1e6))
-        throw InputError("--burst-time",
-                         "--burst-time " + std::to_string(o.burst_time) + ": must lie in (0, 1e6] sqrt(d/g)");
-    if (!(o.angle_scatter >= 0 && o.angle_scatter < 3))
-        throw InputError("--angle-scatter",
-                         "--angle-scatter " + std::to_string(o.angle_scatter) + ": must lie in [0, 3)");
+    io::require("--burst-amplitude", o.burst_amplitude, o.burst_amplitude >= 0 && o.burst_amplitude <= 3,
+                "in [0, 3]");
+    io::require("--burst-time", o.burst_time, o.burst_time > 0 && o.burst_time <= 1e6,
+                "in (0, 1e6] sqrt(d/g)");
+    io::require("--angle-scatter", o.angle_scatter, o.angle_scatter >= 0 && o.angle_scatter < 3, "in [0, 3)");
 }
 
 // Grains in flight, landed in time order; every random number from one counter-based stream
@@ -35,6 +33,7 @@ public:
         log_.length = o.length;
         log_.source = "synthetic";
         target_ = static_cast<std::size_t>(std::max(16.0, o.flight_density * o.length));
+        mean_n_up(landing_n_up_, airborne_n_up_);
         for (std::size_t i = 0; i < target_; ++i) {
             const splash::Block b = stream_.block(draw_++, 2);
             launch(next_id_++, splash::to_unit(b[0]), splash::to_unit(b[1]) * o.length);
@@ -43,10 +42,10 @@ public:
 
     bool done() const { return flights_.empty(); }
 
-    // The next landing: its impact crossing, its ejecta (Poisson, mean n_up(l) regulated toward the
-    // target flight density), their lags and lift-offs.
+    // The next landing: its impact crossing, its ejecta (Poisson, mean n_up(l) times the factor its
+    // grain was launched with), their lags and lift-offs.
     Impact land() {
-        const double mean_factor = goal() / static_cast<double>(flights_.size());
+        steer(goal(), flights_.top().t_land);
         const Flight f = flights_.top();
         flights_.pop();
         const double x = f.x_up + f.l;
@@ -55,10 +54,12 @@ public:
         log_.crossings.push_back({f.grain, f.t_land, x, 0.7, vx, -vx / f.cot, -1});
         double n_up, eps_mean;
         tables_.ejection(f.l, n_up, eps_mean);
-        const int ejecta = poisson(mean_factor * n_up, splash::to_unit(stream_.block(draw_++, 3)[0]));
+        next_generation_ -= f.factor * n_up;
+        const int ejecta = poisson(f.factor * n_up, splash::to_unit(stream_.block(draw_++, 3)[0]));
         Impact record;
         record.l = f.l;
         record.t = f.t_land;
+        record.flight = t_f;
         record.cot = f.cot;
         record.linked = ejecta;
         record.lag_weight = ejecta;
@@ -69,11 +70,11 @@ public:
                                    : eps_mean;
             const bool rebound = j == 0 && splash::to_unit(e[1]) < o_.rebound;
             launch(rebound ? f.grain : next_id_++, f.t_land + o_.ejection_delay * splash::to_unit(e[2]),
-                   x + eps);
+                   x + eps, true);
             record.lag_sum += eps;
         }
         if (flights_.empty())
-            launch(next_id_++, f.t_land, splash::to_unit(stream_.block(draw_++, 5)[0]) * o_.length);
+            launch(next_id_++, f.t_land, splash::to_unit(stream_.block(draw_++, 5)[0]) * o_.length, true);
         return record;
     }
 
@@ -82,11 +83,18 @@ public:
 private:
     struct Flight {
         double t_land, x_up, l, cot;
+        double factor;  // set at launch (steer)
         std::uint64_t grain;
         bool operator>(const Flight& b) const { return t_land > b.t_land; }
     };
 
-    void launch(std::uint64_t grain, double t, double x) {
+    // A steered grain's factor is the steady one, 1 / <n_up> over landings, times the ratio of the next
+    // generation's expected size in steady flight at the goal to its present size (within a factor 10);
+    // the first grains have factor 1. Set at launch, before the hop length is drawn, the factor is
+    // the same in the mean for every l, so the events hold n_up(l) up to a constant. A factor set at
+    // landing would not: in bursts, short hops launched in a burst land while it lasts, and the
+    // realised gamma_n falls (0.387 for 0.40 in Earth's bursts).
+    void launch(std::uint64_t grain, double t, double x, bool steered = false) {
         const splash::Block b = stream_.block(draw_++, 1);
         const splash::Hop hop = tables_.sample_hop(splash::to_unit(b[0]));
         const double s = o_.angle_scatter;
@@ -95,7 +103,45 @@ private:
         const double t_f = std::sqrt(2 * hop.length / cot);  // tan theta = 1 / cot theta
         const double vx = hop.length / t_f, vz = vx / cot;
         log_.crossings.push_back({grain, t, x, 0.7, vx, vz, +1});
-        flights_.push({t + t_f, x, hop.length, cot, grain});
+        double n_up, eps_mean;
+        tables_.ejection(hop.length, n_up, eps_mean);
+        const double factor =
+            steered ? std::clamp(next_generation_goal_ / (landing_n_up_ * std::max(next_generation_, 1e-3)),
+                                 0.1, 10.0)
+                    : 1.0;
+        next_generation_ += factor * n_up;
+        flights_.push({t + t_f, x, hop.length, cot, factor, grain});
+    }
+
+    // The mean n_up(l) over landings (P0) and over the grains in flight, whose hops count by their
+    // flight time sqrt(2 l / cot theta(l)) (the log-normal scatter of cot theta scales every l's alike).
+    void mean_n_up(double& landing, double& airborne) const {
+        constexpr int kNodes = 1 << 14;
+        double sum = 0, weighted = 0, time = 0;
+        for (int i = 0; i < kNodes; ++i) {
+            const splash::Hop hop = tables_.sample_hop((i + 0.5) / kNodes);
+            double n_up, eps_mean;
+            tables_.ejection(hop.length, n_up, eps_mean);
+            const double t_f = std::sqrt(2 * hop.length / hop.cot_theta);
+            sum += n_up;
+            weighted += n_up * t_f;
+            time += t_f;
+        }
+        landing = sum / kNodes;
+        airborne = weighted / time;
+    }
+
+    // The next generation's expected size in steady flight at `goal` grains, N <n_up>_air / <n_up>,
+    // with a gain that an integral of (goal - N) over a time of 20 burst times (or 100 sqrt(d/g) for
+    // steady transport) adjusts so that the mean number in flight is the target: the factor's
+    // fluctuations would otherwise raise it (by 11 % in Earth's bursts).
+    void steer(double goal, double t) {
+        const double tau = 20 * (o_.burst_amplitude > 0 ? o_.burst_time : 5.0);
+        log_gain_ += (goal - static_cast<double>(flights_.size())) / static_cast<double>(target_) *
+                     (t - t_steer_) / tau;
+        log_gain_ = std::clamp(log_gain_, -2.0, 2.0);
+        t_steer_ = t;
+        next_generation_goal_ = std::exp(log_gain_) * goal * airborne_n_up_ / landing_n_up_;
     }
 
     // The flight population aimed at: the target, modulated in bursts by exp(a y - a^2/2) with y
@@ -132,6 +178,10 @@ private:
     std::size_t target_ = 0;
     std::uint64_t next_id_ = 0, draw_ = 0;
     double burst_ = 0, t_burst_ = 0;
+    double next_generation_ = 0;       // sum of factor n_up(l) over the grains in flight
+    double next_generation_goal_ = 0;  // what it is steered toward
+    double log_gain_ = 0, t_steer_ = 0;
+    double landing_n_up_ = 1, airborne_n_up_ = 1;  // <n_up> over landings and over grains in flight
 };
 
 }  // namespace
@@ -150,6 +200,7 @@ EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& o, Measur
         truth->phi0 = truth->duration > 0
                           ? static_cast<double>(truth->impacts.size()) / (o.length * truth->duration)
                           : 0.0;
+        weigh_by_record(*truth);
     }
     return g.take_log();
 }

@@ -9,12 +9,12 @@ expect_exit 2 'bad.csv:3: .*direction \+1 or -1' -- "$bin" calibrate --events "$
 expect_exit 2 'allowed are most-energetic, most-recent' -- "$bin" calibrate --synthetic "$src/params/earth.toml" --attribution newest
 json=$("$bin" calibrate --synthetic "$src/params/earth.toml" --impacts 50000 --bootstrap 20 --events-out "$tmp/events.csv" \
   --out "$tmp/earth-syn.toml" --summary 2>/dev/null)
-# the defaults (DEM-like events, declustered, block bootstrap): P0 and cot theta within 3 errors of
-# params/earth.toml (mu 750, alpha 0, gamma_theta 0.24, cot_theta_1d 0.95), and with n_up within 3
-# errors of the laws the events hold (true_*: in bursts gamma_n is not the input's 0.40)
+# the defaults (DEM-like events, declustered, block bootstrap): P0, n_up and cot theta within 3 errors
+# of params/earth.toml (mu 750, alpha 0, gamma_n 0.40, gamma_theta 0.24, cot_theta_1d 0.95), and
+# within 3 errors of the laws the events hold (true_*)
 expect_exit 0 'ok' -- /usr/bin/python3 -c "
 import json,sys; j=json.loads(sys.argv[1])
-for key, want in (('mu', 750), ('alpha', 0.0), ('gamma_theta', 0.24), ('cot_theta_1d', 0.95)):
+for key, want in (('mu', 750), ('alpha', 0.0), ('gamma_n', 0.40), ('gamma_theta', 0.24), ('cot_theta_1d', 0.95)):
     assert abs(j[key] - want) <= 3 * j[key + '_stderr'], (key, j[key], j[key + '_stderr'])
 for key in ('mu', 'alpha', 'gamma_n', 'gamma_eps', 'gamma_theta', 'cot_theta_1d'):
     assert abs(j[key] - j['true_' + key]) <= 3 * j[key + '_stderr'], (key, j[key], j['true_' + key], j[key + '_stderr'])

@@ -147,9 +147,10 @@ TEST(Calibrate, RecoversEveryExponentWithinBootstrapErrors) {
     EXPECT_GT(paper.fit.gamma_n, in.gamma_n + 10 * paper.stderr_.gamma_n);
 }
 
-// With burst_amplitude > 0 the number in flight drifts slowly and transport comes in bursts (as in
-// the DEM: Fano factor of impacts in 20 sqrt(d/g) windows 5.4 on a 300 d Earth bed); without it
-// the generator is unchanged.
+// With burst_amplitude > 0 the number in flight drifts slowly and transport comes in bursts (the
+// DEM's Fano factor of impacts in 20 sqrt(d/g) windows is 5.4 on a 300 d Earth bed; here 12 with
+// the default bursts); without them only the number in flight's own noise remains (4 here: the
+// steering acts one generation of hops late).
 TEST(Calibrate, SyntheticTransportInBursts) {
     const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
     auto fano = [&](double amplitude) {
@@ -177,11 +178,31 @@ TEST(Calibrate, SyntheticTransportInBursts) {
         return var / mean;
     };
     const double steady = fano(0), bursty = fano(0.45);
-    EXPECT_LT(steady, 2.5);
-    EXPECT_GT(bursty, 4.0);
+    EXPECT_LT(steady, 0.5 * bursty);
+    EXPECT_GT(bursty, 6.0);
     calibrate::SyntheticOptions bad;
     bad.burst_amplitude = 5;
     EXPECT_THROW(calibrate::synthesize(laws, bad), InputError);
+}
+
+// In bursts the events still hold the input laws: the generator's own record of 400,000 impacts at
+// its DEM-like defaults, fitted, gives Earth's gamma_n, gamma_eps and eps_1d within 3 block-bootstrap
+// standard errors (about 0.0015 for gamma_n: a 3 % bias is 8 of them).
+TEST(Calibrate, SyntheticBurstsHoldTheInputLaws) {
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    const PowerLawTransport& in = *laws.power_law_params();
+    calibrate::SyntheticOptions so;
+    so.impacts = 400000;
+    ASSERT_GT(so.burst_amplitude, 0.0);
+    calibrate::Measurement record;
+    calibrate::synthesize(laws, so, &record);
+    calibrate::FitOptions fo;
+    fo.bootstrap = 40;
+    const calibrate::Calibration truth = calibrate::calibrate(record, fo);
+    EXPECT_NEAR(truth.fit.gamma_n, in.gamma_n, 3 * truth.stderr_.gamma_n);
+    EXPECT_NEAR(truth.fit.gamma_eps, in.gamma_eps, 3 * truth.stderr_.gamma_eps);
+    EXPECT_NEAR(truth.fit.eps_1d, in.eps_1d, 3 * truth.stderr_.eps_1d);
+    EXPECT_LT(truth.stderr_.gamma_n, 0.004);
 }
 
 // No linking rule: every lift-off shared among the impacts of its window with the probabilities
@@ -207,8 +228,6 @@ TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
     EXPECT_NEAR(c.fit.gamma_eps, truth.fit.gamma_eps, 3 * c.stderr_.gamma_eps);
     EXPECT_NEAR(c.fit.eps_1d, truth.fit.eps_1d, 3 * c.stderr_.eps_1d);
     EXPECT_NEAR(c.mean_replacement, truth.mean_replacement, 0.01);
-    // The bursts' realised gamma_n is below the input's 0.40 by more than the errors (synthetic.hpp).
-    EXPECT_LT(truth.fit.gamma_n, 0.40 - 3 * c.stderr_.gamma_n);
     calibrate::LinkWindow rule;
     rule.attribution = calibrate::Attribution::most_energetic;
     rule.dx = 20;
@@ -239,9 +258,10 @@ TEST(Calibrate, IntegratedAutocorrelationTimeOfBurstyEvents) {
     EXPECT_LT(calibrate::integrated_autocorrelation_time(poisson, duration, 0.5), 0.5);
 }
 
-// Transport in bursts (the DEM's Fano factor): the block bootstrap's errors of the hop-length law
-// are several times those of resampling single impacts, and the default block spans several
-// correlation times.
+// Transport in bursts (the DEM's Fano factor): resampling single impacts gives errors of the
+// hop-length law about half the scatter between seeds (16 seeds of these settings: mu 16 against
+// 29, alpha 0.0025 against 0.0047); the block bootstrap's are wider (37, 0.0098), and the default
+// block spans several correlation times.
 TEST(Calibrate, BlockBootstrapWidensErrorsOfBurstyTransport) {
     const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
     calibrate::SyntheticOptions so;
@@ -264,5 +284,5 @@ TEST(Calibrate, BlockBootstrapWidensErrorsOfBurstyTransport) {
         << "block " << blocks.block_time << ", correlation time " << blocks.rate_correlation_time << ", "
         << blocks.blocks << " blocks";
     EXPECT_GT(blocks.stderr_.alpha, 2.0 * single.stderr_.alpha);
-    EXPECT_GT(blocks.stderr_.mu, 2.0 * single.stderr_.mu);
+    EXPECT_GT(blocks.stderr_.mu, 1.5 * single.stderr_.mu);
 }

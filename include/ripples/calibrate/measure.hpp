@@ -37,6 +37,11 @@ struct Impact {
     double t = 0;           // when (sqrt(d/g))
     bool censored = false;  // within dt of the end of the log: its ejecta may be missing
     double cot = 0;         // cot theta = vx / |vz| at impact
+    double flight = 0;      // time from the lift-off (sqrt(d/g))
+    // A record of duration D holds a complete hop of flight T with probability (D - T) / D of one
+    // of no duration: P0 counts it D / (D - T) times (capped at 10), or long hops come out rare
+    // (mu -1 % on a record of 600 sqrt(d/g) of Earth's laws, -7 % on 150).
+    double weight = 1;
     double linked = 0;      // lift-offs attributed to it (ejecta + rebound; declustered: expected number)
     double lag_sum = 0;     // sum of their x_up - x_down (d), weighted alike
     double lag_weight = 0;  // the lift-offs in lag_sum
@@ -50,6 +55,7 @@ struct Measurement {
 };
 
 Measurement measure(const EventLog& log, const LinkWindow& window);
+void weigh_by_record(Measurement& m);  // each impact's weight from its flight and m.duration
 Attribution attribution_from_string(
     const std::string&);  // most-energetic, most-recent, declustered; else InputError
 

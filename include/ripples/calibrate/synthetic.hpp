@@ -3,10 +3,11 @@
 // is sqrt(2 l tan theta) in sqrt(d/g)); each hop's cot theta scatters about the law cot theta(l)
 // by a log-normal factor of mean 1 (angle_scatter = its log standard deviation); each impact sends N ~
 // Poisson(f n_up(l)) grains (the first a rebound of the impactor with probability `rebound`) up at eps ~ lag
-// distribution, within `ejection_delay` of the impact; f regulates the number in flight towards a target
-// that, with burst_amplitude > 0, drifts as exp(s y - s^2/2) with y an Ornstein-Uhlenbeck process of unit
-// variance and correlation time burst_time: transport in bursts, as in a DEM
-// (validation/dem_model/event_statistics.txt).
+// distribution, within `ejection_delay` of the impact. The factor f, set when the impactor was launched,
+// steers the number in flight toward a target that, with burst_amplitude > 0, drifts as exp(s y - s^2/2)
+// with y an Ornstein-Uhlenbeck process of unit variance and correlation time burst_time: transport in
+// bursts, as in a DEM (validation/dem_model/event_statistics.txt), whose events still hold the input
+// n_up(l), eps(l), P0(l) and cot theta(l).
 #pragma once
 
 #include "ripples/calibrate/events.hpp"
@@ -32,10 +33,7 @@ struct SyntheticOptions {
 
 // With `truth`, also the generator's own record of every complete hop's impact: its ejecta (the
 // rebound included) and their lags, as the calibration would measure them with a perfect linking
-// rule. In bursts the realised n_up(l) is not the input law: a burst's extra ejecta launch short
-// hops that land while it lasts, so short hops meet the raised ejection rate more often than long
-// ones (Earth at 0.089 grains per d, bursts of 0.45 over 8 sqrt(d/g): gamma_n 0.387 for 0.40).
-// calibrate() on `truth` gives the laws the events actually hold.
+// rule. calibrate() on `truth` gives the laws the events hold, the input laws within their errors.
 EventLog synthesize(const TransportLaws& laws, const SyntheticOptions& options, Measurement* truth = nullptr);
 
 }  // namespace ripples::calibrate
