@@ -3,6 +3,7 @@
 #include "ripples/calibrate/synthetic.hpp"
 #include "ripples/error.hpp"
 #include "ripples/io/params.hpp"
+#include "ripples/splash/law_tables.hpp"
 #include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
@@ -145,6 +146,48 @@ TEST(Calibrate, RecoversEveryExponentWithinBootstrapErrors) {
     w.attribution = calibrate::Attribution::most_energetic;
     const calibrate::Calibration paper = calibrate::calibrate(calibrate::measure(log, w), fo);
     EXPECT_GT(paper.fit.gamma_n, in.gamma_n + 10 * paper.stderr_.gamma_n);
+}
+
+// A record of duration D holds a hop of flight T only if it left after the record began and landed
+// before it ended, with probability (D - T) / D: 200,000 hops of Earth's laws launched uniformly in
+// [0, 60] sqrt(d/g), kept when complete (flights up to about 25 sqrt(d/g)), give P0's mu and alpha
+// within 3 bootstrap errors of the laws with the weights D / (D - T) (mu 758 +- 6.5 for 750), and
+// more than 20 errors low without (639 +- 4.6).
+TEST(Calibrate, CompleteHopsOfAFiniteRecordAreWeighted) {
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    const PowerLawTransport& in = *laws.power_law_params();
+    const splash::LawTables tables(laws);
+    const double D = 60;
+    calibrate::Measurement m;
+    m.duration = D;
+    std::uint64_t state = 7;
+    auto uniform = [&]() {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return (static_cast<double>(state >> 11) + 0.5) * 0x1.0p-53;
+    };
+    for (int k = 0; k < 200000; ++k) {
+        const splash::Hop hop = tables.sample_hop(uniform());
+        const double flight = std::sqrt(2 * hop.length / hop.cot_theta), start = D * uniform();
+        if (start + flight > D) continue;
+        calibrate::Impact i;
+        i.l = hop.length;
+        i.t = start + flight;
+        i.cot = hop.cot_theta;
+        i.flight = flight;
+        i.linked = i.lag_weight = 1;
+        i.lag_sum = 1;
+        m.impacts.push_back(i);
+    }
+    calibrate::FitOptions fo;
+    fo.bootstrap = 20;
+    fo.block_time = 1e-4;  // independent hops: resample single impacts
+    calibrate::weigh_by_record(m);
+    const calibrate::Calibration weighted = calibrate::calibrate(m, fo);
+    EXPECT_NEAR(weighted.fit.mu, in.mu, 3 * weighted.stderr_.mu);
+    EXPECT_NEAR(weighted.fit.alpha, in.alpha, 3 * weighted.stderr_.alpha);
+    for (auto& i : m.impacts) i.weight = 1;
+    const calibrate::Calibration counted = calibrate::calibrate(m, fo);
+    EXPECT_LT(counted.fit.mu, in.mu - 20 * counted.stderr_.mu);
 }
 
 // With burst_amplitude > 0 the number in flight drifts slowly and transport comes in bursts (the
