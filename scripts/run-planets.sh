@@ -21,5 +21,5 @@ print("%-7s %9.1f %11s %14s %14s %16s %10.2f" % (sys.argv[1], j["mean_hop"], f(j
       f(j["sigma_max"], "%.3e"), f(j["c_at_lambda_max"], "%+.4f"), f(j["lambda_marginal"], "%.0f"), j["eps_theta"]))
 PY
 done
-"$py" "$root/scripts/plot_dispersion.py" "$out/planets.png" "$out"/{mars,earth,titan,venus}.csv
+PYTHONPATH="$root/python" "$py" -m ripples_plot dispersion "$out/planets.png" "$out"/{mars,earth,titan,venus}.csv
 echo "wrote $out/{mars,earth,titan,venus}.csv, *.summary.json and planets.png"

@@ -85,7 +85,7 @@ add_executable(ripples_cli
   cli/growth_command.cpp
   cli/cli_util.cpp
 )
-target_compile_definitions(ripples_cli PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+target_compile_definitions(ripples_cli PRIVATE RIPPLES_PLOT_DIR="${PROJECT_SOURCE_DIR}/python")
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ripples PUBLIC Threads::Threads PRIVATE OpenMP::OpenMP_CXX)
@@ -97,15 +97,16 @@ find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp cli/cli_util.cpp)
   target_link_libraries(ripples_mpi PRIVATE ripples CLI11::CLI11 MPI::MPI_CXX ripples_warnings)
-  target_compile_definitions(ripples_mpi PRIVATE RIPPLES_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  target_compile_definitions(ripples_mpi PRIVATE RIPPLES_PLOT_DIR="${PROJECT_SOURCE_DIR}/python")
   set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
-# `cmake --install`: the CLI and the plotting scripts it starts (found in ../share/ripples/scripts
+# `cmake --install`: the CLI and the plotting package it starts (found in ../share/ripples/python
 # next to the installed binary, so an installed ripples does not need the source tree).
 include(GNUInstallDirs)
 install(TARGETS ripples_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET ripples_mpi)
   install(TARGETS ripples_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_spacetime.py ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ripples/scripts)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/ripples_plot DESTINATION ${CMAKE_INSTALL_DATADIR}/ripples/python
+        PATTERN __pycache__ EXCLUDE)

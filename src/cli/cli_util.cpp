@@ -20,32 +20,37 @@ std::string read_text_file(const std::string& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// Where the plotting scripts are: RIPPLES_SCRIPTS_DIR, else ../share/ripples/scripts beside the
-// running binary (an installed ripples), else the source tree it was built from.
-std::string scripts_directory() {
-    if (const char* env = std::getenv("RIPPLES_SCRIPTS_DIR")) return env;
+// The folder that holds the Python package ripples_plot: RIPPLES_PLOT_DIR, else
+// ../share/ripples/python beside the running binary (an installed ripples), else the source tree
+// it was built from.
+std::string plot_package_directory() {
+    if (const char* env = std::getenv("RIPPLES_PLOT_DIR")) return env;
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         const std::filesystem::path installed =
-            exe.parent_path().parent_path() / "share" / "ripples" / "scripts";
-        if (std::filesystem::is_directory(installed, ec)) return installed.string();
+            exe.parent_path().parent_path() / "share" / "ripples" / "python";
+        if (std::filesystem::is_directory(installed / "ripples_plot", ec)) return installed.string();
     }
-    return RIPPLES_SCRIPTS_DIR;
+    return RIPPLES_PLOT_DIR;
 }
 
-void run_plot_script(const std::string& script, const std::vector<std::string>& args,
-                     const std::string& who) {
+void draw_figure(const std::string& figure, const std::vector<std::string>& args, const std::string& who) {
     const char* env_python = std::getenv("RIPPLES_PYTHON");
-    const std::string path = scripts_directory() + "/" + script;
+    const std::string package = plot_package_directory();
     const std::string python = env_python ? env_python : "/usr/bin/python3";
-    if (!std::filesystem::exists(path) || !std::filesystem::exists(python)) {
-        std::cerr << who << ": no PNG (" << python << " or " << path
-                  << " not found; set RIPPLES_PYTHON / RIPPLES_SCRIPTS_DIR)\n";
+    if (!std::filesystem::exists(package + "/ripples_plot/__main__.py") || !std::filesystem::exists(python)) {
+        std::cerr << who << ": no PNG (" << python << " or " << package
+                  << "/ripples_plot not found; set RIPPLES_PYTHON / RIPPLES_PLOT_DIR)\n";
         return;
     }
-    // An argument vector, no shell: paths given by the user are never parsed as commands.
-    std::vector<std::string> words{python, path};
+    // `python3 -m ripples_plot FIGURE ARGS` with the package's folder first on sys.path, as an
+    // argument vector, no shell: paths given by the user are never parsed as commands.
+    std::vector<std::string> words{
+        python, "-c",
+        "import runpy, sys; sys.path.insert(0, sys.argv.pop(1)); "
+        "runpy.run_module('ripples_plot', run_name='__main__', alter_sys=True)",
+        package, figure};
     words.insert(words.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& w : words) argv.push_back(w.data());
@@ -60,7 +65,7 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
     }
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        std::cerr << who << ": the plotting script failed; the data files are complete\n";
+        std::cerr << who << ": drawing the figure failed; the data files are complete\n";
 }
 
 CLI::Option* add_seed_option(CLI::App* app, std::uint64_t& seed, const std::string& help) {

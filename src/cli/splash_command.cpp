@@ -69,7 +69,7 @@ void write_emergence(const SplashArgs& a, const splash::Settings& s, splash::Eme
         csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
     io::write_atomically(a.out + "/spectrum.csv", csv.str());
     if (a.plot)
-        run_plot_script("plot_spacetime.py", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
+        draw_figure("spacetime", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
 }
 
 // --frozen output in --out: the measured flux modulations next to the theory's.

@@ -187,7 +187,7 @@ void run(const SweepArgs& a) {
     }
     j.add("elapsed_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     j.add("threads", static_cast<long long>(a.threads));
-    if (a.plot) run_plot_script("plot_sweep.py", {a.out}, "sweep");
+    if (a.plot) draw_figure("sweep", {a.out}, "sweep");
     std::filesystem::remove(ro.checkpoint);
     if (a.summary) std::cout << j.str() << "\n";
 }

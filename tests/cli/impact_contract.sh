@@ -18,7 +18,7 @@ import json, sys
 j = json.loads(sys.argv[1])
 for k in ['impact_speed', 'rebound_probability', 'restitution', 'rebound_angle', 'ejecta_mean', 'ejecta_speed_mean']:
     assert k in j and k + '_err' in j, k
-sys.path.insert(0, sys.argv[3] + '/scripts'); import ripples_csv
+sys.path.insert(0, sys.argv[3] + '/python'); from ripples_plot import tables as ripples_csv
 r = ripples_csv.read_csv(sys.argv[2])
 assert len(r) == 6 and (r['energy_out'] <= r['energy_in']).all(), r          # energy cannot grow
 assert (r['v_in'] > 0).all() and r['ejecta'].sum() > 0, r
@@ -30,7 +30,7 @@ import json, sys; a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2]); asser
 # Head-on on a resting bed: the grain gives energy to the bed, so it rebounds below e_n = 0.9.
 "$bin" "${short[@]}" --shots 4 --angle 90 --speed 10 --out "$tmp/head-on" >/dev/null 2>&1
 expect_exit 0 'below e_n' -- "$py" -c "
-import sys; sys.path.insert(0, sys.argv[2] + '/scripts'); import ripples_csv
+import sys; sys.path.insert(0, sys.argv[2] + '/python'); from ripples_plot import tables as ripples_csv
 r = ripples_csv.read_csv(sys.argv[1])
 hit = r[r['rebound'] == 1]
 assert len(hit) > 0 and (hit['v_out'] / hit['v_in'] < 0.9).all(), r
@@ -40,7 +40,7 @@ print('below e_n')" "$tmp/head-on/impacts.csv" "$src"
 "$bin" "${short[@]}" --geometry slab --shots 4 --out "$tmp/slab" >/dev/null 2>&1
 "$bin" "${short[@]}" --geometry slab --shots 4 --angle 90 --speed 10 --out "$tmp/slab-head-on" >/dev/null 2>&1
 expect_exit 0 'slab ok' -- "$py" -c "
-import sys; sys.path.insert(0, sys.argv[3] + '/scripts'); import ripples_csv
+import sys; sys.path.insert(0, sys.argv[3] + '/python'); from ripples_plot import tables as ripples_csv
 r = ripples_csv.read_csv(sys.argv[1])
 assert len(r) == 4 and (r['energy_out'] <= r['energy_in']).all() and r['ejecta'].sum() > 0, r
 hit = ripples_csv.read_csv(sys.argv[2]); hit = hit[hit['rebound'] == 1]

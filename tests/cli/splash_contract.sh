@@ -28,7 +28,7 @@ import json,sys; j=json.loads(sys.argv[1]); assert j['lambda_emergent'] > 0 and 
 expect_exit 0 'empty' -- bash -c "[ -z \"\$(ls -A '$tmp/empty')\" ] && echo empty"
 expect_exit 0 '' -- "$bin" splash --params "$p" --frozen --lambda 250 --events 200000 --out "$tmp/frozen"
 expect_exit 0 'ok' -- "$py" -c "
-import sys; sys.path.insert(0, '$src/scripts'); import ripples_csv
+import sys; sys.path.insert(0, '$src/python'); from ripples_plot import tables as ripples_csv
 r = ripples_csv.read_csv('$tmp/frozen/fluxes.csv'); assert len(r) == 2 and all(r['err'] > 0), r; print('ok')"
 
 json=$("$bin" splash --params "$p" --lambda 400 --members 2 --duration 10 --quantum 0.05 --target-error 0 --summary 2>/dev/null)

@@ -38,7 +38,7 @@ for planet in earth venus titan; do
   # The same events linked by the most-recent rule with a wider window (unbiased on synthetic events).
   "$bin" calibrate --events "$run/events.csv" --min-hop 0.1 --seed 1 --attribution most-recent --window-dx 80 --summary \
     > "$here/${planet}_calibration_most_recent.json"
-  "$py" scripts/plot_calibration.py "params/$planet-dem.toml" "$here/fig3_$planet.png" --reference "params/$planet.toml" --label "DEM, $planet"
+  PYTHONPATH=python "$py" -m ripples_plot calibration "params/$planet-dem.toml" "$here/fig3_$planet.png" --reference "params/$planet.toml" --label "DEM, $planet"
   for laws in table power-law; do
     "$bin" dispersion --params "params/$planet-dem.toml" --laws "$laws" --lambda-min 30 --lambda-max 5000 --points 120 \
       --out "$here/dispersion_${planet}_$laws.csv" --summary > "$here/dispersion_${planet}_$laws.json"
@@ -46,4 +46,4 @@ for planet in earth venus titan; do
   "$bin" dispersion --params "params/$planet.toml" --lambda-min 30 --lambda-max 5000 --points 120 \
     --out "$here/dispersion_${planet}_table-m1.csv" --summary > "$here/dispersion_${planet}_table-m1.json"
 done
-"$py" scripts/compare_calibration.py "$here" | tee "$here/comparison.txt"
+"$py" "$here/compare.py" "$here" | tee "$here/comparison.txt"

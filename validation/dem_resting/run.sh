@@ -43,4 +43,4 @@ for seed in 1 2 3; do
   run "deep3rigid-$seed" "$seed" --sleep --sleep-depth 3 --wake-depth 3
   run "deep2-$seed" "$seed" --sleep --sleep-depth 2
 done
-"$py" "$root/scripts/compare_resting.py" "$here" | tee "$here/comparison.txt"
+"$py" "$here/compare.py" "$here" | tee "$here/comparison.txt"

@@ -41,11 +41,11 @@ run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads 2
 # average over the second half of 600.
 run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads 2 --average-after 300
 run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads 2 --average-after 300
-"$py" "$root/scripts/plot_dem_transport.py" "$here" | tee "$here/transport.txt"
+"$py" "$here/plot.py" "$here" | tee "$here/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$root/scripts/moving_density.py" "$here"/earth-shields-0.0{12,13,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
+"$py" "$here/moving_density.py" "$here"/earth-shields-0.0{12,13,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
 # The transport load against the stress balance (stress.csv's weight_above and friction, written
 # since the ninth session, when every run here was rerun with the current build):
 # M g~ = tau_g / mu_b, and the fluid stress near the bed that a density of 1/50 d^-2 would need.
-"$py" "$root/scripts/transport_load.py" "$here"/earth-shields-0.0{12,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/transport_load.txt"
+"$py" "$here/transport_load.py" "$here"/earth-shields-0.0{12,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/transport_load.txt"

@@ -23,12 +23,12 @@ done
 "$py" - "$here" "$root" <<'PY' | tee "$here/emergence.txt"
 import json, os, sys
 here, root = sys.argv[1:3]
-sys.path.insert(0, os.path.join(root, "scripts"))
-import ripples_csv
+sys.path.insert(0, os.path.join(root, "python"))
+from ripples_plot import tables
 e = json.load(open(os.path.join(here, "earth", "summary.json")))
 v = json.load(open(os.path.join(here, "venus", "summary.json")))
-ce = float(ripples_csv.read_csv(os.path.join(here, "earth", "theory_at_emergent.csv"))["c"])
-cv = float(ripples_csv.read_csv(os.path.join(here, "venus", "theory_at_emergent.csv"))["c"])
+ce = float(tables.read_csv(os.path.join(here, "earth", "theory_at_emergent.csv"))["c"])
+cv = float(tables.read_csv(os.path.join(here, "venus", "theory_at_emergent.csv"))["c"])
 # Checks (PASS/FAIL), then figures without an error estimate (info): one flat-bed run has no
 # standard error of its emergent speed, so only its sign is checked against the theory.
 checks = [

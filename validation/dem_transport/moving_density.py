@@ -18,8 +18,8 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ripples_csv import header_field, read_csv  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ripples_plot.tables import header_field, read_csv  # noqa: E402
 
 HOPS = [0, 1, 2, 5, 10, 20, 50]      # d
 APEX = [0.5, 1, 2, 5]                # d above the crossing plane

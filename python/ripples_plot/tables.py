@@ -1,4 +1,4 @@
-"""Reading ripples CSV files from the plotting scripts: '#' header lines, then a row of column names."""
+"""Reading ripples output files: '#' header lines, then a row of column names."""
 import io
 
 import numpy as np

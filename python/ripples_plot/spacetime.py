@@ -1,10 +1,8 @@
 """Space-time PNG of a `ripples splash --flat` run, like the insets of Fig. 4b: Z(x, t) - <Z>
 as an image, x along the wind, time upwards.
 
-usage: plot_spacetime.py spacetime.nc out.png
+usage: python3 -m ripples_plot spacetime spacetime.nc out.png
 """
-import sys
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -13,7 +11,8 @@ import numpy as np
 from netCDF4 import Dataset
 
 
-def main(path, out):
+def main(argv):
+    path, out = argv
     with Dataset(path) as nc:
         x = nc["x"][:]
         t = nc["time"][:]
@@ -30,6 +29,3 @@ def main(path, out):
     fig.tight_layout()
     fig.savefig(out, dpi=130)
 
-
-if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])

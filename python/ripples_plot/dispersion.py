@@ -1,19 +1,15 @@
 """Plot dispersion CSVs of `ripples dispersion` in the style of Lester et al. Fig. 4:
 (a) sigma d/phi0 against lambda/d, (b) c/phi0 against lambda/<l>; negative values dashed.
 
-usage: plot_dispersion.py OUT.png FILE.csv [FILE.csv ...]
+usage: python3 -m ripples_plot dispersion OUT.png FILE.csv [FILE.csv ...]
 """
-import os
-import sys
-
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ripples_csv import read_header  # noqa: E402
+from .tables import read_header  # noqa: E402
 
 COLOURS = {"mars": "tab:red", "earth": "tab:blue", "titan": "tab:green", "venus": "goldenrod"}
 
@@ -34,7 +30,8 @@ def signed(ax, x, y, colour, label):
     ax.plot(x, neg, "--", color=colour)
 
 
-def main(out, paths):
+def main(argv):
+    out, paths = argv[0], argv[1:]
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     for path in paths:
         header, d = read(path)
@@ -62,6 +59,3 @@ def main(out, paths):
     fig.tight_layout()
     fig.savefig(out, dpi=130)
 
-
-if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2:])

@@ -4,11 +4,10 @@
 in black) with lambda_max contours. 1-D sweeps: lambda_max and c(lambda_max) against the varied
 key; if <l> moves, c(lambda_max) against <l> with the fitted law (<l>/<l>_c)^gamma - 1.
 
-usage: plot_sweep.py DIR
+usage: python3 -m ripples_plot sweep DIR
 """
 import json
 import os
-import sys
 
 import matplotlib
 
@@ -93,7 +92,8 @@ def one_d(d, names, v):
     fig.savefig(os.path.join(d, "speed_curve.png"), dpi=130)
 
 
-def main(d):
+def main(argv):
+    (d,) = argv
     names, v = read(os.path.join(d, "sweep.csv"))
     coords = [n for n in names if n not in ("mean_hop", "lambda_max", "sigma_max", "c_at_lambda_max",
                                               "lambda_marginal", "eps_theta") and not n.endswith("_err")]
@@ -102,6 +102,3 @@ def main(d):
     else:
         one_d(d, names, v)
 
-
-if __name__ == "__main__":
-    main(sys.argv[1])

@@ -2,7 +2,7 @@
 """Compare DEM runs with every grain integrated (integrated-<seed>) against runs with a resting
 rule (<mode>-<seed>, e.g. resting-1): transport and splash statistics per seed, their means over
 the seeds with the standard error of the mean, and the difference in units of the combined
-standard error. usage: compare_resting.py DIR      (writes DIR/comparison.csv and DIR/comparison.png,
+standard error. usage: compare.py DIR      (writes DIR/comparison.csv and DIR/comparison.png,
 prints the table)"""
 import csv
 import json

@@ -13,8 +13,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ripples_csv import read_csv  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ripples_plot.tables import read_csv  # noqa: E402
 
 here = sys.argv[1]
 def stress_deviation(folder):

@@ -2,7 +2,7 @@
 """Compare DEM calibrations with Table M1 (validation/dem_calibration): fitted exponents with
 bootstrap errors, <l>, mean lag, <n_up>, the cost of the runs; the dispersion relation from the
 calibrated tables and from the fits next to Table M1's (dispersion_<planet>.png).
-usage: compare_calibration.py VALIDATION_DIR"""
+usage: compare.py VALIDATION_DIR"""
 import io
 import json
 import os
@@ -15,8 +15,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ripples_csv import read_csv  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ripples_plot.tables import read_csv  # noqa: E402
 
 
 here = sys.argv[1]
