@@ -26,6 +26,7 @@ add_library(ripples
   splash/emergence.cpp
   io/netcdf.cpp
   calibrate/events.cpp
+  calibrate/declustering.cpp
   calibrate/measure.cpp
   calibrate/fit.cpp
   calibrate/synthetic.cpp

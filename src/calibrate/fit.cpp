@@ -183,9 +183,17 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibr
 }
 
 // The record cut into blocks of block_time (automatic: 4 rate correlation times, at most 1/20 of
-// the record), so that a resample keeps transport's bursts whole.
-std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impact*>& all,
-                                                    const FitOptions& o, Calibration& c) {
+// the record), so that a resample keeps transport's bursts whole; t0 is the start of the first.
+struct TimeBlocks {
+    std::vector<std::vector<const Impact*>> impacts;
+    double t0 = 0, block_time = 1;
+    std::size_t of(double t) const {
+        const double b = std::floor((t - t0) / block_time);
+        return b <= 0 ? 0 : std::min(impacts.size() - 1, static_cast<std::size_t>(b));
+    }
+};
+
+TimeBlocks time_blocks(const std::vector<const Impact*>& all, const FitOptions& o, Calibration& c) {
     double t0 = 1e300, t1 = -1e300;
     for (const Impact* i : all) {
         t0 = std::min(t0, i->t);
@@ -201,33 +209,57 @@ std::vector<std::vector<const Impact*>> time_blocks(const std::vector<const Impa
     c.block_time = o.block_time > 0 ? o.block_time : std::min(4.0 * c.rate_correlation_time, duration / 20);
     c.block_time = std::max(c.block_time, duration / 1e6);
     const auto n_blocks = static_cast<std::size_t>(std::ceil(duration / c.block_time * (1 - 1e-12)));
-    std::vector<std::vector<const Impact*>> blocks(std::max<std::size_t>(n_blocks, 1));
-    for (std::size_t j = 0; j < all.size(); ++j)
-        blocks[std::min(blocks.size() - 1, static_cast<std::size_t>(times[j] / c.block_time))].push_back(
-            all[j]);
-    c.blocks = blocks.size();
+    TimeBlocks blocks;
+    blocks.impacts.resize(std::max<std::size_t>(n_blocks, 1));
+    blocks.t0 = t0;
+    blocks.block_time = c.block_time;
+    for (std::size_t j = 0; j < all.size(); ++j) blocks.impacts[blocks.of(all[j]->t)].push_back(all[j]);
+    c.blocks = blocks.impacts.size();
     return blocks;
+}
+
+// One resample's impacts: the picked blocks' impacts; with declustered linking, copies whose
+// linked lift-offs and lags come from the branching model refitted on the resample.
+std::vector<Impact> resample(const Measurement& m, const TimeBlocks& blocks,
+                             const std::vector<std::size_t>& picks) {
+    std::vector<double> linked, lag_sum;
+    if (m.declustering) {
+        std::vector<double> count(blocks.impacts.size(), 0.0);
+        for (std::size_t p : picks) count[p] += 1;
+        m.declustering->relink([&](double t) { return count[blocks.of(t)]; }, linked, lag_sum);
+    }
+    std::vector<Impact> out;
+    for (std::size_t p : picks)
+        for (const Impact* i : blocks.impacts[p]) {
+            out.push_back(*i);
+            if (!m.declustering) continue;
+            const auto k = static_cast<std::size_t>(i - m.impacts.data());
+            out.back().linked = out.back().lag_weight = linked[k];
+            out.back().lag_sum = lag_sum[k];
+        }
+    return out;
 }
 
 // Block bootstrap: as many blocks drawn with replacement as the record has, refit; a resample
 // whose fit fails (too few populated bins) is dropped.
-std::vector<PowerLawTransport> bootstrap_fits(const std::vector<std::vector<const Impact*>>& blocks,
-                                              double l_min, const FitOptions& o) {
+std::vector<PowerLawTransport> bootstrap_fits(const Measurement& m, const TimeBlocks& blocks, double l_min,
+                                              const FitOptions& o) {
     const splash::Stream stream(o.seed, 0xCA11u);
+    const std::size_t n = blocks.impacts.size();
     std::vector<PowerLawTransport> fits;
-    std::vector<const Impact*> resampled;
+    std::vector<std::size_t> picks;
     for (int r = 0; r < o.bootstrap; ++r) {
-        resampled.clear();
-        for (std::size_t j = 0; j < blocks.size(); j += 4) {
-            const splash::Block b =
-                stream.block(static_cast<std::uint64_t>(r) * (blocks.size() / 4 + 1) + j / 4, 0);
-            for (std::size_t q = 0; q < 4 && j + q < blocks.size(); ++q) {
-                const auto& pick =
-                    blocks[static_cast<std::size_t>(splash::to_unit(b[q]) * blocks.size()) % blocks.size()];
-                resampled.insert(resampled.end(), pick.begin(), pick.end());
-            }
+        picks.clear();
+        for (std::size_t j = 0; j < n; j += 4) {
+            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (n / 4 + 1) + j / 4, 0);
+            for (std::size_t q = 0; q < 4 && j + q < n; ++q)
+                picks.push_back(static_cast<std::size_t>(splash::to_unit(b[q]) * n) % n);
         }
-        if (resampled.size() < 100) continue;
+        const std::vector<Impact> copies = resample(m, blocks, picks);
+        if (copies.size() < 100) continue;
+        std::vector<const Impact*> resampled;
+        resampled.reserve(copies.size());
+        for (const Impact& i : copies) resampled.push_back(&i);
         PowerLawTransport f;
         try {
             fit_once(resampled, l_min, o, f, nullptr);
@@ -278,7 +310,7 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
         }
     fit_once(all, l_min, o, c.fit, &c.mean_replacement);
     tabulate(all, l_min, o.bins, c);
-    c.replicates = bootstrap_fits(time_blocks(all, o, c), l_min, o);
+    c.replicates = bootstrap_fits(m, time_blocks(all, o, c), l_min, o);
     c.stderr_ = replicate_stderr(c.replicates);
     return c;
 }

@@ -278,6 +278,30 @@ TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
     EXPECT_GT(paper.fit.gamma_n, truth.fit.gamma_n + 10 * paper.stderr_.gamma_n);
 }
 
+// Declustered linking is refitted on every bootstrap resample, so the attribution's own
+// uncertainty enters the errors of n_up and eps: at DEM size (10,000 impacts on 500 d) the errors
+// with the attribution held fixed were 0.66-0.75 of the scatter between data sets
+// (validation/calibration_coverage); the refit widens them (here 1.30x for eps_1d, 1.29x for
+// gamma_eps).
+TEST(Calibrate, BootstrapRefitsTheDeclustering) {
+    const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
+    calibrate::SyntheticOptions so;
+    so.impacts = 10000;
+    so.length = 500;
+    const calibrate::Measurement m =
+        calibrate::measure(calibrate::synthesize(laws, so), calibrate::LinkWindow{});
+    ASSERT_TRUE(m.declustering);
+    calibrate::Measurement fixed = m;
+    fixed.declustering.reset();
+    calibrate::FitOptions fo;
+    fo.bootstrap = 60;
+    const calibrate::Calibration refit = calibrate::calibrate(m, fo), held = calibrate::calibrate(fixed, fo);
+    EXPECT_EQ(refit.fit.gamma_n, held.fit.gamma_n);
+    EXPECT_EQ(refit.stderr_.mu, held.stderr_.mu);
+    EXPECT_GT(refit.stderr_.eps_1d, 1.15 * held.stderr_.eps_1d);
+    EXPECT_GT(refit.stderr_.gamma_eps, 1.15 * held.stderr_.gamma_eps);
+}
+
 // Events in clusters of K = 50 spread uniformly over w = 10 sqrt(d/g), clusters at Poisson times
 // (rate r = 1/20): in bins of b = 0.5 the counts' autocorrelation is a triangle of width w and
 // height C / (lambda b + C), C = r K (K - 1) b^2 / w, lambda = r K (the bin's Poisson noise is

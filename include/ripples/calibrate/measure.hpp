@@ -7,6 +7,8 @@
 
 #include "ripples/calibrate/events.hpp"
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,11 +49,26 @@ struct Impact {
     double lag_weight = 0;  // the lift-offs in lag_sum
 };
 
+// The declustered linking as fitted, kept so that a bootstrap refits it on each resample.
+class Declustering {
+public:
+    struct State;
+    explicit Declustering(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+    // Each measured impact's linked lift-offs (its rebound included) and their lag sum, with the
+    // branching model refitted on a resample that counts an event at time t weight(t) times.
+    void relink(const std::function<double(double)>& weight, std::vector<double>& linked,
+                std::vector<double>& lag_sum) const;
+
+private:
+    std::shared_ptr<const State> state_;
+};
+
 struct Measurement {
     std::vector<Impact> impacts;  // impacts that ended a complete hop
     std::size_t liftoffs = 0, unlinked = 0, rebounds = 0;
     double phi0 = 0;  // impacts per d of bed per sqrt(d/g)
     double duration = 0, length = 0;
+    std::shared_ptr<const Declustering> declustering;  // declustered linking only
 };
 
 Measurement measure(const EventLog& log, const LinkWindow& window);
