@@ -10,8 +10,7 @@
 # estimator with a 40 d window, and the paper's rule (most energetic impactor, 20 d) for comparison.
 # The truth is what such events hold: the laws fitted alike (same bins and range) to the
 # generator's own record of each impact's ejecta and lags, from one long run at the same settings
-# (1,000,000 impacts, seed 1000; cache/truth-<planet>.json). In bursts it is not the input law
-# (Earth: gamma_n 0.387 for 0.40; calibrate/synthetic.hpp says why).
+# (1,000,000 impacts, seed 1000; cache/truth-<planet>.json), within its errors of the input laws.
 # Accepted: every parameter's intervals contain the truth in 90-99 % of the data sets.
 # Outputs (committed): runs.csv (one row per data set and estimator), coverage.txt. Finished data
 # sets are kept in cache/ and skipped: a killed run resumes. PLOT_ONLY=1 tabulates cache/.
