@@ -1,6 +1,7 @@
 #include "ripples/calibrate/fit.hpp"
 
 #include "ripples/error.hpp"
+#include "ripples/parallel.hpp"
 #include "ripples/math/power_moment.hpp"
 #include "ripples/splash/rng.hpp"
 
@@ -9,7 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <optional>
 
 namespace ripples::calibrate {
 namespace {
@@ -240,32 +245,54 @@ std::vector<Impact> resample(const Measurement& m, const TimeBlocks& blocks,
     return out;
 }
 
-// Block bootstrap: as many blocks drawn with replacement as the record has, refit; a resample
-// whose fit fails (too few populated bins) is dropped.
+// Resample r: as many blocks drawn with replacement as the record has (from the counter-based
+// stream at r, so any thread gives the same draw), refitted; none if its fit fails (too few
+// populated bins).
+std::optional<PowerLawTransport> refit(const Measurement& m, const TimeBlocks& blocks,
+                                       const splash::Stream& stream, std::size_t r, double l_min,
+                                       const FitOptions& o) {
+    const std::size_t n = blocks.impacts.size();
+    std::vector<std::size_t> picks;
+    for (std::size_t j = 0; j < n; j += 4) {
+        const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (n / 4 + 1) + j / 4, 0);
+        for (std::size_t q = 0; q < 4 && j + q < n; ++q)
+            picks.push_back(static_cast<std::size_t>(splash::to_unit(b[q]) * n) % n);
+    }
+    const std::vector<Impact> copies = resample(m, blocks, picks);
+    if (copies.size() < 100) return std::nullopt;
+    std::vector<const Impact*> resampled;
+    resampled.reserve(copies.size());
+    for (const Impact& i : copies) resampled.push_back(&i);
+    PowerLawTransport f;
+    try {
+        fit_once(resampled, l_min, o, f, nullptr);
+    } catch (const InputError&) {
+        return std::nullopt;
+    }
+    return f;
+}
+
+// Block bootstrap over o.threads threads; the failed resamples are dropped.
 std::vector<PowerLawTransport> bootstrap_fits(const Measurement& m, const TimeBlocks& blocks, double l_min,
                                               const FitOptions& o) {
     const splash::Stream stream(o.seed, 0xCA11u);
-    const std::size_t n = blocks.impacts.size();
+    std::vector<std::optional<PowerLawTransport>> slots(static_cast<std::size_t>(std::max(o.bootstrap, 0)));
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex lock;
+    run_on_threads(o.threads, [&] {
+        for (std::size_t r; (r = next++) < slots.size();) try {
+                slots[r] = refit(m, blocks, stream, r, l_min, o);
+            } catch (...) {
+                const std::lock_guard<std::mutex> g(lock);
+                if (!failure) failure = std::current_exception();
+                next = slots.size();
+            }
+    });
+    if (failure) std::rethrow_exception(failure);
     std::vector<PowerLawTransport> fits;
-    std::vector<std::size_t> picks;
-    for (int r = 0; r < o.bootstrap; ++r) {
-        picks.clear();
-        for (std::size_t j = 0; j < n; j += 4) {
-            const splash::Block b = stream.block(static_cast<std::uint64_t>(r) * (n / 4 + 1) + j / 4, 0);
-            for (std::size_t q = 0; q < 4 && j + q < n; ++q)
-                picks.push_back(static_cast<std::size_t>(splash::to_unit(b[q]) * n) % n);
-        }
-        const std::vector<Impact> copies = resample(m, blocks, picks);
-        if (copies.size() < 100) continue;
-        std::vector<const Impact*> resampled;
-        resampled.reserve(copies.size());
-        for (const Impact& i : copies) resampled.push_back(&i);
-        PowerLawTransport f;
-        try {
-            fit_once(resampled, l_min, o, f, nullptr);
-            fits.push_back(f);
-        } catch (const InputError&) {}
-    }
+    for (const auto& f : slots)
+        if (f) fits.push_back(*f);
     return fits;
 }
 

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <thread>
 
 namespace ripples::cli {
 namespace {
@@ -28,6 +29,7 @@ struct CalibrateArgs {
            burst_time = calibrate::SyntheticOptions{}.burst_time;
     double block_time = calibrate::FitOptions{}.block_time;
     int bins = calibrate::FitOptions{}.bins, bootstrap = calibrate::FitOptions{}.bootstrap;
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::uint64_t seed = 1;
     bool summary = false;
     std::string command;
@@ -41,6 +43,7 @@ void check(const CalibrateArgs& a) {
         throw InputError("--format",
                          "--format " + a.format + ": allowed are ripples (event log), lammps (text dump)");
     io::require("--bins", a.bins, a.bins >= 4 && a.bins <= 10000, "in [4, 10000]");
+    io::require("--threads", a.threads, a.threads >= 1 && a.threads <= 1024, "in [1, 1024]");
     io::require("--bootstrap", a.bootstrap, a.bootstrap >= 0 && a.bootstrap <= 100000,
                 "in [0, 100000] (0 = no errors)");
     io::require("--window-dx", a.window_dx, a.window_dx > 0 && a.window_dx <= 1e6, "in (0, 1e6] d");
@@ -173,6 +176,7 @@ void run(const CalibrateArgs& a) {
     fo.min_hop = a.min_hop;
     fo.seed = a.seed;
     fo.block_time = a.block_time;
+    fo.threads = a.threads;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const std::string toml = calibrate::params_toml(c, src.description, a.command);
     io::parse_params(toml, a.out.empty() ? "calibration" : a.out);  // what we write must load
@@ -247,7 +251,9 @@ void add_fit_options(CLI::App* c, CalibrateArgs& a) {
         ->capture_default_str();
     c->add_option("--bootstrap", a.bootstrap, "bootstrap resamples for the standard errors")
         ->capture_default_str();
-    add_seed_option(c, a.seed, "seed (bootstrap, synthetic events)");
+    add_seed_option(c, a.seed,
+                    "seed (bootstrap, synthetic events); same seed, same result, whatever --threads");
+    c->add_option("--threads", a.threads, "threads for the bootstrap resamples")->capture_default_str();
     c->add_option("--out", a.out, "params TOML to write (atomically); stdout if absent");
     c->add_flag("--summary", a.summary,
                 "JSON on stdout: counts, <n_up>, phi0, fitted exponents with standard errors (_stderr), with "

@@ -44,4 +44,11 @@ print('intervals')" "$("$bin" dispersion --params "$tmp/earth-syn.toml" --summar
 # the CSV of a calibrated file carries the band
 expect_exit 0 'sigma_p2_5' -- "$bin" dispersion --params "$tmp/earth-syn.toml" --lambda 200,300
 expect_exit 0 'mean_replacement' -- "$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --summary
+# the bootstrap's resamples on any number of threads: the same errors to the bit
+one=$("$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --threads 1 --summary)
+three=$("$bin" calibrate --events "$tmp/events.csv" --bootstrap 10 --threads 3 --summary)
+expect_exit 0 'same' -- /usr/bin/python3 -c "
+import json, sys; a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+assert a == b and a['eps_1d_stderr'] > 0, (a, b); print('same')" "$one" "$three"
+expect_exit 2 'threads = 0: must be in \[1, 1024\]' -- "$bin" calibrate --events "$tmp/events.csv" --threads 0
 finish

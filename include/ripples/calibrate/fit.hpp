@@ -23,6 +23,7 @@ struct FitOptions {
     // Bootstrap block (sqrt(d/g)); 0 = automatic: 4 integrated autocorrelation times of the impact
     // rate, at most a twentieth of the record (at least 20 blocks).
     double block_time = 0;
+    int threads = 1;  // bootstrap resamples in parallel; the result does not depend on it
 };
 
 // Integrated autocorrelation time (sqrt(d/g)) of the rate of events at times t (any order) over
