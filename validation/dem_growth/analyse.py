@@ -69,7 +69,7 @@ def block_errors(run, lam, t_begin, t_end, phi0, blocks=4):
 
 nan = float("nan")
 flat = finished("flat")
-missing = []
+missing, dead = [], []
 laws = os.path.join(runs_dir, "laws.toml")
 if flat is None:
     missing.append("flat")
@@ -89,6 +89,11 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
     lam = float(name.split("-")[1])
     run = os.path.join(runs_dir, name)
     phi0 = summary["impact_flux"]
+    if flat is not None and phi0 < 0.5 * flat["impact_flux"]:  # the model has no fluid lift-off: a dead bed stays dead
+        print(f"{name}: transport died (impact flux {phi0:.3g} against the flat bed's {flat['impact_flux']:.3g}); "
+              "no measurement", file=sys.stderr)
+        dead.append(name)
+        continue
     # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084); the default skip (10 % of the run)
     fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
                   "--summary")
@@ -149,7 +154,8 @@ with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
 os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"))
 
 print(f"ripples {version}: {planet} DEM growth, {len(measured)} wavelengths measured" +
-      (f"; not yet run: {', '.join(missing)}" if missing else ""))
+      (f"; not yet run: {', '.join(missing)}" if missing else "") +
+      (f"; transport died in: {', '.join(dead)}" if dead else ""))
 print(f"{'lambda':>6} {'sigma (phi0/d)':>22} {'c (phi0)':>18} {'tables':>18} {'fits':>18} {'automaton':>18} {'Table M1':>18}")
 for m in measured:
     lam, fit = m["lam"], m["fit"]

@@ -7,6 +7,8 @@
 #   lambda_max at 228 d (tables) and 192 d (fits), so the modes span 0.5x to 3x of it (a mode of
 #   4x would need L >= 800 d).
 # The wind column follows the coarse-grained surface (--wind-frame surface, the default).
+# At 600 d / 4 d (seed 1) the transport died (crossings stopped at t = 2500 sqrt(d/g)); the same
+# mode with seed 2, and with A = 2 d, tell chance from cause.
 # One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
 # (next session) until all are done. RUNS="flat lambda-300" picks some.
@@ -20,18 +22,20 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 declare -A options=(
-  [lambda-150]="--wavelength 150 --amplitude 2"
-  [flat]=""
-  [lambda-300]="--wavelength 300 --amplitude 3"
-  [lambda-600]="--wavelength 600 --amplitude 4"
-  [lambda-120]="--wavelength 120 --amplitude 1.5"
+  [lambda-150]="--wavelength 150 --amplitude 2 --seed 1"
+  [flat]="--seed 1"
+  [lambda-300]="--wavelength 300 --amplitude 3 --seed 1"
+  [lambda-600]="--wavelength 600 --amplitude 4 --seed 1"
+  [lambda-120]="--wavelength 120 --amplitude 1.5 --seed 1"
+  [lambda-600-seed2]="--wavelength 600 --amplitude 4 --seed 2"
+  [lambda-600-a2]="--wavelength 600 --amplitude 2 --seed 1"
 )
-for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120}; do
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2}; do
   out=$here/venus/$name
   mkdir -p "$out"
   [[ -s $out/summary.json ]] && continue
   # shellcheck disable=SC2086
-  "$bin" dem --params "$root/params/venus.toml" --length 600 --time 4000 --seed 1 --threads 1 --out "$out" ${options[$name]} \
+  "$bin" dem --params "$root/params/venus.toml" --length 600 --time 4000 --threads 1 --out "$out" ${options[$name]} \
     --summary > "$out/summary.json.tmp" 2>> "$out/progress.log"
   mv "$out/summary.json.tmp" "$out/summary.json"
   echo "dem_growth: venus $name done" >&2
