@@ -249,7 +249,9 @@ void add_fit_options(CLI::App* c, CalibrateArgs& a) {
                   "leave out hops shorter than this (d): DEM plane-crossing jitter, and Table M1's laws "
                   "start at 0.1 d")
         ->capture_default_str();
-    c->add_option("--bootstrap", a.bootstrap, "bootstrap resamples for the standard errors")
+    c->add_option("--bootstrap", a.bootstrap,
+                  "bootstrap resamples for the standard errors (blocks of time; with --attribution "
+                  "declustered each resample refits the linking)")
         ->capture_default_str();
     add_seed_option(c, a.seed,
                     "seed (bootstrap, synthetic events); same seed, same result, whatever --threads");
