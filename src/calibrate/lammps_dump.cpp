@@ -37,52 +37,69 @@ public:
         const double n = number(read_line(), "number of atoms");
         if (!(n >= 1 && n < 1e9 && n == std::floor(n)))
             fail("number of atoms " + io::format_number(n) + ": must be a positive integer");
-        const std::string bounds = read_line();
-        expect(bounds, "ITEM: BOX BOUNDS");
+        expect(read_line(), "ITEM: BOX BOUNDS");
         double lo[3], hi[3];
         for (int d = 0; d < 3; ++d) {
             std::istringstream b(read_line());
             if (!(b >> lo[d] >> hi[d]) || !(hi[d] > lo[d])) fail("box bounds: expected 'lo hi' with hi > lo");
         }
-        const std::string atoms = read_line();
+        const bool z_vertical = o_.vertical == "z" || (o_.vertical == "auto" && hi[2] - lo[2] > o_.diameter);
+        const Columns c = columns(read_line(), z_vertical);
+        s = Snapshot{};
+        s.t = step * o_.timestep / o_.time_unit;
+        s.length = (hi[0] - lo[0]) / o_.diameter;
+        s.bottom = lo[z_vertical ? 2 : 1];
+        read_atoms(static_cast<std::size_t>(n), c, lo[0], s);
+        return true;
+    }
+
+private:
+    // Where each needed quantity sits on an atom line (-1: absent, for the radius and diameter).
+    struct Columns {
+        int id, x, z, vx, vz, radius, diameter;
+    };
+
+    Columns columns(const std::string& atoms, bool z_vertical) {
         expect(atoms, "ITEM: ATOMS");
         std::istringstream cols(atoms.substr(11));
         std::map<std::string, int> at;
         std::string name;
         for (int c = 0; cols >> name; ++c) at[name] = c;
-        const bool z_vertical = o_.vertical == "z" || (o_.vertical == "auto" && hi[2] - lo[2] > o_.diameter);
         const std::string vz = z_vertical ? "vz" : "vy", zc = z_vertical ? "z" : "y";
         if (!at.count("x") && at.count("xu")) at["x"] = at["xu"];
         for (const std::string& need : {std::string("id"), std::string("x"), zc, std::string("vx"), vz})
             if (!at.count(need))
                 fail("ITEM: ATOMS has no '" + need + "' column (need id x " + zc + " vx " + vz + ")");
-        const int c_id = at["id"], c_x = at.count("xu") ? at["xu"] : at["x"], c_z = at[zc], c_vx = at["vx"],
-                  c_vz = at[vz];
-        const int c_r = at.count("radius") ? at["radius"] : -1,
-                  c_d = at.count("diameter") ? at["diameter"] : -1;
+        return {at["id"],
+                at.count("xu") ? at["xu"] : at["x"],
+                at[zc],
+                at["vx"],
+                at[vz],
+                at.count("radius") ? at["radius"] : -1,
+                at.count("diameter") ? at["diameter"] : -1};
+    }
+
+    // The atoms in id order, in d and sqrt(d/g), x wrapped into the box (unwrapped kept for hops).
+    void read_atoms(std::size_t count, const Columns& c, double x_lo, Snapshot& s) {
         const double L = o_.diameter, T = o_.time_unit;
-        s = Snapshot{};
-        s.t = step * o_.timestep / T;
-        s.length = (hi[0] - lo[0]) / L;
-        s.bottom = lo[z_vertical ? 2 : 1];
-        const auto count = static_cast<std::size_t>(n);
         std::vector<std::pair<std::uint64_t, std::size_t>> order;
         std::vector<std::array<double, 5>> rows(count);
         std::vector<double> field;
+        const int need = std::max({c.id, c.x, c.z, c.vx, c.vz, c.radius, c.diameter});
         for (std::size_t i = 0; i < count; ++i) {
             std::istringstream r(read_line());
             field.clear();
             double v;
             while (r >> v) field.push_back(v);
-            const int need = std::max({c_id, c_x, c_z, c_vx, c_vz, c_r, c_d});
             if (static_cast<int>(field.size()) <= need)
                 fail("atom line has " + std::to_string(field.size()) + " numbers, the header names more");
-            const double radius = c_r >= 0 ? field[c_r] / L : (c_d >= 0 ? 0.5 * field[c_d] / L : 0.5);
-            rows[i] = {(field[c_x] - lo[0]) / L, (field[c_z] - s.bottom) / L, field[c_vx] * T / L,
-                       field[c_vz] * T / L, radius};
+            const double radius =
+                c.radius >= 0 ? field[c.radius] / L : (c.diameter >= 0 ? 0.5 * field[c.diameter] / L : 0.5);
+            rows[i] = {(field[c.x] - x_lo) / L, (field[c.z] - s.bottom) / L, field[c.vx] * T / L,
+                       field[c.vz] * T / L, radius};
             for (double f : rows[i])
                 if (!std::isfinite(f)) fail("non-finite position, velocity or radius");
-            order.emplace_back(static_cast<std::uint64_t>(field[c_id]), i);
+            order.emplace_back(static_cast<std::uint64_t>(field[c.id]), i);
         }
         std::sort(order.begin(), order.end());
         for (const auto& [id, i] : order) {
@@ -93,10 +110,8 @@ public:
             s.g.vx.back() = rows[i][2];
             s.g.vz.back() = rows[i][3];
         }
-        return true;
     }
 
-private:
     bool getline(std::string& line) {
         while (std::getline(in_, line)) {
             ++line_no_;

@@ -68,8 +68,7 @@ void write_emergence(const SplashArgs& a, const splash::Settings& s, splash::Eme
     for (std::size_t n = 0; n < r.power.size(); ++n)
         csv << io::format_number(r.wavelength[n]) << ',' << io::format_number(r.power[n]) << '\n';
     io::write_atomically(a.out + "/spectrum.csv", csv.str());
-    if (a.plot)
-        draw_figure("spacetime", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
+    if (a.plot) draw_figure("spacetime", {a.out + "/spacetime.nc", a.out + "/spacetime.png"}, "splash");
 }
 
 // --frozen output in --out: the measured flux modulations next to the theory's.
@@ -272,6 +271,63 @@ void run(const SplashArgs& a) {
     if (a.summary) std::cout << j.str() << "\n";
 }
 
+// The ensemble and the mode: members, rounds, the initial slope, the run's duration and domain.
+void add_growth_options(CLI::App* c, SplashArgs& a) {
+    c->add_option("--members", a.members, "ensemble members per round for --lambda (each a +-A pair)")
+        ->capture_default_str();
+    c->add_option(
+         "--target-error", a.target_error,
+         "add rounds of --members until sigma_err <= this fraction of the analytic sigma_max (0 = one round)")
+        ->capture_default_str();
+    c->add_option("--max-members", a.max_members, "cap on members for --target-error")->capture_default_str();
+    c->add_option("--slope", a.slope, "initial slope k A of the mode")->capture_default_str();
+    c->add_flag("!--no-antithetic", a.antithetic,
+                "with --lambda: one run per member instead of a pair from +-A cos(kx) on one random stream");
+    c->add_option("--duration", a.duration,
+                  "run time (d/phi0); 0: 1/sigma_max (--lambda) or 5/sigma_max (--flat)")
+        ->capture_default_str();
+    c->add_option(
+         "--length", a.length,
+         "domain length (d); 0: >= 1000 d of whole wavelengths (--lambda), 4096 (--flat), 1000 (--frozen)")
+        ->capture_default_str();
+}
+
+// The lattice and the rules of the bed: spacing, grain quantum, surface for dl, regulation.
+void add_lattice_options(CLI::App* c, SplashArgs& a) {
+    c->add_option("--dx", a.dx, "lattice spacing (d)")->capture_default_str();
+    c->add_option("--quantum", a.quantum, "bed-height change per grain (d)")->capture_default_str();
+    c->add_option("--surface", a.surface, "surface used for dl: linear, cell or smoothed")
+        ->capture_default_str();
+    c->add_option("--window", a.window, "cells averaged by --surface smoothed")->capture_default_str();
+    c->add_option("--flight-density", a.flight_density, "grains in flight per d of bed (regulation target)")
+        ->capture_default_str();
+    c->add_option("--repose-slope", a.repose_slope,
+                  "angle-of-repose relaxation: largest slope between neighbouring cells (0 = off)")
+        ->capture_default_str();
+    c->add_option("--bed-refresh", a.bed_refresh,
+                  "events between refreshes of the bed seen by landings, 1..64 (1 = strictly sequential)")
+        ->capture_default_str();
+}
+
+// Seeds, threads, outputs, checkpoints.
+void add_run_options(CLI::App* c, SplashArgs& a) {
+    c->add_option("--stop-after", a.stop_after, "testing: checkpoint and exit as if killed after N snapshots")
+        ->group("");
+    c->add_option("--snapshots", a.snapshots, "snapshots of Z for --flat")->capture_default_str();
+    c->add_option("--events", a.events, "impacts for --frozen")->capture_default_str();
+    add_seed_option(c, a.seed, "random seed; same seed, same result, whatever --threads");
+    c->add_option("--threads", a.threads, "threads for ensemble members")->capture_default_str();
+    c->add_option("--out", a.out,
+                  "output directory: growth.csv (--lambda), fluxes.csv (--frozen), spacetime.nc, "
+                  "spectrum.csv, spacetime.png (--flat); optional with --summary");
+    c->add_flag("--force", a.force, "discard a checkpoint left by another command (otherwise refused)");
+    c->add_option("--checkpoint", a.checkpoint, "checkpoint file (default DIR/splash.checkpoint with --out)");
+    c->add_flag("!--no-plot", a.plot, "skip the PNG");
+    c->add_flag("--summary", a.summary,
+                "JSON on stdout: --lambda: sigma, sigma_err, c, c_err (+ theory); --flat: lambda_emergent, "
+                "c_emergent");
+}
+
 }  // namespace
 
 void add_splash_command(CLI::App& app) {
@@ -288,55 +344,9 @@ void add_splash_command(CLI::App& app) {
     c->add_option("--lambda", args->lambda, "wavelength of the mode to grow (d)");
     c->add_flag("--flat", args->flat, "start from a flat bed and let ripples emerge");
     c->add_flag("--frozen", args->frozen, "with --lambda: measure F_down, F_up on a frozen bed");
-    c->add_option("--members", args->members, "ensemble members per round for --lambda (each a +-A pair)")
-        ->capture_default_str();
-    c->add_option(
-         "--target-error", args->target_error,
-         "add rounds of --members until sigma_err <= this fraction of the analytic sigma_max (0 = one round)")
-        ->capture_default_str();
-    c->add_option("--max-members", args->max_members, "cap on members for --target-error")
-        ->capture_default_str();
-    c->add_option("--slope", args->slope, "initial slope k A of the mode")->capture_default_str();
-    c->add_flag("!--no-antithetic", args->antithetic,
-                "with --lambda: one run per member instead of a pair from +-A cos(kx) on one random stream");
-    c->add_option("--duration", args->duration,
-                  "run time (d/phi0); 0: 1/sigma_max (--lambda) or 5/sigma_max (--flat)")
-        ->capture_default_str();
-    c->add_option(
-         "--length", args->length,
-         "domain length (d); 0: >= 1000 d of whole wavelengths (--lambda), 4096 (--flat), 1000 (--frozen)")
-        ->capture_default_str();
-    c->add_option("--dx", args->dx, "lattice spacing (d)")->capture_default_str();
-    c->add_option("--quantum", args->quantum, "bed-height change per grain (d)")->capture_default_str();
-    c->add_option("--surface", args->surface, "surface used for dl: linear, cell or smoothed")
-        ->capture_default_str();
-    c->add_option("--window", args->window, "cells averaged by --surface smoothed")->capture_default_str();
-    c->add_option("--flight-density", args->flight_density,
-                  "grains in flight per d of bed (regulation target)")
-        ->capture_default_str();
-    c->add_option("--repose-slope", args->repose_slope,
-                  "angle-of-repose relaxation: largest slope between neighbouring cells (0 = off)")
-        ->capture_default_str();
-    c->add_option("--bed-refresh", args->bed_refresh,
-                  "events between refreshes of the bed seen by landings, 1..64 (1 = strictly sequential)")
-        ->capture_default_str();
-    c->add_option("--stop-after", args->stop_after,
-                  "testing: checkpoint and exit as if killed after N snapshots")
-        ->group("");
-    c->add_option("--snapshots", args->snapshots, "snapshots of Z for --flat")->capture_default_str();
-    c->add_option("--events", args->events, "impacts for --frozen")->capture_default_str();
-    add_seed_option(c, args->seed, "random seed; same seed, same result, whatever --threads");
-    c->add_option("--threads", args->threads, "threads for ensemble members")->capture_default_str();
-    c->add_option("--out", args->out,
-                  "output directory: growth.csv (--lambda), fluxes.csv (--frozen), spacetime.nc, "
-                  "spectrum.csv, spacetime.png (--flat); optional with --summary");
-    c->add_flag("--force", args->force, "discard a checkpoint left by another command (otherwise refused)");
-    c->add_option("--checkpoint", args->checkpoint,
-                  "checkpoint file (default DIR/splash.checkpoint with --out)");
-    c->add_flag("!--no-plot", args->plot, "skip the PNG");
-    c->add_flag("--summary", args->summary,
-                "JSON on stdout: --lambda: sigma, sigma_err, c, c_err (+ theory); --flat: lambda_emergent, "
-                "c_emergent");
+    add_growth_options(c, *args);
+    add_lattice_options(c, *args);
+    add_run_options(c, *args);
     c->callback([args] { run(*args); });
 }
 

@@ -373,20 +373,16 @@ void Simulation::refresh_wind_shift() {
         wind_shift_[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
 }
 
-void Simulation::update_wind() {
+// The grains' volume fraction phi_ and drag derivatives per cell of the column (resting grains'
+// into resting_beta_, awake grains' into awake_beta); resting grains that the wind would lift wake.
+void Simulation::load_wind_column(std::vector<double>& awake_beta) {
     const std::size_t n = wind_.cells();
-    const double dz = wind_.dz(), L = config_.bed.length, area = L * 1.0;  // cross-wind width 1 d
+    const double dz = wind_.dz(), area = config_.bed.length * 1.0;  // cross-wind width 1 d
     const double rho_f = config_.conditions.fluid_density(), nu = config_.conditions.viscosity();
     const double gr = config_.conditions.reduced_gravity();
-    for (const int i : awake_) {
-        const auto si = static_cast<std::size_t>(i);
-        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], dz);
-        drag_sum_[si] = 0;
-    }
-    refresh_wind_shift();
     std::fill(phi_.begin(), phi_.end(), 0.0);
     std::fill(resting_beta_.begin(), resting_beta_.end(), 0.0);
-    std::vector<double> awake_beta(n, 0.0);  // d(drag on the fluid)/du of the awake grains, per volume
+    awake_beta.assign(n, 0.0);
     for (std::size_t i = 0; i < g_.size(); ++i) {
         const double zc = g_.z[i] - wind_shift_[i], r = g_.radius[i];
         const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
@@ -413,19 +409,34 @@ void Simulation::update_wind() {
             (resting ? resting_beta_ : awake_beta)[k] += beta * v / vol / (area * dz);
         }
     }
+}
+
+// The awake grains' drag enters explicitly (the fluid gets exactly what the grains got), which is
+// stable only while rate * interval < 2 with rate = beta_awake / (rho_f (1 - phi)): many awake
+// grains in the bed shorten the next interval (to rate * interval <= 0.5).
+std::uint64_t Simulation::stable_wind_interval(const std::vector<double>& awake_beta) const {
+    const double rho_f = config_.conditions.fluid_density();
+    double rate = 0;
+    for (std::size_t k = 0; k < awake_beta.size(); ++k)
+        rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
+    if (!(rate > 0)) return wind_every_;
+    return std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
+}
+
+void Simulation::update_wind() {
+    const double dz = wind_.dz(), area = config_.bed.length * 1.0;  // cross-wind width 1 d
+    for (const int i : awake_) {
+        const auto si = static_cast<std::size_t>(i);
+        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], dz);
+        drag_sum_[si] = 0;
+    }
+    refresh_wind_shift();
+    std::vector<double> awake_beta;  // d(drag on the fluid)/du of the awake grains, per volume
+    load_wind_column(awake_beta);
     const double samples = static_cast<double>(std::max<std::uint64_t>(1, fluid_samples_));
     for (auto& f : fluid_force_) f /= samples * area * dz;
     const WindStepBudget b = wind_.step(dt_ * samples, surface_.mean(), phi_, fluid_force_, resting_beta_);
-    // The awake grains' drag enters explicitly (the fluid gets exactly what the grains got), which
-    // is stable only while rate * interval < 2 with rate = beta_awake / (rho_f (1 - phi)): many
-    // awake grains in the bed shorten the next interval (to rate * interval <= 0.5).
-    double rate = 0;
-    for (std::size_t k = 0; k < n; ++k)
-        rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
-    std::uint64_t interval = wind_every_;
-    if (rate > 0)
-        interval = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
-    next_wind_ = steps_ + interval;
+    next_wind_ = steps_ + stable_wind_interval(awake_beta);
     fluid_change_ += b.change * area;
     budget_.top += b.top * area;
     budget_.wall += b.wall * area;

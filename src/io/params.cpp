@@ -155,6 +155,55 @@ void read_replicates(const Reader& r, const toml::table& t) {
     }
 }
 
+void read_lag(const Reader& r, const toml::table& t) {
+    r.known_keys(t, "lag", {"shape"});
+    if (const toml::node* s = t.get("shape")) {
+        try {
+            r.out.lag = lag_shape_from_string(r.text(*s, "lag.shape"));
+        } catch (const InputError& e) {
+            r.fail(*s, e.what());
+        }
+    }
+}
+
+void read_planet(const Reader& r, const toml::table& t) {
+    r.known_keys(t, "planet", {"name", "density_ratio", "galileo", "shields", "mean_cot_theta"});
+    Planet p;
+    if (const toml::node* v = t.get("name")) p.name = r.text(*v, "planet.name");
+    const std::pair<const char*, std::optional<double>*> fields[] = {{"density_ratio", &p.density_ratio},
+                                                                     {"galileo", &p.galileo},
+                                                                     {"shields", &p.shields},
+                                                                     {"mean_cot_theta", &p.mean_cot_theta}};
+    for (const auto& [key, dst] : fields)
+        if (const toml::node* v = t.get(key)) {
+            *dst = r.number(*v, std::string("planet.") + key);
+            if (!(**dst > 0))
+                r.fail(*v, std::string("planet.") + key + " = " + show_number(**dst) + ": must be > 0");
+        }
+    r.out.planet = p;
+}
+
+void read_fit(const Reader& r, const toml::table& t) {
+    r.known_keys(t, "fit",
+                 {"sigma_dem_over_pred", "mu_stderr", "alpha_stderr", "gamma_n_stderr", "gamma_eps_stderr",
+                  "eps_1d_stderr", "gamma_theta_stderr", "cot_theta_1d_stderr", "mean_replacement", "phi0",
+                  "impacts", "mean_hop", "mean_lag"});
+    if (const toml::node* v = t.get("sigma_dem_over_pred")) {
+        r.out.sigma_dem_over_pred = r.number(*v, "fit.sigma_dem_over_pred");
+        if (!(*r.out.sigma_dem_over_pred > 0)) r.fail(*v, "fit.sigma_dem_over_pred must be > 0");
+    }
+    // Calibration statistics: kept for provenance, not used by the consumers.
+    for (const auto& [key, node] : t)
+        if (key.str() != "sigma_dem_over_pred")
+            r.out.fit_statistics[std::string(key.str())] = r.number(node, "fit." + std::string(key.str()));
+}
+
+void read_provenance(const Reader& r, const toml::table& t) {
+    r.known_keys(t, "provenance", {"source", "command", "version", "date", "note"});
+    for (const auto& [key, node] : t)
+        r.out.provenance[std::string(key.str())] = r.text(node, "provenance." + std::string(key.str()));
+}
+
 void read_all(const Reader& r, const toml::table& root) {
     r.known_keys(root, "(top level)",
                  {"transport", "lag", "planet", "fit", "table", "replicates", "provenance"});
@@ -164,59 +213,12 @@ void read_all(const Reader& r, const toml::table& root) {
                          ": missing table [transport] (keys mu, alpha, l_min, gamma_n, gamma_eps, eps_1d, "
                          "gamma_theta, cot_theta_1d)");
     read_transport(r, r.table(*transport, "transport"));
-    if (const toml::node* n = root.get("lag")) {
-        const auto& t = r.table(*n, "lag");
-        r.known_keys(t, "lag", {"shape"});
-        if (const toml::node* s = t.get("shape")) {
-            try {
-                r.out.lag = lag_shape_from_string(r.text(*s, "lag.shape"));
-            } catch (const InputError& e) {
-                r.fail(*s, e.what());
-            }
-        }
-    }
-    if (const toml::node* n = root.get("planet")) {
-        const auto& t = r.table(*n, "planet");
-        r.known_keys(t, "planet", {"name", "density_ratio", "galileo", "shields", "mean_cot_theta"});
-        Planet p;
-        if (const toml::node* v = t.get("name")) p.name = r.text(*v, "planet.name");
-        const std::pair<const char*, std::optional<double>*> fields[] = {
-            {"density_ratio", &p.density_ratio},
-            {"galileo", &p.galileo},
-            {"shields", &p.shields},
-            {"mean_cot_theta", &p.mean_cot_theta}};
-        for (const auto& [key, dst] : fields)
-            if (const toml::node* v = t.get(key)) {
-                *dst = r.number(*v, std::string("planet.") + key);
-                if (!(**dst > 0))
-                    r.fail(*v, std::string("planet.") + key + " = " + show_number(**dst) + ": must be > 0");
-            }
-        r.out.planet = p;
-    }
-    if (const toml::node* n = root.get("fit")) {
-        const auto& t = r.table(*n, "fit");
-        r.known_keys(t, "fit",
-                     {"sigma_dem_over_pred", "mu_stderr", "alpha_stderr", "gamma_n_stderr",
-                      "gamma_eps_stderr", "eps_1d_stderr", "gamma_theta_stderr", "cot_theta_1d_stderr",
-                      "mean_replacement", "phi0", "impacts", "mean_hop", "mean_lag"});
-        if (const toml::node* v = t.get("sigma_dem_over_pred")) {
-            r.out.sigma_dem_over_pred = r.number(*v, "fit.sigma_dem_over_pred");
-            if (!(*r.out.sigma_dem_over_pred > 0)) r.fail(*v, "fit.sigma_dem_over_pred must be > 0");
-        }
-        // Calibration statistics: kept for provenance, not used by the consumers.
-        for (const auto& [key, node] : t)
-            if (key.str() != "sigma_dem_over_pred")
-                r.out.fit_statistics[std::string(key.str())] =
-                    r.number(node, "fit." + std::string(key.str()));
-    }
+    if (const toml::node* n = root.get("lag")) read_lag(r, r.table(*n, "lag"));
+    if (const toml::node* n = root.get("planet")) read_planet(r, r.table(*n, "planet"));
+    if (const toml::node* n = root.get("fit")) read_fit(r, r.table(*n, "fit"));
     if (const toml::node* n = root.get("table")) read_table(r, r.table(*n, "table"));
     if (const toml::node* n = root.get("replicates")) read_replicates(r, r.table(*n, "replicates"));
-    if (const toml::node* n = root.get("provenance")) {
-        const auto& t = r.table(*n, "provenance");
-        r.known_keys(t, "provenance", {"source", "command", "version", "date", "note"});
-        for (const auto& [key, node] : t)
-            r.out.provenance[std::string(key.str())] = r.text(node, "provenance." + std::string(key.str()));
-    }
+    if (const toml::node* n = root.get("provenance")) read_provenance(r, r.table(*n, "provenance"));
 }
 
 }  // namespace

@@ -53,11 +53,33 @@ RIPPLES_STAGE_ATTRIBUTES inline void poisson_counts(const double* u_count, const
         ejecta[j] = count;
     }
 }
+
+// The ejecta of n <= Batch landings: Poisson counts of the given means, and two lags each in units of
+// the mean lag (exponential, or the mean itself for LagShape::delta).
+template <int Batch>
+RIPPLES_STAGE_ATTRIBUTES inline void draw_ejecta(LagShape shape, const double* u_count,
+                                                 const double* uniform0, const double* uniform1,
+                                                 const double* mean, int* ejecta, double* lag0, double* lag1,
+                                                 std::size_t n) {
+    using Array = Eigen::Map<Eigen::ArrayXd>;
+    using ConstArray = Eigen::Map<const Eigen::ArrayXd>;
+    const auto m = static_cast<Eigen::Index>(n);
+    double first_term[Batch], tail_term[Batch], tail_sum[Batch];
+    Array(first_term, m) = (-ConstArray(mean, m)).exp();
+    if (shape == LagShape::exponential) {
+        Array(lag0, m) = -ConstArray(uniform0, m).log();
+        Array(lag1, m) = -ConstArray(uniform1, m).log();
+    } else {
+        Array(lag0, m).setOnes();
+        Array(lag1, m).setOnes();
+    }
+    poisson_counts(u_count, mean, first_term, ejecta, tail_term, tail_sum, n);
+}
 }  // namespace
 
 RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
     Staged& s = staged_;
-    double cot[kBatch], u_count[kBatch], uniform[2][kBatch], first_term[kBatch];
+    double cot[kBatch], u_count[kBatch], uniform[2][kBatch];
     const std::size_t ring = queue_.size() - 1;
     for (std::size_t j = 0; j < n; ++j) {
         const std::uint64_t e = events_ + j;
@@ -104,21 +126,8 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
         tables_->ejection(s.l[j], n_up, s.eps_mean[j]);
         s.mean[j] = f_ * n_up;
     }
-
-    using Array = Eigen::Map<Eigen::ArrayXd>;
-    using ConstArray = Eigen::Map<const Eigen::ArrayXd>;
-    const auto m = static_cast<Eigen::Index>(n);
-    Array(first_term, m) = (-ConstArray(s.mean, m)).exp();
-    if (tables_->lag_shape() == LagShape::exponential) {
-        Array(s.lag[0], m) = -ConstArray(uniform[0], m).log();
-        Array(s.lag[1], m) = -ConstArray(uniform[1], m).log();
-    } else {
-        Array(s.lag[0], m).setOnes();
-        Array(s.lag[1], m).setOnes();
-    }
-
-    double tail_term[kBatch], tail_sum[kBatch];
-    poisson_counts(u_count, s.mean, first_term, s.ejecta, tail_term, tail_sum, n);
+    draw_ejecta<kBatch>(tables_->lag_shape(), u_count, uniform[0], uniform[1], s.mean, s.ejecta, s.lag[0],
+                        s.lag[1], n);
 }
 
 }  // namespace ripples::splash

@@ -83,6 +83,30 @@ std::size_t Automaton::land_near_avx2(const double* x_up, const double* l0, cons
     return j;
 }
 
+namespace {
+// wrap(x_up + l0) of Automaton::wrap, lane by lane: in [0, L) as it is, else reduced and then put
+// back into range.
+inline __m256d wrap_lanes(__m256d raw, __m256d length, __m256d inv_length) {
+    const __m256d zero = _mm256_setzero_pd();
+    __m256d w = _mm256_sub_pd(raw, _mm256_mul_pd(length, _mm256_floor_pd(_mm256_mul_pd(raw, inv_length))));
+    w = _mm256_blendv_pd(w, _mm256_sub_pd(w, length), _mm256_cmp_pd(w, length, _CMP_GE_OQ));
+    w = _mm256_blendv_pd(w, _mm256_add_pd(w, length), _mm256_cmp_pd(w, zero, _CMP_LT_OQ));
+    const __m256d in_range =
+        _mm256_and_pd(_mm256_cmp_pd(raw, zero, _CMP_GE_OQ), _mm256_cmp_pd(raw, length, _CMP_LT_OQ));
+    return _mm256_blendv_pd(w, raw, in_range);
+}
+
+// The landing between the bracketing nodes (t_prev, h_prev) and (t, h) where the walk stopped: the
+// linear root of h, or, for a walk that went back behind the take-off, the point behind it.
+inline __m256d landing_root(__m256d hop, __m256d tp, __m256d hp, __m256d tc, __m256d hc, __m256d back_at) {
+    const __m256d behind = _mm256_div_pd(_mm256_mul_pd(_mm256_add_pd(hop, tp), hop), _mm256_add_pd(hp, hop));
+    const __m256d crossing =
+        _mm256_add_pd(_mm256_add_pd(hop, tp),
+                      _mm256_div_pd(_mm256_mul_pd(_mm256_sub_pd(tc, tp), hp), _mm256_sub_pd(hp, hc)));
+    return _mm256_blendv_pd(crossing, behind, back_at);
+}
+}  // namespace
+
 // Automaton::land_linear on four listed grains per step, its walk over the first kWindow nodes
 // with a mask of the lanes still walking: the same operations in the same order (wrap as blends,
 // the accumulated t, the check behind the take-off before the root), so the same bits (unit test).
@@ -101,16 +125,7 @@ void Automaton::land_window_avx2(const double* x_up, const double* l0, const dou
         const __m256d hop = _mm256_setr_pd(l0[lane[0]], l0[lane[1]], l0[lane[2]], l0[lane[3]]);
         const __m256d c = _mm256_setr_pd(cot[lane[0]], cot[lane[1]], cot[lane[2]], cot[lane[3]]);
         const __m256d z_up = interpolate(z, bracket(xu, inv_dx));
-        // wrap(x_up + l0): in [0, L) as it is, else reduced and then put back into range
-        const __m256d raw = _mm256_add_pd(xu, hop);
-        __m256d w =
-            _mm256_sub_pd(raw, _mm256_mul_pd(length, _mm256_floor_pd(_mm256_mul_pd(raw, inv_length))));
-        w = _mm256_blendv_pd(w, _mm256_sub_pd(w, length), _mm256_cmp_pd(w, length, _CMP_GE_OQ));
-        w = _mm256_blendv_pd(w, _mm256_add_pd(w, length), _mm256_cmp_pd(w, zero, _CMP_LT_OQ));
-        const __m256d in_range =
-            _mm256_and_pd(_mm256_cmp_pd(raw, zero, _CMP_GE_OQ), _mm256_cmp_pd(raw, length, _CMP_LT_OQ));
-        const __m256d flat = _mm256_blendv_pd(w, raw, in_range);
-        const Bracket at = bracket(flat, inv_dx);
+        const Bracket at = bracket(wrap_lanes(_mm256_add_pd(xu, hop), length, inv_length), inv_dx);
         const __m128i i = at.i;
         const __m256d f = at.f;
         const __m256d z_flat = interpolate(z, at);
@@ -144,12 +159,7 @@ void Automaton::land_window_avx2(const double* x_up, const double* l0, const dou
             t = _mm256_add_pd(t, step);
             node = _mm_add_epi32(node, dir);
         }
-        const __m256d behind =
-            _mm256_div_pd(_mm256_mul_pd(_mm256_add_pd(hop, tp), hop), _mm256_add_pd(hp, hop));
-        const __m256d crossing =
-            _mm256_add_pd(_mm256_add_pd(hop, tp),
-                          _mm256_div_pd(_mm256_mul_pd(_mm256_sub_pd(tc, tp), hp), _mm256_sub_pd(hp, hc)));
-        const __m256d result = _mm256_blendv_pd(_mm256_blendv_pd(crossing, behind, back_at), hop, flat_bed);
+        const __m256d result = _mm256_blendv_pd(landing_root(hop, tp, hp, tc, hc, back_at), hop, flat_bed);
         double out[4];
         _mm256_storeu_pd(out, result);
         const int found = _mm256_movemask_pd(done);

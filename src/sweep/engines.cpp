@@ -4,6 +4,8 @@
 #include "ripples/splash/theory.hpp"
 #include "ripples/splash/rng.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ripples::sweep {
@@ -54,6 +56,38 @@ EngineSpec analytic_engine(io::LawsForm form, dispersion::Options options, dispe
     return e;
 }
 
+namespace {
+// Standard errors of the parabola's lambda_max, sigma_max, c(lambda_max) and lambda_marginal: the
+// fit redone 400 times with the three measurements drawn from their (Gaussian) errors.
+std::array<double, 4> peak_errors(const double x[3], const double s[3], const double se[3], const double c[3],
+                                  const double ce[3], const splash::Stream& stream) {
+    double acc[4] = {}, acc2[4] = {};
+    int n[4] = {};
+    for (int draw = 0; draw < 400; ++draw) {
+        double ys[3], cs[3];
+        for (int j = 0; j < 3; ++j) {
+            const splash::Block b = stream.block(static_cast<std::uint64_t>(draw), 100 + j);
+            const double r = std::sqrt(-2 * std::log(splash::to_unit(b[0])));
+            ys[j] = s[j] + se[j] * r * std::cos(2 * M_PI * splash::to_unit(b[1]));
+            cs[j] = c[j] + ce[j] * r * std::sin(2 * M_PI * splash::to_unit(b[1]));
+        }
+        const Peak q = parabola(x, ys, cs);
+        const double v[4] = {std::exp(q.x), q.y, q.c, std::exp(q.root)};
+        for (int k = 0; k < 4; ++k)
+            if (std::isfinite(v[k])) {
+                acc[k] += v[k];
+                acc2[k] += v[k] * v[k];
+                ++n[k];
+            }
+    }
+    std::array<double, 4> err;
+    for (int k = 0; k < 4; ++k)
+        err[k] =
+            n[k] > 10 ? std::sqrt(std::max(0.0, acc2[k] / n[k] - (acc[k] / n[k]) * (acc[k] / n[k]))) : NAN;
+    return err;
+}
+}  // namespace
+
 EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
     EngineSpec e;
     e.columns = kColumns;
@@ -90,31 +124,9 @@ EngineSpec splash_engine(io::LawsForm form, SplashSweep o) {
         out[2] = best.y;
         out[3] = best.c;
         out[4] = std::exp(best.root);
-        // Standard errors: redo the fit with the measurements drawn from their errors.
-        const splash::Stream stream(o.settings.seed, static_cast<std::uint32_t>(index));
-        double acc[4] = {}, acc2[4] = {};
-        int n[4] = {};
-        for (int draw = 0; draw < 400; ++draw) {
-            double ys[3], cs[3];
-            for (int j = 0; j < 3; ++j) {
-                const splash::Block b = stream.block(static_cast<std::uint64_t>(draw), 100 + j);
-                const double r = std::sqrt(-2 * std::log(splash::to_unit(b[0])));
-                ys[j] = s[j] + se[j] * r * std::cos(2 * M_PI * splash::to_unit(b[1]));
-                cs[j] = c[j] + ce[j] * r * std::sin(2 * M_PI * splash::to_unit(b[1]));
-            }
-            const Peak q = parabola(x, ys, cs);
-            const double v[4] = {std::exp(q.x), q.y, q.c, std::exp(q.root)};
-            for (int k = 0; k < 4; ++k)
-                if (std::isfinite(v[k])) {
-                    acc[k] += v[k];
-                    acc2[k] += v[k] * v[k];
-                    ++n[k];
-                }
-        }
-        for (int k = 0; k < 4; ++k)
-            out[6 + k] = n[k] > 10
-                             ? std::sqrt(std::max(0.0, acc2[k] / n[k] - (acc[k] / n[k]) * (acc[k] / n[k])))
-                             : NAN;
+        const std::array<double, 4> err =
+            peak_errors(x, s, se, c, ce, splash::Stream(o.settings.seed, static_cast<std::uint32_t>(index)));
+        std::copy(err.begin(), err.end(), out.begin() + 6);
         return out;
     };
     return e;

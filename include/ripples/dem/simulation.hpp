@@ -206,6 +206,8 @@ private:
     void wake(int grain);
     void fall_asleep(int grain);
     void refresh_wind_shift();
+    void load_wind_column(std::vector<double>& awake_beta);
+    std::uint64_t stable_wind_interval(const std::vector<double>& awake_beta) const;
     void merge_awake();
     void remake_blocks();
     void lay_out_lists();
