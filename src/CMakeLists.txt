@@ -45,6 +45,7 @@ add_library(ripples
   dem/analyzers.cpp
   dem/impact.cpp
   dem/mode_growth.cpp
+  dem/mode_csv.cpp
   dem/lammps_data.cpp
 )
 target_include_directories(ripples

@@ -17,13 +17,15 @@ namespace ripples::cli {
 namespace {
 
 struct GrowthArgs {
-    std::vector<std::string> surfaces, events;
+    std::vector<std::string> surfaces, modes, events;  // one of surfaces, modes: the runs
     std::string out, modulation_out, command;
     int hop_bins = 12;
     double wavelength = 0, phi0 = 0;
     dem::FitWindow window;
     bool summary = false;
 };
+
+const std::vector<std::string>& runs(const GrowthArgs& a) { return a.modes.empty() ? a.surfaces : a.modes; }
 
 int mode_number(const io::SpaceTime& s, double wavelength, const std::string& path) {
     const double length = (s.x[1] - s.x[0]) * static_cast<double>(s.x.size());
@@ -43,26 +45,36 @@ struct Measured {
     std::ostringstream series;        // the CSV rows of Z^(t)
 };
 
-void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
-    const double k = 2 * M_PI / a.wavelength;
+// The run's mode series and |Z^| of 2k and 3k (nan where the bed has no such mode).
+dem::ModeSeries read_run(const GrowthArgs& a, std::size_t r, std::vector<double>& abs_2k,
+                         std::vector<double>& abs_3k) {
+    if (!a.modes.empty()) return dem::read_mode_csv(a.modes[r], a.wavelength, &abs_2k, &abs_3k);
     const io::SpaceTime s = io::read_spacetime(a.surfaces[r]);
     if (s.x.size() < 8) throw InputError("--surface", a.surfaces[r] + ": fewer than 8 cells");
     const int n = mode_number(s, a.wavelength, a.surfaces[r]);
-    const dem::ModeSeries m = dem::mode_series(s, n);
     const std::size_t half = s.x.size() / 2;
-    const auto harmonic = [&](int h) {
-        return static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{};
-    };
-    const dem::ModeSeries m2 = harmonic(2), m3 = harmonic(3);
+    for (int h : {2, 3}) {
+        std::vector<double>& abs = h == 2 ? abs_2k : abs_3k;
+        const dem::ModeSeries mh =
+            static_cast<std::size_t>(h * n) <= half ? dem::mode_series(s, h * n) : dem::ModeSeries{};
+        for (std::size_t j = 0; j < s.t.size(); ++j) abs.push_back(mh.t.empty() ? NAN : std::abs(mh.mode[j]));
+    }
+    return dem::mode_series(s, n);
+}
+
+void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
+    const double k = 2 * M_PI / a.wavelength;
+    const std::string& source = a.modes.empty() ? a.surfaces[r] : a.modes[r];
+    std::vector<double> abs_2k, abs_3k;
+    const dem::ModeSeries m = read_run(a, r, abs_2k, abs_3k);
     for (std::size_t j = 0; j < m.t.size(); ++j)
         out.series << r << ',' << io::format_number(m.t[j]) << ',' << io::format_number(m.mode[j].real())
-                   << ',' << io::format_number(m.mode[j].imag()) << ','
-                   << (m2.t.empty() ? std::string("nan") : io::format_number(std::abs(m2.mode[j]))) << ','
-                   << (m3.t.empty() ? std::string("nan") : io::format_number(std::abs(m3.mode[j]))) << '\n';
+                   << ',' << io::format_number(m.mode[j].imag()) << ',' << io::format_number(abs_2k[j]) << ','
+                   << io::format_number(abs_3k[j]) << '\n';
     try {
         out.fits.push_back(dem::fit_mode(m, k, a.window));
     } catch (const InputError& e) {
-        throw InputError("--surface", a.surfaces[r] + ": " + e.what());
+        throw InputError(a.modes.empty() ? "--surface" : "--mode", source + ": " + e.what());
     }
     if (a.events.empty()) return;
     const calibrate::EventLog log = calibrate::read_event_log(a.events[r]);
@@ -82,7 +94,7 @@ void write_series(const GrowthArgs& a, const dem::EnsembleFit& e, const Measured
                         " sqrt(g d), errors " +
                         (e.errors_from_runs ? "from the scatter of the runs" : "of the single run's fit"))
         .add("command", a.command);
-    for (std::size_t r = 0; r < a.surfaces.size(); ++r) h.add("run " + std::to_string(r), a.surfaces[r]);
+    for (std::size_t r = 0; r < runs(a).size(); ++r) h.add("run " + std::to_string(r), runs(a)[r]);
     io::write_atomically(a.out, h.render() + "run,t,re_k,im_k,abs_2k,abs_3k\n" + m.series.str());
 }
 
@@ -152,13 +164,17 @@ void run(GrowthArgs& a) {
         throw InputError("--out", "nothing would be written: give --out FILE, --summary, or both");
     if (!(a.phi0 >= 0) || !std::isfinite(a.phi0))
         throw InputError("--phi0", "--phi0 must be >= 0 (0 = no normalisation)");
-    if (!a.events.empty() && a.events.size() != a.surfaces.size())
-        throw InputError("--events", "--events: give one event log per --surface (" +
-                                         std::to_string(a.surfaces.size()) + "), in the same order");
+    if (a.surfaces.empty() == a.modes.empty())
+        throw InputError("--surface",
+                         "give the runs either as --surface (surface.nc) or as --mode (mode.csv)");
+    if (!a.events.empty() && a.events.size() != runs(a).size())
+        throw InputError("--events", "--events: give one event log per run (" +
+                                         std::to_string(runs(a).size()) +
+                                         "), in the order of --surface or --mode");
     if (!a.modulation_out.empty() && a.events.empty())
         throw InputError("--modulation-out", "--modulation-out needs --events");
     Measured m;
-    for (std::size_t r = 0; r < a.surfaces.size(); ++r) measure_run(a, r, m);
+    for (std::size_t r = 0; r < runs(a).size(); ++r) measure_run(a, r, m);
     const dem::EnsembleFit e = dem::combine(m.fits);
     if (!a.out.empty()) write_series(a, e, m);
     if (a.summary) print_summary(a, e, m);
@@ -174,14 +190,19 @@ void add_growth_command(CLI::App& app, int argc, char** argv) {
         "growth",
         "Growth rate sigma and speed c of one bed mode from DEM runs started on a sinusoidal bed (ripples "
         "dem --wavelength "
-        "--amplitude): the mode's complex amplitude Z^(t) from each run's surface.nc (FFTW), ln|Z^| and arg "
-        "Z^ fitted linearly "
+        "--amplitude): the mode's complex amplitude Z^(t) from each run's surface.nc (FFTW) or mode.csv, "
+        "ln|Z^| and arg Z^ fitted linearly "
         "from --skip to the end of the linear regime; with several runs (independent seeds) the errors are "
         "the standard error "
         "of their mean. Units: sigma in 1/sqrt(d/g), c in sqrt(g d); with --phi0, also in phi0/d and phi0.");
-    cmd->add_option("--surface", a->surfaces, "surface.nc of each run (one or more)")
-        ->required()
-        ->check(CLI::ExistingFile);
+    CLI::Option* surface = cmd->add_option("--surface", a->surfaces, "surface.nc of each run (one or more)")
+                               ->check(CLI::ExistingFile);
+    cmd->add_option(
+           "--mode", a->modes,
+           "instead of --surface: mode.csv of each run (the series `ripples dem --wavelength` wrote; "
+           "its mode must be --wavelength)")
+        ->check(CLI::ExistingFile)
+        ->excludes(surface);
     cmd->add_option("--wavelength", a->wavelength,
                     "wavelength of the mode (d); a whole fraction of the bed length")
         ->required();
@@ -196,10 +217,11 @@ void add_growth_command(CLI::App& app, int argc, char** argv) {
                     "flat-bed vertical flux phi0 in bed height per time (d/sqrt(d/g)) for the normalised "
                     "results; 0 = none")
         ->capture_default_str();
-    cmd->add_option("--events", a->events,
-                    "events.csv of each run, in the order of --surface: the flux modulation rates F_down, "
-                    "F_up (phi^ = phi0 F k Z^) "
-                    "and A(l) = R + iS per hop length over the fit window");
+    cmd->add_option(
+        "--events", a->events,
+        "events.csv of each run, in the order of --surface or --mode: the flux modulation rates F_down, "
+        "F_up (phi^ = phi0 F k Z^) "
+        "and A(l) = R + iS per hop length over the fit window");
     cmd->add_option("--hop-bins", a->hop_bins, "log bins of the hop length for A(l)")->capture_default_str();
     cmd->add_option("--modulation-out", a->modulation_out,
                     "CSV of F_down, F_up and A(l) per run (needs --events)");

@@ -13,7 +13,7 @@ expect_exit 0 'phi0' -- "$bin" growth --help
 expect_exit 2 'not a whole fraction of the bed length 60 d' -- "$bin" growth --surface "$tmp/run1/surface.nc" --wavelength 7 --summary
 expect_exit 2 'nothing would be written' -- "$bin" growth --surface "$tmp/run1/surface.nc" --wavelength 30
 expect_exit 2 'need 4' -- "$bin" growth --surface "$tmp/run1/surface.nc" --wavelength 30 --skip 100 --summary
-expect_exit 2 'one event log per --surface' -- "$bin" growth --surface "$tmp/run1/surface.nc" "$tmp/run2/surface.nc" \
+expect_exit 2 'one event log per run' -- "$bin" growth --surface "$tmp/run1/surface.nc" "$tmp/run2/surface.nc" \
   --events "$tmp/run1/events.csv" --wavelength 30 --summary
 json=$("$bin" growth --surface "$tmp/run1/surface.nc" "$tmp/run2/surface.nc" --wavelength 30 --skip 1 --max-slope 0.5 --phi0 0.01 \
   --events "$tmp/run1/events.csv" "$tmp/run2/events.csv" --modulation-out "$tmp/modulation.csv" --out "$tmp/modes.csv" --summary)
@@ -28,4 +28,18 @@ for path in sys.argv[2:]:
     head = open(path).readline()
     assert head.startswith('# ripples'), (path, head)
 print('ok')" "$json" "$tmp/modes.csv" "$tmp/modulation.csv"
+# The committed form of a run: its mode.csv gives the same fit as its surface.nc (to the digits it holds).
+expect_exit 2 'either as --surface' -- "$bin" growth --wavelength 30 --summary
+expect_exit 2 'not --wavelength 15' -- "$bin" growth --mode "$tmp/run1/mode.csv" --wavelength 15 --summary
+printf '# x\nt,zk_re,zk_im\n1,0.5,nan\n' > "$tmp/bad_mode.csv"
+expect_exit 2 'bad_mode.csv:3' -- "$bin" growth --mode "$tmp/bad_mode.csv" --wavelength 30 --summary
+from_surface=$("$bin" growth --surface "$tmp/run1/surface.nc" --wavelength 30 --skip 1 --max-slope 0.5 --summary)
+from_mode=$("$bin" growth --mode "$tmp/run1/mode.csv" --wavelength 30 --skip 1 --max-slope 0.5 --summary)
+expect_exit 0 'same' -- "$py" -c "
+import json, sys
+a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+for k in ['sigma', 'c', 'sigma_err', 'c_err']:
+    assert abs(a[k] - b[k]) <= 1e-5 * abs(a[k]) + 1e-9, (k, a[k], b[k])
+assert a['points'] == b['points'], (a, b)
+print('same')" "$from_surface" "$from_mode"
 finish

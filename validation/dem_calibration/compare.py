@@ -39,11 +39,18 @@ for planet, run_dir in runs.items():
           f"{cal['rebounds']} rebounds); phi0 = {cal['phi0']:.3g} impacts per d per sqrt(d/g)")
     print(f"{'quantity':14s} {'DEM calibration':>20s} {'Table M1':>9s}")
     for k in keys:
-        print(f"{k:14s} {cal[k]:10.3f} +- {cal[k + '_stderr']:6.3f} {m1[k]:9.3g}")
-    alt_path = os.path.join(here, f"{planet}_calibration_most_recent.json")
+        z = (cal[k] - m1[k]) / cal[k + "_stderr"]
+        print(f"{k:14s} {cal[k]:10.3f} +- {cal[k + '_stderr']:6.3f} {m1[k]:9.3g}   (Table M1 at {z:+.1f} standard errors)")
+    z = (cal["gamma_n"] - m1["gamma_n"]) / cal["gamma_n_stderr"]
+    verdict = "consistent with" if abs(z) <= 3 else "not consistent with"
+    print(f"gamma_n, linking by the fitted branching model (no rule): {cal['gamma_n']:.3f} +- {cal['gamma_n_stderr']:.3f}, "
+          f"{verdict} Table M1's {m1['gamma_n']:g} ({abs(z):.1f} standard errors)")
+    alt_path = os.path.join(here, f"{planet}_calibration_most_energetic.json")
     if os.path.exists(alt_path):
         alt = json.load(open(alt_path))
-        print(f"{'  (most-recent rule, dx = 80 d: gamma_n = ' + format(alt['gamma_n'], '.3f') + ' +- ' + format(alt['gamma_n_stderr'], '.3f') + ', gamma_eps = ' + format(alt['gamma_eps'], '.3f') + ' +- ' + format(alt['gamma_eps_stderr'], '.3f') + ', <n_up> = ' + format(alt['mean_replacement'], '.3f') + ')'}")
+        print(f"  (the paper's rule, most energetic impactor: gamma_n = {alt['gamma_n']:.3f} +- {alt['gamma_n_stderr']:.3f}, "
+              f"gamma_eps = {alt['gamma_eps']:.3f} +- {alt['gamma_eps_stderr']:.3f}, eps_1d = {alt['eps_1d']:.3f} +- {alt['eps_1d_stderr']:.3f}, "
+              f"<n_up> = {alt['mean_replacement']:.3f})")
     print(f"{'<l> (d)':14s} {cal['mean_hop']:20.1f} {'~100' if planet == 'earth' else '':>9s}")
     print(f"{'mean lag (d)':14s} {cal['mean_lag']:20.2f} {'~2':>9s}")
     print(f"{'<n_up>':14s} {cal['mean_replacement']:20.3f} {'1':>9s}   (deviation {cal['mean_replacement'] - 1:+.3f})")
@@ -52,6 +59,10 @@ for planet, run_dir in runs.items():
     for name, label in [("table", "calibrated tables"), ("power-law", "calibrated power-law fits"), ("table-m1", "Table M1 power laws")]:
         s = json.load(open(os.path.join(here, f"dispersion_{planet}_{name}.json")))
         print(f"{label:28s} {s['lambda_max']:15.0f} {s['sigma_max']:19.3g} {s['c_at_lambda_max']:+21.4f}")
+        for key, unit in (("lambda_max", "d"), ("sigma_max", "phi0/d"), ("c_at_lambda_max", "phi0")):
+            if key in s.get("intervals", {}):
+                q = s["intervals"][key]
+                print(f"{'':28s}   {key} 68 %: [{q['p68'][0]:.4g}, {q['p68'][1]:.4g}], 95 %: [{q['p95'][0]:.4g}, {q['p95'][1]:.4g}] {unit}")
         curves[label] = read_csv(os.path.join(here, f"dispersion_{planet}_{name}.csv"))
     print()
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))

@@ -2,7 +2,8 @@
 """The DEM growth campaign against its predictions (validation/dem_growth): for every finished
 sinusoidal run, sigma and c from `ripples growth` in the run's own phi0 (impact flux in bed
 height, summary.json impact_flux); next to it the dispersion relation from the flat run's
-calibrated tables and fits, the automaton with the fitted laws, and Table M1's laws. Writes
+calibrated tables and fits (params/venus-dem.toml, from validation/dem_calibration), the automaton
+with the fitted laws, and Table M1's laws. Writes
 growth.csv, transport.csv (each run's phi0 against the flat bed's, in standard errors), the
 least-squares factor sigma_DEM / sigma_pred per prediction, and growth.png. Missing runs are
 left out and named.
@@ -70,13 +71,11 @@ def block_errors(run, lam, t_begin, t_end, phi0, blocks=4):
 nan = float("nan")
 flat = finished("flat")
 missing, dead = [], []
-laws = os.path.join(runs_dir, "laws.toml")
+# The predictions' laws: the DEM calibration of validation/dem_calibration (Venus, the same conditions
+# and DEM, a flat bed of 300 d over 1500 sqrt(d/g)); the flat run here gives the reference phi0.
+laws = os.path.join(root, "params", f"{planet}-dem.toml")
 if flat is None:
     missing.append("flat")
-elif not os.path.exists(laws):
-    cal = ripples("calibrate", "--events", os.path.join(runs_dir, "flat", "events.csv"), "--out", laws, "--min-hop", 0.1, "--seed", 1,
-                  "--summary")
-    json.dump(cal, open(os.path.join(runs_dir, "calibration.json"), "w"), indent=1)
 
 measured = []
 for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
@@ -95,7 +94,7 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
         dead.append(name)
         continue
     # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084); the default skip (10 % of the run)
-    fit = ripples("growth", "--surface", os.path.join(run, "surface.nc"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
+    fit = ripples("growth", "--mode", os.path.join(run, "mode.csv"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
                   "--summary")
     # the honest error: the larger of the single fit's and the time blocks'
     fit["sigma_err_blocks"], fit["c_err_blocks"] = block_errors(run, lam, fit["t_begin"], fit["t_end"], phi0)
@@ -105,7 +104,7 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
     measured.append(dict(name=name, lam=lam, phi0=phi0, phi0_err=summary["impact_flux_err"], fit=fit))
 measured.sort(key=lambda m: m["lam"])
 
-lambdas = [m["lam"] for m in measured]
+lambdas = sorted({m["lam"] for m in measured})
 pred = {}
 if lambdas:
     pred["table_m1"] = dispersion_at(os.path.join(root, "params", f"{planet}.toml"), "power-law", lambdas)
@@ -131,7 +130,7 @@ if lambdas:
             os.replace(cache + ".tmp", cache)
         pred["automaton"] = {lam: (auto[f"{lam:g}"][0], auto[f"{lam:g}"][2]) for lam in lambdas}
 
-columns = ["planet", "lambda", "sigma", "sigma_err", "c", "c_err", "sigma_pred_tables", "c_pred_tables", "sigma_pred_fits",
+columns = ["planet", "run", "lambda", "sigma", "sigma_err", "c", "c_err", "sigma_pred_tables", "c_pred_tables", "sigma_pred_fits",
            "c_pred_fits", "sigma_pred_automaton", "c_pred_automaton", "sigma_pred_table_m1", "c_pred_table_m1", "phi0", "t_begin", "t_end",
            "sigma_err_fit", "sigma_err_blocks", "c_err_fit", "c_err_blocks"]
 with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
@@ -141,11 +140,11 @@ with open(os.path.join(here, "growth.csv.tmp"), "w") as f:
     f.write("# errors: sigma_err, c_err = the larger of the single fit's regression error (*_err_fit) and the scatter of "
             "fits over 4 time blocks of the window (*_err_blocks)\n")
     f.write("# predictions: dispersion relation (first-order lag) from the flat run's calibrated tables and power-law fits "
-            "(venus/laws.toml), the automaton with those fits (8 antithetic members, q = 0.0025 d), Table M1's laws\n")
+            f"(params/{planet}-dem.toml), the automaton with those fits (8 antithetic members, q = 0.0025 d), Table M1's laws\n")
     f.write(",".join(columns) + "\n")
     for m in measured:
         lam, fit = m["lam"], m["fit"]
-        row = [planet, f"{lam:g}", fit["sigma_phi0"], fit["sigma_phi0_err"], fit["c_phi0"], fit["c_phi0_err"]]
+        row = [planet, m["name"], f"{lam:g}", fit["sigma_phi0"], fit["sigma_phi0_err"], fit["c_phi0"], fit["c_phi0_err"]]
         for key in ("tables", "fits", "automaton", "table_m1"):
             row += list(pred[key][lam][:2]) if key in pred else [nan, nan]
         row += [m["phi0"], fit.get("t_begin", nan), fit.get("t_end", nan), fit["sigma_phi0_err_fit"], fit["sigma_err_blocks"],
@@ -156,21 +155,23 @@ os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"
 print(f"ripples {version}: {planet} DEM growth, {len(measured)} wavelengths measured" +
       (f"; not yet run: {', '.join(missing)}" if missing else "") +
       (f"; transport died in: {', '.join(dead)}" if dead else ""))
-print(f"{'lambda':>6} {'sigma (phi0/d)':>22} {'c (phi0)':>18} {'tables':>18} {'fits':>18} {'automaton':>18} {'Table M1':>18}")
+print(f"{'run':>16} {'sigma (phi0/d)':>22} {'c (phi0)':>18} {'tables':>18} {'fits':>18} {'automaton':>18} {'Table M1':>18}")
 for m in measured:
     lam, fit = m["lam"], m["fit"]
     cells = [f"{fit['sigma_phi0']:+.2e} +- {fit['sigma_phi0_err']:.1e}", f"{fit['c_phi0']:+.3f} +- {fit['c_phi0_err']:.3f}"]
     for key in ("tables", "fits", "automaton", "table_m1"):
         cells.append(f"{pred[key][lam][0]:+.2e} {pred[key][lam][1]:+.3f}" if key in pred else "-")
-    print(f"{lam:6g} {cells[0]:>22} {cells[1]:>18} " + " ".join(f"{c:>18}" for c in cells[2:]))
+    print(f"{m['name']:>16} {cells[0]:>22} {cells[1]:>18} " + " ".join(f"{c:>18}" for c in cells[2:]))
 
-# sigma_DEM / sigma_pred by weighted least squares over the measured wavelengths (Table M1's factor)
+# sigma_DEM / sigma_pred by weighted least squares over the measured wavelengths (Table M1's factor),
+# the runs with the default wind frame (the level-frame run is a test of the model, not a measurement)
+standard = [m for m in measured if "level" not in m["name"]]
 for key in ("tables", "fits", "automaton", "table_m1"):
-    if key not in pred or not measured:
+    if key not in pred or not standard:
         continue
-    s = np.array([m["fit"]["sigma_phi0"] for m in measured])
-    e = np.array([m["fit"]["sigma_phi0_err"] for m in measured])
-    p = np.array([pred[key][m["lam"]][0] for m in measured])
+    s = np.array([m["fit"]["sigma_phi0"] for m in standard])
+    e = np.array([m["fit"]["sigma_phi0_err"] for m in standard])
+    p = np.array([pred[key][m["lam"]][0] for m in standard])
     w = 1 / e**2
     factor = np.sum(w * p * s) / np.sum(w * p * p)
     print(f"sigma_DEM / sigma_pred ({key}): {factor:.3f} +- {1 / math.sqrt(np.sum(w * p * p)):.3f}")

@@ -9,6 +9,10 @@
 # The wind column follows the coarse-grained surface (--wind-frame surface, the default).
 # At 600 d / 4 d (seed 1) the transport died (crossings stopped at t = 2500 sqrt(d/g)); the same
 # mode with seed 2, and with A = 2 d, tell chance from cause.
+# The phase speed grows about as lambda (a constant phase rate); lambda-300-level repeats 300 d with
+# the wind column at heights above the mean surface (one wavelength on L = 300 d, 0.75 h) to see
+# whether the surface-following wind frame causes it; lambda-300-a1.5 (the same bed, A = 1.5 d)
+# whether the excess over the predictions scales with the amplitude.
 # One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
 # (next session) until all are done. RUNS="flat lambda-300" picks some.
@@ -22,20 +26,22 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 declare -A options=(
-  [lambda-150]="--wavelength 150 --amplitude 2 --seed 1"
-  [flat]="--seed 1"
-  [lambda-300]="--wavelength 300 --amplitude 3 --seed 1"
-  [lambda-600]="--wavelength 600 --amplitude 4 --seed 1"
-  [lambda-120]="--wavelength 120 --amplitude 1.5 --seed 1"
-  [lambda-600-seed2]="--wavelength 600 --amplitude 4 --seed 2"
-  [lambda-600-a2]="--wavelength 600 --amplitude 2 --seed 1"
+  [lambda-150]="--length 600 --wavelength 150 --amplitude 2 --seed 1"
+  [flat]="--length 600 --seed 1"
+  [lambda-300]="--length 600 --wavelength 300 --amplitude 3 --seed 1"
+  [lambda-600]="--length 600 --wavelength 600 --amplitude 4 --seed 1"
+  [lambda-120]="--length 600 --wavelength 120 --amplitude 1.5 --seed 1"
+  [lambda-600-seed2]="--length 600 --wavelength 600 --amplitude 4 --seed 2"
+  [lambda-600-a2]="--length 600 --wavelength 600 --amplitude 2 --seed 1"
+  [lambda-300-level]="--length 300 --wavelength 300 --amplitude 3 --wind-frame level --seed 1"
+  [lambda-300-a1.5]="--length 300 --wavelength 300 --amplitude 1.5 --seed 1"
 )
-for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2}; do
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2 lambda-300-level lambda-300-a1.5}; do
   out=$here/venus/$name
   mkdir -p "$out"
   [[ -s $out/summary.json ]] && continue
   # shellcheck disable=SC2086
-  "$bin" dem --params "$root/params/venus.toml" --length 600 --time 4000 --threads 1 --out "$out" ${options[$name]} \
+  "$bin" dem --params "$root/params/venus.toml" --time 4000 --threads 1 --out "$out" ${options[$name]} \
     --summary > "$out/summary.json.tmp" 2>> "$out/progress.log"
   mv "$out/summary.json.tmp" "$out/summary.json"
   echo "dem_growth: venus $name done" >&2

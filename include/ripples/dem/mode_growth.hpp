@@ -29,6 +29,12 @@ struct ModeSeries {
 // Z^_n(t) for mode n (k = 2 pi n / L) of every snapshot; the x grid must be uniform and periodic.
 ModeSeries mode_series(const io::SpaceTime& surface, int mode_number);
 
+// The series a `ripples dem --wavelength` run wrote to its mode.csv; the file's mode must be
+// `wavelength` (d); |Z^| at 2k and 3k into abs_2k, abs_3k if given. Bad rows are InputErrors naming
+// the file and line.
+ModeSeries read_mode_csv(const std::string& path, double wavelength, std::vector<double>* abs_2k = nullptr,
+                         std::vector<double>* abs_3k = nullptr);
+
 // The Fourier amplitudes Z^_n = (2/N) sum_i Z_i e^{-i k_n x_i} (n = 0 .. N/2) of heights on N cells
 // of width dx centred at x_i = x0 + i dx, the phase referred to x = 0 (FFTW, real to complex).
 class SurfaceModes {
