@@ -228,14 +228,15 @@ TEST(Calibrate, SyntheticTransportInBursts) {
     EXPECT_THROW(calibrate::synthesize(laws, bad), InputError);
 }
 
-// In bursts the events still hold the input laws: the generator's own record of 400,000 impacts at
-// its DEM-like defaults, fitted, gives Earth's gamma_n, gamma_eps and eps_1d within 3 block-bootstrap
+// In bursts the events still hold the input laws: the generator's own record of 400,000 impacts on
+// a 20,000 d bed at its DEM-like defaults, fitted, gives Earth's gamma_n, gamma_eps and eps_1d within 3 block-bootstrap
 // standard errors (about 0.0015 for gamma_n: a 3 % bias is 8 of them).
 TEST(Calibrate, SyntheticBurstsHoldTheInputLaws) {
     const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
     const PowerLawTransport& in = *laws.power_law_params();
     calibrate::SyntheticOptions so;
     so.impacts = 400000;
+    so.length = 20000;
     ASSERT_GT(so.burst_amplitude, 0.0);
     calibrate::Measurement record;
     calibrate::synthesize(laws, so, &record);

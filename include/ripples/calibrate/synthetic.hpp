@@ -18,10 +18,11 @@ namespace ripples::calibrate {
 
 // The defaults are the DEM's Earth transport (validation/dem_model/event_statistics.txt): 0.089
 // grains in flight per d, ejecta up to 1 sqrt(d/g) after their impact, bursts with the DEM's Fano
-// factor.
+// factor; and a DEM run's record, 10,000 impacts on a 500 d bed (the DEM calibration runs hold
+// 4,000-15,000), the size at which validation/calibration_coverage measures the intervals.
 struct SyntheticOptions {
-    double length = 20000;  // d
-    std::uint64_t impacts = 200000;
+    double length = 500;  // d
+    std::uint64_t impacts = 10000;
     double flight_density = 0.089;  // grains in flight per d
     double rebound = 0.6;           // probability that the first of the N is the impactor itself
     double ejection_delay = 1.0;    // ejecta leave uniformly within this time after the impact, sqrt(d/g)
