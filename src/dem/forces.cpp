@@ -61,44 +61,45 @@ bool Simulation::contacts_use_avx512() { return kernel::avx512_enabled(); }
 void Simulation::use_portable_contacts(bool portable) { kernel::use_portable(portable); }
 
 void Simulation::remake_blocks() {
-    blocks_.clear();
-    for (const int i : awake_) {
+    resting_.blocks.clear();
+    for (const int i : resting_.awake) {
         const int first = i & ~7;
-        if (blocks_.empty() || blocks_.back().first != first) blocks_.push_back({first, 0u});
-        blocks_.back().awake |= 1u << (i - first);
+        if (resting_.blocks.empty() || resting_.blocks.back().first != first)
+            resting_.blocks.push_back({first, 0u});
+        resting_.blocks.back().awake |= 1u << (i - first);
     }
-    pending_.resize(blocks_.size() * 8);
-    blocks_stale_ = false;
-    entries_stale_ = true;
+    resting_.pending.resize(resting_.blocks.size() * 8);
+    resting_.blocks_stale = false;
+    lists_.entries_stale = true;
 }
 
 void Simulation::lay_out_lists() {
     std::size_t total = 0;
-    for (auto& b : blocks_) {
+    for (auto& b : resting_.blocks) {
         b.entry_begin = static_cast<std::int32_t>(total);
         for (unsigned bits = b.awake; bits != 0; bits &= bits - 1)
             total += static_cast<std::size_t>(
-                list_count_[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
+                lists_.count[static_cast<std::size_t>(b.first + __builtin_ctz(bits))]);
         b.entry_count = static_cast<std::int32_t>(total) - b.entry_begin;
     }
     // Every entry below total is written next; the eight of slack are only read into masked lanes.
-    for (auto* v : {&entry_owner_, &entry_position_}) v->resize(total + 8, 0);
-    entry_partner_.resize(total + 8, 0);
-    entry_gamma_.resize(total + 8, 0.0);
+    for (auto* v : {&lists_.entry_owner, &lists_.entry_position}) v->resize(total + 8, 0);
+    lists_.entry_partner.resize(total + 8, 0);
+    lists_.entry_gamma.resize(total + 8, 0.0);
     std::size_t e = 0;
-    for (const auto& b : blocks_) {
+    for (const auto& b : resting_.blocks) {
         for (unsigned bits = b.awake; bits != 0; bits &= bits - 1) {
             const int lane = __builtin_ctz(bits);
             const auto i = static_cast<std::size_t>(b.first + lane);
-            for (int n = 0; n < list_count_[i]; ++n, ++e) {
-                entry_partner_[e] = neighbours_[i * kListCapacity + static_cast<std::size_t>(n)];
-                entry_gamma_[e] = list_gamma_[i * kListCapacity + static_cast<std::size_t>(n)];
-                entry_owner_[e] = static_cast<std::uint8_t>(lane);
-                entry_position_[e] = static_cast<std::uint8_t>(n);
+            for (int n = 0; n < lists_.count[i]; ++n, ++e) {
+                lists_.entry_partner[e] = lists_.partner[i * kListCapacity + static_cast<std::size_t>(n)];
+                lists_.entry_gamma[e] = lists_.gamma[i * kListCapacity + static_cast<std::size_t>(n)];
+                lists_.entry_owner[e] = static_cast<std::uint8_t>(lane);
+                lists_.entry_position[e] = static_cast<std::uint8_t>(n);
             }
         }
     }
-    entries_stale_ = false;
+    lists_.entries_stale = false;
 }
 
 void Simulation::build_list(int i) {
@@ -106,8 +107,8 @@ void Simulation::build_list(int i) {
     const double xi = g_.x[si], yi = g_.y[si], zi = g_.z[si], ri = g_.radius[si], L = config_.bed.length,
                  half = 0.5 * L;
     const double mi = g_.mass[si], two_zeta_sqrt_k = 2.0 * zeta_ * std::sqrt(stiffness_);
-    int* out = &neighbours_[si * kListCapacity];
-    double* out_gamma = &list_gamma_[si * kListCapacity];
+    int* out = &lists_.partner[si * kListCapacity];
+    double* out_gamma = &lists_.gamma[si * kListCapacity];
     int count = 0;
     CellGrid::Neighbour nb[9];
     const int nn = cells_.neighbours(cells_.cell_of(xi, zi), nb);
@@ -121,7 +122,7 @@ void Simulation::build_list(int i) {
             else if (dx < -half)
                 dx += L;
             // (r_i + r_j) + skin: the same sum from either side, so two lists made at once are symmetric.
-            const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + skin_;
+            const double dz = zi - g_.z[sj], r = (ri + g_.radius[sj]) + lists_.skin;
             double dy = 0;  // the slab: the nearest image in y (contacts_slab also tries the next)
             if (slab_) {
                 dy = yi - g_.y[sj];  // both in [0, kSlabWidth)
@@ -140,22 +141,22 @@ void Simulation::build_list(int i) {
             out[count++] = j;
         }
     }
-    list_count_[si] = count;
-    ref_x_[si] = xi;
-    ref_y_[si] = yi;
-    ref_z_[si] = zi;
+    lists_.count[si] = count;
+    lists_.ref_x[si] = xi;
+    lists_.ref_y[si] = yi;
+    lists_.ref_z[si] = zi;
 }
 
 void Simulation::rebuild_lists() {
-    for (const int i : awake_) {
+    for (const int i : resting_.awake) {
         const int c = cells_.cell_of(g_.x[static_cast<std::size_t>(i)], g_.z[static_cast<std::size_t>(i)]);
         if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
     }
-    const auto n_awake = static_cast<long>(awake_.size());
+    const auto n_awake = static_cast<long>(resting_.awake.size());
 #pragma omp parallel for schedule(static) num_threads(config_.threads) if (n_awake > 512)
-    for (long a = 0; a < n_awake; ++a) build_list(awake_[static_cast<std::size_t>(a)]);
-    lists_stale_ = false;
-    entries_stale_ = true;
+    for (long a = 0; a < n_awake; ++a) build_list(resting_.awake[static_cast<std::size_t>(a)]);
+    lists_.stale = false;
+    lists_.entries_stale = true;
 }
 
 Simulation::StressPlaneBand Simulation::stress_plane_band() const {
@@ -188,7 +189,7 @@ kernel::ContactInputs Simulation::contact_inputs(const StressPlaneBand& band) co
 }
 
 void Simulation::compute_forces() {
-    if (lists_stale_) rebuild_lists();
+    if (lists_.stale) rebuild_lists();
     if (slab_) {
         compute_forces_slab();
         return;
@@ -206,8 +207,8 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band) {
-    if (blocks_stale_) remake_blocks();
-    if (entries_stale_) lay_out_lists();
+    if (resting_.blocks_stale) remake_blocks();
+    if (lists_.entries_stale) lay_out_lists();
     kernel::ForcePass p{};
     p.contacts = in;
     p.mass = g_.mass.data();
@@ -217,36 +218,37 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
         p.wind = wind_.velocity().data();
         p.wind_cells = static_cast<long>(wind_.cells());
         p.wind_dz = wind_.dz();
-        p.wind_shift = wind_shift_.data();
+        p.wind_shift = coupling_.shift.data();
     }
     p.wake_speed2 = config_.sleep.wake_speed * config_.sleep.wake_speed;
     p.wake_force = config_.sleep.wake_force * p.gravity;
     p.planes_lo = band.lo;
     p.planes_hi = band.hi;
-    p.entry_partner = entry_partner_.data();
-    p.entry_owner = entry_owner_.data();
-    p.entry_position = entry_position_.data();
-    p.entry_gamma = entry_gamma_.data();
+    p.entry_partner = lists_.entry_partner.data();
+    p.entry_owner = lists_.entry_owner.data();
+    p.entry_position = lists_.entry_position.data();
+    p.entry_gamma = lists_.entry_gamma.data();
     p.dt = dt_;
     p.fx = fx_.data();
     p.fz = fz_.data();
     p.torque = torque_.data();
-    p.drag_sum = drag_sum_.data();
-    p.fixed_sum = fixed_sum_.data();
-    p.resting_sum = resting_sum_.data();
+    p.drag_sum = coupling_.drag_sum.data();
+    p.fixed_sum = coupling_.fixed_sum.data();
+    p.resting_sum = coupling_.resting_sum.data();
     p.plane_contact = plane_contact_.data();
     p.contacts_out = contacts_.data();
-    p.wake_mask = wake_mask_.data();
-    const auto blocks = static_cast<long>(blocks_.size()),
+    p.wake_mask = resting_.wake_mask.data();
+    const auto blocks = static_cast<long>(resting_.blocks.size()),
                chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double overlap = max_overlap_;
 // clang-format off
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (awake_.size() > 512)
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (resting_.awake.size() > 512)
     // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
-        overlap = kernel::forces_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), overlap);
+        overlap =
+            kernel::forces_avx512(p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), overlap);
     }
     max_overlap_ = overlap;
 }
@@ -266,39 +268,39 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
     c.ri = g_.radius[i];
     c.sums.fz = -mi * gr;
     c.sums.overlap = overlap;
-    const double rx = (config_.wind ? wind_.at(zi - wind_shift_[i]) : 0.0) - vxi, rz = -vzi;
+    const double rx = (config_.wind ? wind_.at(zi - coupling_.shift[i]) : 0.0) - vxi, rz = -vzi;
     const double cd = drag_from_constants(drag_[i], std::sqrt(rx * rx + rz * rz));
     c.sums.fx += cd * rx;
     c.sums.fz += cd * rz;
-    drag_sum_[i] += cd * rx;
+    coupling_.drag_sum[i] += cd * rx;
     c.fast = vxi * vxi + vzi * vzi > config_.sleep.wake_speed * config_.sleep.wake_speed;
     c.wake_force = config_.sleep.wake_force * gr * mi;
     const std::size_t planes = band.count;
     c.near_planes = planes && zi > band.lo && zi < band.hi;
     for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-    kernel::contacts_portable(in, &neighbours_[i * kListCapacity], &list_gamma_[i * kListCapacity],
-                              list_count_[i], c);
+    kernel::contacts_portable(in, &lists_.partner[i * kListCapacity], &lists_.gamma[i * kListCapacity],
+                              lists_.count[i], c);
     if (c.near_planes)
         for (std::size_t p = 0; p < planes; ++p) plane_contact_[i * planes + p] += c.carried[p] * dt_;
     fx_[i] = c.sums.fx;
     fz_[i] = c.sums.fz;
     torque_[i] = c.sums.torque;
-    fixed_sum_[i] += c.sums.fixed_x * dt_;
-    resting_sum_[i] += c.sums.resting_x * dt_;
+    coupling_.fixed_sum[i] += c.sums.fixed_x * dt_;
+    coupling_.resting_sum[i] += c.sums.resting_x * dt_;
     contacts_[i] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
-    wake_mask_[i] = c.sums.wakes;
+    resting_.wake_mask[i] = c.sums.wakes;
     return c.sums.overlap;
 }
 
 void Simulation::forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band) {
-    const auto n_awake = static_cast<long>(awake_.size());
+    const auto n_awake = static_cast<long>(resting_.awake.size());
     double overlap = max_overlap_;
 // clang-format off
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     // clang-format on
     for (long a = 0; a < n_awake; ++a)
-        overlap =
-            grain_forces(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band, overlap);
+        overlap = grain_forces(static_cast<std::size_t>(resting_.awake[static_cast<std::size_t>(a)]), in,
+                               band, overlap);
     max_overlap_ = overlap;
 }
 
@@ -346,7 +348,7 @@ Simulation::StepBounds Simulation::step_bounds() const {
     if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
     g_.y[i] = y;
     if (!(std::abs(vy) < 0.25 * b.L / dt)) bad = static_cast<long>(i);
-    double dy = y - ref_y_[i];
+    double dy = y - lists_.ref_y[i];
     dy -= kSlabWidth * std::round(dy / kSlabWidth);
     return dy;
 }
@@ -406,13 +408,13 @@ Simulation::StepBounds Simulation::step_bounds() const {
     const double z = z0 + vz * dt;
     g_.x[i] = x;
     g_.z[i] = z;
-    double dx = x - ref_x_[i];
+    double dx = x - lists_.ref_x[i];
     if (dx > b.half)
         dx -= L;
     else if (dx < -b.half)
         dx += L;
     const double dy = slab_ ? integrate_cross_wind(i, b, bad) : 0.0;
-    const double dz = z - ref_z_[i], d2 = dx * dx + dz * dz + dy * dy;
+    const double dz = z - lists_.ref_z[i], d2 = dx * dx + dz * dz + dy * dy;
     if (d2 > moved) moved = d2;
     flags_[i] = step_flags(i, x0, z0, vx, vz, w, b);
 }
@@ -424,14 +426,15 @@ void Simulation::integrate() {
     if (kernel::avx512_enabled() && !slab_) {
         integrate_avx512(b, moved, bad);
     } else {
-        const auto n_awake = static_cast<long>(awake_.size());
+        const auto n_awake = static_cast<long>(resting_.awake.size());
 // clang-format off
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : moved, bad) if (n_awake > 512)
         // clang-format on
         for (long a = 0; a < n_awake; ++a)
-            integrate_grain(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), b, moved, bad);
+            integrate_grain(static_cast<std::size_t>(resting_.awake[static_cast<std::size_t>(a)]), b, moved,
+                            bad);
     }
-    if (moved > 0.25 * skin_ * skin_) lists_stale_ = true;
+    if (moved > 0.25 * lists_.skin * lists_.skin) lists_.stale = true;
     if (bad >= 0) {
         const auto i = static_cast<std::size_t>(bad);
         throw std::runtime_error("dem: non-finite force on grain " + std::to_string(bad) +
@@ -443,7 +446,7 @@ void Simulation::integrate() {
 }
 
 void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad) {
-    if (blocks_stale_) remake_blocks();
+    if (resting_.blocks_stale) remake_blocks();
     kernel::IntegratePass p{};
     p.x = g_.x.data();
     p.z = g_.z.data();
@@ -458,8 +461,8 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     p.mass = g_.mass.data();
     p.inertia = g_.inertia.data();
     p.radius = g_.radius.data();
-    p.ref_x = ref_x_.data();
-    p.ref_z = ref_z_.data();
+    p.ref_x = lists_.ref_x.data();
+    p.ref_z = lists_.ref_z.data();
     p.contacts = contacts_.data();
     p.old_x = old_x_.data();
     p.old_z = old_z_.data();
@@ -478,19 +481,19 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     p.sleep_depth = b.sleep_depth;
     // surface_.at(x) <= highest() up to rounding: only grains below this can be deeper than sleep_depth.
     p.deep_below = surface_.highest() - b.sleep_depth + 1e-9;
-    const auto blocks = static_cast<long>(blocks_.size()),
+    const auto blocks = static_cast<long>(resting_.blocks.size()),
                chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double m = moved;
     long worst = bad;
 // clang-format off
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (awake_.size() > 512)
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (resting_.awake.size() > 512)
     // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
-        int* pending = pending_.data() + b0 * 8;
+        int* pending = resting_.pending.data() + b0 * 8;
         const kernel::IntegrateResult r =
-            kernel::integrate_avx512(p, blocks_.data() + b0, std::min(chunk, blocks - b0), pending);
+            kernel::integrate_avx512(p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), pending);
         m = std::max(m, r.moved);
         worst = std::max(worst, r.bad);
         for (int n = 0; n < r.pending; ++n) finish_pending(static_cast<std::size_t>(pending[n]), b);

@@ -170,12 +170,13 @@ void Simulation::initialise() {
     // Cells wide enough for every pair within the skin, even from an awake grain's cell entry
     // that is up to skin/2 out of date.
     max_radius_ = r_max;
-    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * skin_, n);
+    cells_ = CellGrid(config_.bed.length, top + 40.0, 2.0 * r_max + 1.5 * lists_.skin, n);
     for (std::size_t i = 0; i < n; ++i) cells_.insert(static_cast<int>(i), cells_.cell_of(g_.x[i], g_.z[i]));
     const double height =
         config_.wind_height > 0 ? config_.wind_height : (config_.conditions.galileo < 5 ? 300.0 : 100.0);
     wind_ = WindColumn(config_.conditions, height, config_.wind_dz, config_.wind_closure);
-    for (auto* v : {&fluid_force_, &phi_, &resting_beta_}) v->assign(wind_.cells(), 0.0);
+    for (auto* v : {&coupling_.fluid_force, &coupling_.phi, &coupling_.resting_beta})
+        v->assign(wind_.cells(), 0.0);
     surface_ = Surface(config_.bed.length, config_.surface_bin);
     packing_ = Surface::measure_packing(g_, config_.bed.length);
     surface_.set_flat(top);  // first pass counts every grain as resting
@@ -191,17 +192,18 @@ void Simulation::initialise() {
 
 void Simulation::allocate_work_arrays() {
     const std::size_t n = g_.size();
-    for (auto* v : {&fx_, &fz_, &torque_, &drag_sum_, &fixed_sum_, &resting_sum_, &old_x_, &old_z_, &ref_x_,
-                    &ref_z_, &fy_, &torque_x_, &torque_z_, &ref_y_, &wind_shift_})
+    for (auto* v : {&fx_, &fz_, &torque_, &coupling_.drag_sum, &coupling_.fixed_sum, &coupling_.resting_sum,
+                    &old_x_, &old_z_, &lists_.ref_x, &lists_.ref_z, &fy_, &torque_x_, &torque_z_,
+                    &lists_.ref_y, &coupling_.shift})
         v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
-    wake_mask_.assign(n, 0);
-    neighbours_.assign(n * kListCapacity, -1);
-    list_gamma_.assign(n * kListCapacity, 0.0);
-    list_count_.assign(n, 0);
+    resting_.wake_mask.assign(n, 0);
+    lists_.partner.assign(n * kListCapacity, -1);
+    lists_.gamma.assign(n * kListCapacity, 0.0);
+    lists_.count.assign(n, 0);
     plane_contact_.assign(n * config_.stress_planes.size(), 0.0);
-    lists_stale_ = true;
+    lists_.stale = true;
     prepare_drag();
 }
 
@@ -212,11 +214,11 @@ void Simulation::prepare_drag() {
 }
 
 void Simulation::rebuild_awake() {
-    awake_.clear();
+    resting_.awake.clear();
     for (std::size_t i = 0; i < g_.size(); ++i)
-        if (g_.motion[i] == Motion::awake) awake_.push_back(static_cast<int>(i));
-    lists_stale_ = true;
-    blocks_stale_ = true;
+        if (g_.motion[i] == Motion::awake) resting_.awake.push_back(static_cast<int>(i));
+    lists_.stale = true;
+    resting_.blocks_stale = true;
 }
 
 void Simulation::wake(int j) {
@@ -224,49 +226,51 @@ void Simulation::wake(int j) {
     g_.motion[sj] = Motion::awake;
     g_.calm_time[sj] = 0;
     build_list(j);  // its cell is current: it has not moved since it fell asleep
-    entries_stale_ = true;
-    woken_.push_back(j);
+    lists_.entries_stale = true;
+    resting_.woken.push_back(j);
 }
 
 void Simulation::fall_asleep(int i) {
     const auto si = static_cast<std::size_t>(i);
     if (config_.wind)
-        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], wind_.dz());
-    drag_sum_[si] = 0;
-    budget_.slept += g_.mass[si] * g_.vx[si];
+        deposit(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
+                wind_.dz());
+    coupling_.drag_sum[si] = 0;
+    coupling_.budget.slept += g_.mass[si] * g_.vx[si];
     g_.vx[si] = g_.vz[si] = g_.spin[si] = 0;
     g_.motion[si] = Motion::asleep;
     const int c = cells_.cell_of(g_.x[si], g_.z[si]);
     if (c != cells_.cell(i)) cells_.move(i, cells_.cell(i), c);
-    slept_any_ = true;
+    resting_.slept_any = true;
 }
 
 // The awake list after wake()/fall_asleep(): sorted by id, so loops run in a fixed order.
 void Simulation::merge_awake() {
-    if (slept_any_ || !woken_.empty()) blocks_stale_ = true;
-    if (slept_any_)
-        std::erase_if(awake_,
+    if (resting_.slept_any || !resting_.woken.empty()) resting_.blocks_stale = true;
+    if (resting_.slept_any)
+        std::erase_if(resting_.awake,
                       [this](int i) { return g_.motion[static_cast<std::size_t>(i)] != Motion::awake; });
-    if (!woken_.empty()) {
-        std::sort(woken_.begin(), woken_.end());
-        const auto mid = static_cast<std::ptrdiff_t>(awake_.size());
-        awake_.insert(awake_.end(), woken_.begin(), woken_.end());
-        std::inplace_merge(awake_.begin(), awake_.begin() + mid, awake_.end());
+    if (!resting_.woken.empty()) {
+        std::sort(resting_.woken.begin(), resting_.woken.end());
+        const auto mid = static_cast<std::ptrdiff_t>(resting_.awake.size());
+        resting_.awake.insert(resting_.awake.end(), resting_.woken.begin(), resting_.woken.end());
+        std::inplace_merge(resting_.awake.begin(), resting_.awake.begin() + mid, resting_.awake.end());
         // A grain can fall asleep and be woken again in the same pass: it is in both lists.
-        awake_.erase(std::unique(awake_.begin(), awake_.end()), awake_.end());
-        woken_.clear();
+        resting_.awake.erase(std::unique(resting_.awake.begin(), resting_.awake.end()), resting_.awake.end());
+        resting_.woken.clear();
     }
-    slept_any_ = false;
+    resting_.slept_any = false;
 }
 
 void Simulation::start_wind() {
     wind_.set_clear_fluid_profile(surface_.mean(), config_.wind_start);
-    budget_ = MomentumBudget{};
-    budget_.grains0 = grain_momentum();
-    fluid_change_ = 0;
-    for (auto* v : {&drag_sum_, &fixed_sum_, &resting_sum_}) std::fill(v->begin(), v->end(), 0.0);
-    std::fill(fluid_force_.begin(), fluid_force_.end(), 0.0);
-    fluid_samples_ = 0;
+    coupling_.budget = MomentumBudget{};
+    coupling_.budget.grains0 = grain_momentum();
+    coupling_.fluid_change = 0;
+    for (auto* v : {&coupling_.drag_sum, &coupling_.fixed_sum, &coupling_.resting_sum})
+        std::fill(v->begin(), v->end(), 0.0);
+    std::fill(coupling_.fluid_force.begin(), coupling_.fluid_force.end(), 0.0);
+    coupling_.fluid_samples = 0;
 }
 
 void Simulation::begin_transport() {
@@ -297,8 +301,9 @@ void Simulation::begin_transport() {
     if (config_.wind)
         start_wind();
     else {
-        budget_ = MomentumBudget{grain_momentum()};
-        for (auto* v : {&drag_sum_, &fixed_sum_, &resting_sum_}) std::fill(v->begin(), v->end(), 0.0);
+        coupling_.budget = MomentumBudget{grain_momentum()};
+        for (auto* v : {&coupling_.drag_sum, &coupling_.fixed_sum, &coupling_.resting_sum})
+            std::fill(v->begin(), v->end(), 0.0);
     }
 }
 
@@ -328,7 +333,7 @@ std::vector<double> Simulation::plane_momentum() const {
 
 void Simulation::bookkeeping() {
     const double mean = surface_.mean();
-    for (const int ii : awake_) {
+    for (const int ii : resting_.awake) {
         const auto i = static_cast<std::size_t>(ii);
         const std::uint8_t f = flags_[i];
         if (kernel::has(f, kernel::StepFlag::crossed))  // tested in integrate
@@ -342,11 +347,11 @@ void Simulation::bookkeeping() {
                     plane_momentum_[p] += (g_.z[i] < zp ? 1.0 : -1.0) * g_.mass[i] * g_.vx[i];
             }
         }
-        if (wake_mask_[i]) {
-            const std::uint32_t mask = wake_mask_[i];
-            wake_mask_[i] = 0;
-            for (int n = 0; n < list_count_[i]; ++n) {
-                const int j = neighbours_[i * kListCapacity + static_cast<std::size_t>(n)];
+        if (resting_.wake_mask[i]) {
+            const std::uint32_t mask = resting_.wake_mask[i];
+            resting_.wake_mask[i] = 0;
+            for (int n = 0; n < lists_.count[i]; ++n) {
+                const int j = lists_.partner[i * kListCapacity + static_cast<std::size_t>(n)];
                 const auto sj = static_cast<std::size_t>(j);
                 const double depth = config_.sleep.wake_depth;
                 if ((mask >> n & 1u) && g_.motion[sj] == Motion::asleep &&
@@ -356,7 +361,7 @@ void Simulation::bookkeeping() {
         }
         if (kernel::has(f, kernel::StepFlag::falls_asleep)) fall_asleep(ii);
     }
-    if (config_.wind) ++fluid_samples_;
+    if (config_.wind) ++coupling_.fluid_samples;
     merge_awake();
 }
 
@@ -370,21 +375,21 @@ void Simulation::refresh_wind_shift() {
     if (config_.wind_frame != WindFrame::surface) return;
     const double mean = surface_.mean();
     for (std::size_t i = 0; i < g_.size(); ++i)
-        wind_shift_[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
+        coupling_.shift[i] = std::min(surface_.at(g_.x[i]) - mean, g_.z[i] - g_.radius[i]);
 }
 
-// The grains' volume fraction phi_ and drag derivatives per cell of the column (resting grains'
-// into resting_beta_, awake grains' into awake_beta); resting grains that the wind would lift wake.
+// The grains' volume fraction coupling_.phi and drag derivatives per cell of the column (resting grains'
+// into coupling_.resting_beta, awake grains' into awake_beta); resting grains that the wind would lift wake.
 void Simulation::load_wind_column(std::vector<double>& awake_beta) {
     const std::size_t n = wind_.cells();
     const double dz = wind_.dz(), area = config_.bed.length * 1.0;  // cross-wind width 1 d
     const double rho_f = config_.conditions.fluid_density(), nu = config_.conditions.viscosity();
     const double gr = config_.conditions.reduced_gravity();
-    std::fill(phi_.begin(), phi_.end(), 0.0);
-    std::fill(resting_beta_.begin(), resting_beta_.end(), 0.0);
+    std::fill(coupling_.phi.begin(), coupling_.phi.end(), 0.0);
+    std::fill(coupling_.resting_beta.begin(), coupling_.resting_beta.end(), 0.0);
     awake_beta.assign(n, 0.0);
     for (std::size_t i = 0; i < g_.size(); ++i) {
-        const double zc = g_.z[i] - wind_shift_[i], r = g_.radius[i];
+        const double zc = g_.z[i] - coupling_.shift[i], r = g_.radius[i];
         const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
         if (k0 >= n) continue;
         const auto k1 = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));
@@ -405,8 +410,8 @@ void Simulation::load_wind_column(std::vector<double>& awake_beta) {
         const double vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
         for (std::size_t k = k0; k <= k1; ++k) {
             const double v = sphere_slice_volume(zc, r, k * dz, (k + 1) * dz);
-            phi_[k] += v / (area * dz);
-            (resting ? resting_beta_ : awake_beta)[k] += beta * v / vol / (area * dz);
+            coupling_.phi[k] += v / (area * dz);
+            (resting ? coupling_.resting_beta : awake_beta)[k] += beta * v / vol / (area * dz);
         }
     }
 }
@@ -418,32 +423,34 @@ std::uint64_t Simulation::stable_wind_interval(const std::vector<double>& awake_
     const double rho_f = config_.conditions.fluid_density();
     double rate = 0;
     for (std::size_t k = 0; k < awake_beta.size(); ++k)
-        rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - phi_[k])));
+        rate = std::max(rate, awake_beta[k] / (rho_f * std::max(0.1, 1.0 - coupling_.phi[k])));
     if (!(rate > 0)) return wind_every_;
     return std::clamp<std::uint64_t>(static_cast<std::uint64_t>(0.5 / (rate * dt_)), 1, wind_every_);
 }
 
 void Simulation::update_wind() {
     const double dz = wind_.dz(), area = config_.bed.length * 1.0;  // cross-wind width 1 d
-    for (const int i : awake_) {
+    for (const int i : resting_.awake) {
         const auto si = static_cast<std::size_t>(i);
-        deposit(fluid_force_, g_.z[si] - wind_shift_[si], g_.radius[si], drag_sum_[si], dz);
-        drag_sum_[si] = 0;
+        deposit(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
+                dz);
+        coupling_.drag_sum[si] = 0;
     }
     refresh_wind_shift();
     std::vector<double> awake_beta;  // d(drag on the fluid)/du of the awake grains, per volume
     load_wind_column(awake_beta);
-    const double samples = static_cast<double>(std::max<std::uint64_t>(1, fluid_samples_));
-    for (auto& f : fluid_force_) f /= samples * area * dz;
-    const WindStepBudget b = wind_.step(dt_ * samples, surface_.mean(), phi_, fluid_force_, resting_beta_);
+    const double samples = static_cast<double>(std::max<std::uint64_t>(1, coupling_.fluid_samples));
+    for (auto& f : coupling_.fluid_force) f /= samples * area * dz;
+    const WindStepBudget b = wind_.step(dt_ * samples, surface_.mean(), coupling_.phi, coupling_.fluid_force,
+                                        coupling_.resting_beta);
     next_wind_ = steps_ + stable_wind_interval(awake_beta);
-    fluid_change_ += b.change * area;
-    budget_.top += b.top * area;
-    budget_.wall += b.wall * area;
-    budget_.resting += b.resting * area;
-    budget_.drag_on_fluid += b.moving * area;
-    std::fill(fluid_force_.begin(), fluid_force_.end(), 0.0);
-    fluid_samples_ = 0;
+    coupling_.fluid_change += b.change * area;
+    coupling_.budget.top += b.top * area;
+    coupling_.budget.wall += b.wall * area;
+    coupling_.budget.resting += b.resting * area;
+    coupling_.budget.drag_on_fluid += b.moving * area;
+    std::fill(coupling_.fluid_force.begin(), coupling_.fluid_force.end(), 0.0);
+    coupling_.fluid_samples = 0;
     merge_awake();
 }
 
@@ -466,9 +473,9 @@ double Simulation::grain_momentum() const {
 }
 
 MomentumBudget Simulation::budget() const {
-    MomentumBudget b = budget_;
-    for (double f : fixed_sum_) b.fixed -= f;
-    for (double f : resting_sum_) b.resting -= f;
+    MomentumBudget b = coupling_.budget;
+    for (double f : coupling_.fixed_sum) b.fixed -= f;
+    for (double f : coupling_.resting_sum) b.resting -= f;
     return b;
 }
 
@@ -476,9 +483,9 @@ double Simulation::momentum_imbalance() const {
     const MomentumBudget b = budget();
     // Drag already given to the grains but not yet taken from the fluid (the next wind update does).
     double pending = 0;
-    for (double f : fluid_force_) pending += f * dt_;
-    for (double f : drag_sum_) pending += f * dt_;
-    const double change = grain_momentum() - b.grains0 + fluid_change_ - pending;
+    for (double f : coupling_.fluid_force) pending += f * dt_;
+    for (double f : coupling_.drag_sum) pending += f * dt_;
+    const double change = grain_momentum() - b.grains0 + coupling_.fluid_change - pending;
     return change - (b.top - b.wall - b.fixed - b.resting - b.slept);
 }
 

@@ -33,7 +33,7 @@ struct SimulationAccess {
         io.array(s.g_.vy);
         io.array(s.g_.spin_x);
         io.array(s.g_.spin_z);
-        io.array(s.ref_y_);
+        io.array(s.lists_.ref_y);
         io.array(s.g_.radius);
         io.array(s.g_.mass);
         io.array(s.g_.inertia);
@@ -45,27 +45,27 @@ struct SimulationAccess {
         io.array(s.cells_.cells());
         io.array(s.wind_.velocity());
         surface(io, s.surface_);
-        io.array(s.wind_shift_);
-        io.array(s.drag_sum_);
-        io.array(s.fixed_sum_);
-        io.array(s.resting_sum_);
-        io.array(s.fluid_force_);
+        io.array(s.coupling_.shift);
+        io.array(s.coupling_.drag_sum);
+        io.array(s.coupling_.fixed_sum);
+        io.array(s.coupling_.resting_sum);
+        io.array(s.coupling_.fluid_force);
         io.array(s.plane_momentum_);
         io.array(s.plane_contact_);
-        io.array(s.neighbours_);
-        io.array(s.list_gamma_);
-        io.array(s.list_count_);
-        io.array(s.ref_x_);
-        io.array(s.ref_z_);
-        io.scalar(s.lists_stale_);
+        io.array(s.lists_.partner);
+        io.array(s.lists_.gamma);
+        io.array(s.lists_.count);
+        io.array(s.lists_.ref_x);
+        io.array(s.lists_.ref_z);
+        io.scalar(s.lists_.stale);
         io.scalar(s.time_);
         io.scalar(s.max_overlap_);
         io.scalar(s.steps_);
-        io.scalar(s.fluid_samples_);
+        io.scalar(s.coupling_.fluid_samples);
         io.scalar(s.next_wind_);
         io.scalar(s.packing_);
-        io.scalar(s.fluid_change_);
-        io.scalar(s.budget_);
+        io.scalar(s.coupling_.fluid_change);
+        io.scalar(s.coupling_.budget);
     }
 };
 
@@ -86,17 +86,17 @@ void Simulation::restore(const std::vector<char>& state) {
     const std::size_t n = g_.size();
     if (cells_.links().size() != n || g_.z.size() != n)
         throw InputError("dem checkpoint: inconsistent grain arrays");
-    if (neighbours_.size() != n * kListCapacity || drag_sum_.size() != n ||
+    if (lists_.partner.size() != n * kListCapacity || coupling_.drag_sum.size() != n ||
         plane_contact_.size() != n * config_.stress_planes.size())
         throw InputError("dem checkpoint: inconsistent work arrays");
     for (auto* v : {&fx_, &fz_, &torque_, &old_x_, &old_z_, &fy_, &torque_x_, &torque_z_}) v->assign(n, 0.0);
     contacts_.assign(n, 0);
     flags_.assign(n, 0);
-    wake_mask_.assign(n, 0);
+    resting_.wake_mask.assign(n, 0);
     prepare_drag();
-    const bool stale = lists_stale_;
+    const bool stale = lists_.stale;
     rebuild_awake();
-    lists_stale_ = stale;
+    lists_.stale = stale;
 }
 
 }  // namespace ripples::dem

@@ -32,18 +32,18 @@ namespace ripples::dem {
     sg.wi[0] = g_.spin_x[si];
     sg.wi[1] = -g_.spin[si];
     sg.wi[2] = g_.spin_z[si];
-    const double rx = (config_.wind ? wind_.at(zi - wind_shift_[si]) : 0.0) - vxi, ry = -vyi, rz = -vzi;
+    const double rx = (config_.wind ? wind_.at(zi - coupling_.shift[si]) : 0.0) - vxi, ry = -vyi, rz = -vzi;
     const double cd = drag_from_constants(drag_[si], std::sqrt(rx * rx + ry * ry + rz * rz));
     c.sums.fx += cd * rx;
     sg.fy += cd * ry;
     c.sums.fz += cd * rz;
-    drag_sum_[si] += cd * rx;
+    coupling_.drag_sum[si] += cd * rx;
     c.wake_force = config_.sleep.wake_force * gr * mi;
     const std::size_t planes = band.count;
     c.near_planes = planes && zi > band.lo && zi < band.hi;
     for (std::size_t p = 0; p < planes; ++p) c.carried[p] = 0.0;
-    kernel::contacts_slab(in, slab, &neighbours_[si * kListCapacity], &list_gamma_[si * kListCapacity],
-                          list_count_[si], c, sg);
+    kernel::contacts_slab(in, slab, &lists_.partner[si * kListCapacity], &lists_.gamma[si * kListCapacity],
+                          lists_.count[si], c, sg);
     if (c.near_planes)
         for (std::size_t p = 0; p < planes; ++p) plane_contact_[si * planes + p] += c.carried[p] * dt_;
     fx_[si] = c.sums.fx;
@@ -52,24 +52,24 @@ namespace ripples::dem {
     torque_[si] = c.sums.torque;
     torque_x_[si] = sg.torque_x;
     torque_z_[si] = sg.torque_z;
-    fixed_sum_[si] += c.sums.fixed_x * dt_;
-    resting_sum_[si] += c.sums.resting_x * dt_;
+    coupling_.fixed_sum[si] += c.sums.fixed_x * dt_;
+    coupling_.resting_sum[si] += c.sums.resting_x * dt_;
     contacts_[si] = static_cast<std::uint8_t>(c.sums.contacts > 255 ? 255 : c.sums.contacts);
-    wake_mask_[si] = 0;  // nothing rests in the slab
+    resting_.wake_mask[si] = 0;  // nothing rests in the slab
     return c.sums.overlap;
 }
 
 void Simulation::compute_forces_slab() {
     const StressPlaneBand band = stress_plane_band();
     const kernel::ContactInputs in = contact_inputs(band);
-    const auto n_awake = static_cast<long>(awake_.size());
+    const auto n_awake = static_cast<long>(resting_.awake.size());
     double overlap = max_overlap_;
 // clang-format off
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (n_awake > 512)
     // clang-format on
     for (long a = 0; a < n_awake; ++a)
-        overlap = grain_forces_slab(static_cast<std::size_t>(awake_[static_cast<std::size_t>(a)]), in, band,
-                                    overlap);
+        overlap = grain_forces_slab(static_cast<std::size_t>(resting_.awake[static_cast<std::size_t>(a)]), in,
+                                    band, overlap);
     max_overlap_ = overlap;
 }
 

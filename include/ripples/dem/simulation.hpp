@@ -114,6 +114,44 @@ struct MomentumBudget {
         0;  // the grains' drag fed back to the fluid (equals the drag impulse on the grains)
 };
 
+// The Verlet lists: per grain its partners within the skin, each entry with the pair's dashpot,
+// the positions the lists were built at; and the awake blocks' lists end to end for the AVX-512
+// force pass, remade when a list or the blocks change.
+struct NeighbourLists {
+    std::vector<int> partner, count;
+    std::vector<double> gamma;  // per entry: the pair's dashpot
+    std::vector<double> ref_x, ref_y, ref_z;
+    double skin = 0.3;  // d
+    bool stale = true;
+    std::vector<int> entry_partner;
+    std::vector<std::uint8_t> entry_owner, entry_position;
+    std::vector<double> entry_gamma;
+    bool entries_stale = true;
+};
+
+// Which grains are integrated (SleepRule): the awake ones, in blocks of eight ids remade when they
+// change; the grains the AVX-512 integration leaves to the portable tests; this step's wakings.
+struct RestingState {
+    std::vector<int> awake;
+    std::vector<AwakeBlock> blocks;
+    bool blocks_stale = true;
+    std::vector<int> pending, woken;
+    std::vector<std::uint32_t> wake_mask;  // per awake grain: list entries it wakes this step
+    bool slept_any = false;
+};
+
+// The two-way coupling with the wind column: per grain its height shift in the column
+// (WindFrame::surface: local surface minus mean surface, else 0; set at wind updates), the drag
+// since the last wind update and the x-impulse from fixed and resting grains; per wind cell the
+// grains' force, volume fraction and resting drag derivative; the momentum budget.
+struct WindCoupling {
+    std::vector<double> shift, drag_sum, fixed_sum, resting_sum;
+    std::vector<double> fluid_force, phi, resting_beta;
+    std::uint64_t fluid_samples = 0;
+    double fluid_change = 0;
+    MomentumBudget budget;
+};
+
 class Simulation {
 public:
     explicit Simulation(const SimulationConfig& config);        // bed from config.bed
@@ -139,16 +177,16 @@ public:
     const WindColumn& wind() const { return wind_; }
     WindColumn& wind() { return wind_; }
     const Surface& surface() const { return surface_; }
-    std::size_t awake() const { return awake_.size(); }
+    std::size_t awake() const { return resting_.awake.size(); }
     double max_overlap() const { return max_overlap_; }
     void reset_max_overlap() { max_overlap_ = 0; }
     double packing() const { return packing_; }
     const std::vector<double>& phi() const {
-        return phi_;
+        return coupling_.phi;
     }  // grain volume fraction per wind cell (last wind update)
     MomentumBudget budget() const;
     double grain_momentum() const;
-    double fluid_momentum_change() const { return fluid_change_; }
+    double fluid_momentum_change() const { return coupling_.fluid_change; }
     // Change of grain + fluid momentum minus the budget's sum: zero up to rounding.
     double momentum_imbalance() const;
 
@@ -220,35 +258,16 @@ private:
     double stiffness_ = 0, dt_ = 0, zeta_ = 0, time_ = 0, max_overlap_ = 0;
     std::uint64_t steps_ = 0, wind_every_ = 1, surface_every_ = 1,
                   next_wind_ = 1;  // wind_every_: the longest wind interval
-    std::vector<int> awake_;
-    std::vector<AwakeBlock> blocks_;  // awake_ in blocks of eight ids, remade when awake_ changes
-    bool blocks_stale_ = true;
-    std::vector<int> pending_;  // grains the AVX-512 integration leaves to the portable tests
-    // The blocks' lists end to end for the AVX-512 force pass, remade when a list or the blocks change.
-    std::vector<int> entry_partner_;
-    std::vector<std::uint8_t> entry_owner_, entry_position_;
-    std::vector<double> entry_gamma_;
-    bool entries_stale_ = true;
-    double skin_ = 0.3;  // Verlet skin, d
+    NeighbourLists lists_;
+    RestingState resting_;
+    WindCoupling coupling_;
     double max_radius_ = 0.5;
     bool slab_ = false;  // config_.bed.geometry == Geometry::slab
-    std::vector<double> fx_, fz_, torque_, old_x_, old_z_, ref_x_, ref_z_;
-    std::vector<double> fy_, torque_x_, torque_z_,
-        ref_y_;                       // the slab's cross-wind force, torques about x and z, list reference y
-    std::vector<double> wind_shift_;  // per grain: local surface minus mean surface (WindFrame::surface),
-                                      // else 0; set at wind updates
-    std::vector<double> drag_sum_, fixed_sum_,
-        resting_sum_;  // per grain: drag since the last wind update; x-impulse from fixed, resting grains
+    std::vector<double> fx_, fz_, torque_, old_x_, old_z_;
+    std::vector<double> fy_, torque_x_, torque_z_;  // the slab's cross-wind force, torques about x and z
     std::vector<std::uint8_t> contacts_, flags_;
-    std::vector<std::uint32_t> wake_mask_;  // per awake grain: list entries it wakes this step
-    std::vector<int> neighbours_, list_count_, woken_;
-    std::vector<double> list_gamma_;   // per list entry: the pair's dashpot
     std::vector<DragConstants> drag_;  // per grain, from its diameter (drag_constants)
-    bool lists_stale_ = true, slept_any_ = false;
-    std::vector<double> fluid_force_, phi_, resting_beta_;  // per wind cell
-    std::uint64_t fluid_samples_ = 0;
-    double packing_ = 0.55, fluid_change_ = 0;
-    MomentumBudget budget_;
+    double packing_ = 0.55;
     std::vector<calibrate::Crossing> crossings_;
     std::vector<double> plane_momentum_;  // kinetic part, per plane
     std::vector<double> plane_contact_;   // contact part, per grain x plane (summed in grain order)
