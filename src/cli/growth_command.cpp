@@ -164,6 +164,9 @@ void run(GrowthArgs& a) {
         throw InputError("--out", "nothing would be written: give --out FILE, --summary, or both");
     if (!(a.phi0 >= 0) || !std::isfinite(a.phi0))
         throw InputError("--phi0", "--phi0 must be >= 0 (0 = no normalisation)");
+    const double max_slope = a.window.max_slope, min_slope = a.window.min_slope;
+    io::require("--max-slope", max_slope, max_slope > 0 && max_slope <= 10, "in (0, 10]");
+    io::require("--min-slope", min_slope, min_slope >= 0 && min_slope < max_slope, "in [0, --max-slope)");
     if (a.surfaces.empty() == a.modes.empty())
         throw InputError("--surface",
                          "give the runs either as --surface (surface.nc) or as --mode (mode.csv)");
@@ -212,6 +215,10 @@ void add_growth_command(CLI::App& app, int argc, char** argv) {
         ->capture_default_str();
     cmd->add_option("--max-slope", a->window.max_slope,
                     "the fit ends where the slope k|Z^| first exceeds this")
+        ->capture_default_str();
+    cmd->add_option("--min-slope", a->window.min_slope,
+                    "the fit ends where the slope k|Z^| first falls below this (a decaying mode lost in the "
+                    "bed's noise; 0 = never)")
         ->capture_default_str();
     cmd->add_option("--phi0", a->phi0,
                     "flat-bed vertical flux phi0 in bed height per time (d/sqrt(d/g)) for the normalised "

@@ -80,17 +80,17 @@ ModeFit fit_mode(const ModeSeries& s, double k, const FitWindow& w) {
         }
         last = ph;
         if (s.t[j] - s.t.front() < skip) continue;
-        if (k * std::abs(s.mode[j]) > w.max_slope) break;
+        if (k * std::abs(s.mode[j]) > w.max_slope || k * std::abs(s.mode[j]) < w.min_slope) break;
         t.push_back(s.t[j]);
         amp.push_back(std::log(std::abs(s.mode[j])));
         phase.push_back(ph);
     }
     if (t.size() < 4)
-        throw InputError("--skip",
-                         "only " + std::to_string(t.size()) +
-                             " snapshots between t = " + io::show_number(s.t.front() + skip) +
-                             " and the end of the linear regime (k|Z| <= " + io::show_number(w.max_slope) +
-                             "): need 4; shorten --skip or take more snapshots");
+        throw InputError("--skip", "only " + std::to_string(t.size()) +
+                                       " snapshots between t = " + io::show_number(s.t.front() + skip) +
+                                       " and the end of the linear regime (" + io::show_number(w.min_slope) +
+                                       " <= k|Z| <= " + io::show_number(w.max_slope) +
+                                       "): need 4; shorten --skip or take more snapshots");
     ModeFit f;
     slope(t, amp, f.sigma, f.sigma_err);
     double w_slope, w_err;

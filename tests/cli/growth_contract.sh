@@ -29,6 +29,21 @@ for path in sys.argv[2:]:
     assert head.startswith('# ripples'), (path, head)
 print('ok')" "$json" "$tmp/modes.csv" "$tmp/modulation.csv"
 # The committed form of a run: its mode.csv gives the same fit as its surface.nc (to the digits it holds).
+expect_exit 2 'min-slope = 0.3: must be in \[0, --max-slope\)' -- "$bin" growth --mode "$tmp/run1/mode.csv" --wavelength 30 --min-slope 0.3 --max-slope 0.2 --summary
+expect_exit 2 'max-slope = nan: must be' -- "$bin" growth --mode "$tmp/run1/mode.csv" --wavelength 30 --max-slope nan --summary
+# A decaying mode: the window ends where k|Z^| first falls below --min-slope.
+expect_exit 0 'ended' -- /usr/bin/python3 -c "
+import json, subprocess, sys
+run = lambda *extra: json.loads(subprocess.run([sys.argv[1], 'growth', '--mode', sys.argv[2], '--wavelength', '30', '--skip', '1',
+                                                '--max-slope', '0.5', '--summary', *extra], capture_output=True, text=True, check=True).stdout)
+full = run()
+rows = [l.split(',') for l in open(sys.argv[2]) if l[0].isdigit()]
+k = 2 * 3.141592653589793 / 30
+slopes = [k * abs(complex(float(r[1]), float(r[2]))) for r in rows if float(r[0]) >= full['t_begin']]
+cut = sorted(slopes)[len(slopes) // 2]  # the median: the window must end before the series does
+ended = run('--min-slope', str(cut))
+assert ended['t_end'] < full['t_end'] and ended['points'] < full['points'], (full, ended)
+print('ended')" "$bin" "$tmp/run1/mode.csv"
 expect_exit 2 'either as --surface' -- "$bin" growth --wavelength 30 --summary
 expect_exit 2 'not --wavelength 15' -- "$bin" growth --mode "$tmp/run1/mode.csv" --wavelength 15 --summary
 printf '# x\nt,zk_re,zk_im\n1,0.5,nan\n' > "$tmp/bad_mode.csv"

@@ -93,9 +93,11 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
               "no measurement", file=sys.stderr)
         dead.append(name)
         continue
-    # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084); the default skip (10 % of the run)
+    # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084), and for a decaying mode
+    # down to k|Z^| = 0.01 (five times the noise of a flattened bed, |Z^| ~ 0.1 d at 300 d); the
+    # default skip (10 % of the run)
     fit = ripples("growth", "--mode", os.path.join(run, "mode.csv"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
-                  "--summary")
+                  "--min-slope", 0.01, "--summary")
     # the honest error: the larger of the single fit's and the time blocks'
     fit["sigma_err_blocks"], fit["c_err_blocks"] = block_errors(run, lam, fit["t_begin"], fit["t_end"], phi0)
     fit["sigma_phi0_err_fit"], fit["c_phi0_err_fit"] = fit["sigma_phi0_err"], fit["c_phi0_err"]

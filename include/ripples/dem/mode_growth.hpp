@@ -61,6 +61,7 @@ private:
 struct FitWindow {
     double skip_time = -1;   // sqrt(d/g); < 0: the larger of 20 sqrt(d/g) and 10 % of the series
     double max_slope = 0.1;  // k |Z^| at which the linear regime is taken to end
+    double min_slope = 0;    // k |Z^| below which a decaying mode is lost in the bed's noise (0: never)
 };
 
 struct ModeFit {
