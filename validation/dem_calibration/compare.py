@@ -60,7 +60,7 @@ for planet, run_dir in runs.items():
         s = json.load(open(os.path.join(here, f"dispersion_{planet}_{name}.json")))
         print(f"{label:28s} {s['lambda_max']:15.0f} {s['sigma_max']:19.3g} {s['c_at_lambda_max']:+21.4f}")
         for key, unit in (("lambda_max", "d"), ("sigma_max", "phi0/d"), ("c_at_lambda_max", "phi0")):
-            if key in s.get("intervals", {}):
+            if key in (s.get("intervals") or {}):
                 q = s["intervals"][key]
                 print(f"{'':28s}   {key} 68 %: [{q['p68'][0]:.4g}, {q['p68'][1]:.4g}], 95 %: [{q['p95'][0]:.4g}, {q['p95'][1]:.4g}] {unit}")
         curves[label] = read_csv(os.path.join(here, f"dispersion_{planet}_{name}.csv"))
@@ -70,7 +70,7 @@ for planet, run_dir in runs.items():
         kw = dict(ms=3) if style == "o" else dict(lw=1.3)
         line = ax[0].semilogx(d["lambda"], d["sigma"], style, label=label, **kw)[0]
         ax[1].semilogx(d["lambda"], d["c"], style, label=label, color=line.get_color(), **kw)
-        if "sigma_p2_5" in d:  # percentiles over the calibration's bootstrap replicates: 95 % light, 68 % darker
+        if "sigma_p2_5" in d.dtype.names:  # percentiles over the calibration's bootstrap replicates: 95 % light, 68 % darker
             for q, (lo, hi), alpha in ((0, ("p2_5", "p97_5"), 0.15), (1, ("p16", "p84"), 0.3)):
                 for a, key in ((ax[0], "sigma"), (ax[1], "c")):
                     a.fill_between(d["lambda"], d[f"{key}_{lo}"], d[f"{key}_{hi}"], color=line.get_color(), alpha=alpha, lw=0,
