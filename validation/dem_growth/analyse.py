@@ -211,15 +211,27 @@ if measured:
     if "automaton" in pred:
         a1.plot(lambdas, [pred["automaton"][l][0] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")
         a2.plot(lambdas, [pred["automaton"][l][1] for l in lambdas], "s", color="C3", mfc="none", label="automaton (fits)")
+    def variant(m):  # the marker and label of a run: the campaign's modes, smaller amplitude, the level wind frame
+        if "level" in m["name"]:
+            return "kx", "DEM, wind above the mean level"
+        if m["name"].count("-") > 1:
+            return "ks", f"DEM, {m['name']}"
+        return "ko", "DEM"
     for ax, key, err in ((a1, "sigma_phi0", "sigma_phi0_err"), (a2, "c_phi0", "c_phi0_err")):
-        ax.errorbar(lambdas, [m["fit"][key] for m in measured], yerr=[m["fit"][err] for m in measured], fmt="ko", label="DEM")
+        seen = set()
+        for m in measured:
+            fmt, label = variant(m)
+            ax.errorbar([m["lam"] * (1.04 if fmt != "ko" else 1)], [m["fit"][key]], yerr=[m["fit"][err]], fmt=fmt, mfc="none",
+                        label=None if label in seen else label)
+            seen.add(label)
         ax.set_xscale("log")
         ax.axhline(0, color="0.7", lw=0.5)
         ax.set_xlabel("wavelength (d)")
     a1.set_ylabel("growth rate sigma (phi0/d)")
     a2.set_ylabel("speed c (phi0)")
     a1.legend(fontsize=7)
-    fig.suptitle(f"{planet}: DEM growth (plane, L = 600 d) against predictions; ripples {version}", fontsize=9)
+    fig.suptitle(f"{planet}: DEM growth (plane; L = 600 d, the 300 d variants on L = 300 d) against predictions; ripples {version}",
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(here, "growth.png.tmp.png"), dpi=120)
     os.replace(os.path.join(here, "growth.png.tmp.png"), os.path.join(here, "growth.png"))
