@@ -12,7 +12,8 @@
 # The phase speed grows about as lambda (a constant phase rate); lambda-300-level repeats 300 d with
 # the wind column at heights above the mean surface (one wavelength on L = 300 d, 0.75 h) to see
 # whether the surface-following wind frame causes it; lambda-300-a1.5 (the same bed, A = 1.5 d)
-# whether the excess over the predictions scales with the amplitude.
+# whether the excess over the predictions scales with the amplitude; lambda-300-a3-l300 and
+# lambda-300-a0.75 complete the amplitude series on the same L = 300 d (3000 sqrt(d/g), 0.6 h each).
 # One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
 # (next session) until all are done. RUNS="flat lambda-300" picks some.
@@ -35,13 +36,16 @@ declare -A options=(
   [lambda-600-a2]="--length 600 --wavelength 600 --amplitude 2 --seed 1"
   [lambda-300-level]="--length 300 --wavelength 300 --amplitude 3 --wind-frame level --seed 1"
   [lambda-300-a1.5]="--length 300 --wavelength 300 --amplitude 1.5 --seed 1"
+  [lambda-300-a3-l300]="--length 300 --wavelength 300 --amplitude 3 --seed 1 --time 3000"
+  [lambda-300-a0.75]="--length 300 --wavelength 300 --amplitude 0.75 --seed 1 --time 3000"
 )
-for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2 lambda-300-level lambda-300-a1.5}; do
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2 lambda-300-level lambda-300-a1.5 lambda-300-a3-l300 lambda-300-a0.75}; do
   out=$here/venus/$name
   mkdir -p "$out"
   [[ -s $out/summary.json ]] && continue
   # shellcheck disable=SC2086
-  "$bin" dem --params "$root/params/venus.toml" --time 4000 --threads 1 --out "$out" ${options[$name]} \
+  time=4000; [[ ${options[$name]} == *--time* ]] && time=  # the run's own --time, else 4000 sqrt(d/g)
+  "$bin" dem --params "$root/params/venus.toml" ${time:+--time $time} --threads 1 --out "$out" ${options[$name]} \
     --summary > "$out/summary.json.tmp" 2>> "$out/progress.log"
   mv "$out/summary.json.tmp" "$out/summary.json"
   echo "dem_growth: venus $name done" >&2
