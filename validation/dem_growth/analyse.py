@@ -70,7 +70,7 @@ def block_errors(run, lam, t_begin, t_end, phi0, blocks=4):
 
 nan = float("nan")
 flat = finished("flat")
-missing, dead = [], []
+missing, dead, noise = [], [], []
 # The predictions' laws: the DEM calibration of validation/dem_calibration (Venus, the same conditions
 # and DEM, a flat bed of 300 d over 1500 sqrt(d/g)); the flat run here gives the reference phi0.
 laws = os.path.join(root, "params", f"{planet}-dem.toml")
@@ -94,10 +94,16 @@ for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
         dead.append(name)
         continue
     # the linear regime up to k|Z^| = 0.2 (the runs start at k A <= 0.084), and for a decaying mode
-    # down to k|Z^| = 0.01 (five times the noise of a flattened bed, |Z^| ~ 0.1 d at 300 d); the
-    # default skip (10 % of the run)
-    fit = ripples("growth", "--mode", os.path.join(run, "mode.csv"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
-                  "--min-slope", 0.01, "--summary")
+    # down to k|Z^| = 0.01 (|Z^| = 0.48 d at 300 d, two to five times the noise of a flat bed of 300 d,
+    # 0.1-0.3 d); the default skip (10 % of the run). A mode that starts in the noise (A = 0.75 d at
+    # 300 d) has no window: no measurement.
+    try:
+        fit = ripples("growth", "--mode", os.path.join(run, "mode.csv"), "--wavelength", lam, "--phi0", phi0, "--max-slope", 0.2,
+                      "--min-slope", 0.01, "--summary")
+    except RuntimeError as e:
+        print(f"{name}: no linear window above the bed's noise ({e}); no measurement", file=sys.stderr)
+        noise.append(name)
+        continue
     # the honest error: the larger of the single fit's and the time blocks'
     fit["sigma_err_blocks"], fit["c_err_blocks"] = block_errors(run, lam, fit["t_begin"], fit["t_end"], phi0)
     fit["sigma_phi0_err_fit"], fit["c_phi0_err_fit"] = fit["sigma_phi0_err"], fit["c_phi0_err"]
@@ -156,7 +162,8 @@ os.replace(os.path.join(here, "growth.csv.tmp"), os.path.join(here, "growth.csv"
 
 print(f"ripples {version}: {planet} DEM growth, {len(measured)} wavelengths measured" +
       (f"; not yet run: {', '.join(missing)}" if missing else "") +
-      (f"; transport died in: {', '.join(dead)}" if dead else ""))
+      (f"; transport died in: {', '.join(dead)}" if dead else "") +
+      (f"; mode within the bed's noise: {', '.join(noise)}" if noise else ""))
 print(f"{'run':>16} {'sigma (phi0/d)':>22} {'c (phi0)':>18} {'tables':>18} {'fits':>18} {'automaton':>18} {'Table M1':>18}")
 for m in measured:
     lam, fit = m["lam"], m["fit"]

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # DEM growth campaign: Venus (antiripples) beds started as A cos(2 pi x / lambda), plane geometry,
-# every grain integrated, L = 600 d, 4000 sqrt(d/g) each, and the flat bed of the same conditions
-# (its events calibrate the laws the predictions use; its impact flux is phi0).
+# every grain integrated, L = 600 d, 4000 sqrt(d/g) each unless stated, and the flat bed of the same
+# conditions (its impact flux is the reference phi0).
 #   lambda (d) / A (d): 150 / 2, 300 / 3, 600 / 4, 120 / 1.5 (k A <= 0.084: the hop changes
-#   cot theta k A ~ 0.3 stay small); the flat run's own calibration (venus/laws.toml) puts
-#   lambda_max at 228 d (tables) and 192 d (fits), so the modes span 0.5x to 3x of it (a mode of
-#   4x would need L >= 800 d).
+#   cot theta k A ~ 0.3 stay small); the Venus calibration (params/venus-dem.toml) puts lambda_max
+#   at 197 d (tables) and 205 d (fits), so the modes span 0.6x to 3x of it (a mode of 4x would need
+#   L >= 800 d).
 # The wind column follows the coarse-grained surface (--wind-frame surface, the default).
 # At 600 d / 4 d (seed 1) the transport died (crossings stopped at t = 2500 sqrt(d/g)); the same
 # mode with seed 2, and with A = 2 d, tell chance from cause.
@@ -13,13 +13,15 @@
 # the wind column at heights above the mean surface (one wavelength on L = 300 d, 0.75 h) to see
 # whether the surface-following wind frame causes it; lambda-300-a1.5 (the same bed, A = 1.5 d)
 # whether the excess over the predictions scales with the amplitude; lambda-300-a3-l300 and
-# lambda-300-a0.75 complete the amplitude series on the same L = 300 d (3000 sqrt(d/g), 0.6 h each).
-# One run takes about 1.5 h on one core (2.2 h sharing it). Runs are taken in the order below; a run whose
+# lambda-300-a0.75 complete the amplitude series on the same L = 300 d (3000 sqrt(d/g), 0.2 h each
+# alone on a core), lambda-150-a2-l300 and lambda-150-a1 the same at 150 d.
+# A run of L = 300 d over 3000 sqrt(d/g) takes 15 min alone on a core (L = 600 d over 4000 about 40 min;
+# 1.5 h and more when the core is shared). Runs are taken in the order below; a run whose
 # summary.json exists is skipped, a killed one resumes from its checkpoint: rerun the script
-# (next session) until all are done. RUNS="flat lambda-300" picks some.
+# (within the session: checkpoints are not kept in git) until all are done. RUNS="flat lambda-300" picks some.
 # Outputs per run (committed): <run>/{summary.json,mode.csv,stress.csv,wind.csv,progress.log}; events.csv,
-# surface.nc and checkpoint.bin stay out of git (the commands remake them). analyse.py then calibrates
-# the flat run (venus/laws.toml, venus/calibration.json) and writes growth.csv, growth.txt,
+# surface.nc and checkpoint.bin stay out of git (the commands remake them). analyse.py then takes the
+# laws of params/venus-dem.toml (validation/dem_calibration) and writes growth.csv, growth.txt,
 # growth.png and transport.csv from what has finished.
 # Rerun: bash validation/dem_growth/run.sh
 set -euo pipefail
@@ -38,8 +40,10 @@ declare -A options=(
   [lambda-300-a1.5]="--length 300 --wavelength 300 --amplitude 1.5 --seed 1"
   [lambda-300-a3-l300]="--length 300 --wavelength 300 --amplitude 3 --seed 1 --time 3000"
   [lambda-300-a0.75]="--length 300 --wavelength 300 --amplitude 0.75 --seed 1 --time 3000"
+  [lambda-150-a2-l300]="--length 300 --wavelength 150 --amplitude 2 --seed 1 --time 3000"
+  [lambda-150-a1]="--length 300 --wavelength 150 --amplitude 1 --seed 1 --time 3000"
 )
-for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2 lambda-300-level lambda-300-a1.5 lambda-300-a3-l300 lambda-300-a0.75}; do
+for name in ${RUNS:-lambda-150 flat lambda-300 lambda-600 lambda-120 lambda-600-seed2 lambda-600-a2 lambda-300-level lambda-300-a1.5 lambda-300-a3-l300 lambda-300-a0.75 lambda-150-a2-l300 lambda-150-a1}; do
   out=$here/venus/$name
   mkdir -p "$out"
   [[ -s $out/summary.json ]] && continue
