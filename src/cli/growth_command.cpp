@@ -64,7 +64,7 @@ dem::ModeSeries read_run(const GrowthArgs& a, std::size_t r, std::vector<double>
 
 void measure_run(const GrowthArgs& a, std::size_t r, Measured& out) {
     const double k = 2 * M_PI / a.wavelength;
-    const std::string& source = a.modes.empty() ? a.surfaces[r] : a.modes[r];
+    const std::string& source = runs(a)[r];
     std::vector<double> abs_2k, abs_3k;
     const dem::ModeSeries m = read_run(a, r, abs_2k, abs_3k);
     for (std::size_t j = 0; j < m.t.size(); ++j)
