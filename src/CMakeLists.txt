@@ -29,6 +29,8 @@ add_library(ripples
   calibrate/declustering.cpp
   calibrate/measure.cpp
   calibrate/fit.cpp
+  calibrate/table.cpp
+  calibrate/mean_law.cpp
   calibrate/synthetic.cpp
   calibrate/writer.cpp
   calibrate/lammps_dump.cpp

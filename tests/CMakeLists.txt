@@ -10,6 +10,7 @@ add_executable(ripples_unit_tests
   unit/test_reference.cpp
   unit/test_splash.cpp
   unit/test_calibrate.cpp
+  unit/test_calibrate_table.cpp
   unit/test_dem.cpp
   unit/test_dem_slab.cpp
   unit/test_mode_growth.cpp

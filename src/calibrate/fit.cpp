@@ -1,11 +1,14 @@
 #include "ripples/calibrate/fit.hpp"
 
+#include "binned_impacts.hpp"
+#include "ripples/calibrate/mean_law.hpp"
+#include "table.hpp"
+
 #include "ripples/error.hpp"
 #include "ripples/parallel.hpp"
 #include "ripples/math/power_moment.hpp"
 #include "ripples/splash/rng.hpp"
 
-#include <gsl/gsl_fit.h>
 #include <gsl/gsl_multimin.h>
 
 #include <algorithm>
@@ -19,46 +22,8 @@
 namespace ripples::calibrate {
 namespace {
 
-// Log bin of hop l among B bins spanning [lo, hi].
-int log_bin(double l, double lo, double hi, int B) {
-    return std::min(B - 1, static_cast<int>(B * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
-}
-
-// Per log bin of the hop: hops, cot theta (all impacts), ejecta per impact and lags (uncensored impacts).
-struct BinnedImpacts {
-    std::vector<double> hops, weighted_hops, n_sum, n_cnt, e_sum, e_cnt, c_sum, c_cnt;
-    double linked = 0, counted = 0, lag_total = 0, lag_count = 0, hop_total = 0, weight_total = 0;
-    BinnedImpacts(const std::vector<const Impact*>& impacts, double lo, double hi, int B)
-        : hops(B, 0),
-          weighted_hops(B, 0),
-          n_sum(B, 0),
-          n_cnt(B, 0),
-          e_sum(B, 0),
-          e_cnt(B, 0),
-          c_sum(B, 0),
-          c_cnt(B, 0) {
-        for (const Impact* i : impacts) {
-            const int b = log_bin(i->l, lo, hi, B);
-            hops[b] += 1;
-            weighted_hops[b] += i->weight;
-            hop_total += i->weight * i->l;
-            weight_total += i->weight;
-            if (std::isfinite(i->cot)) {
-                c_sum[b] += i->cot;
-                c_cnt[b] += 1;
-            }
-            if (i->censored) continue;
-            n_sum[b] += i->linked;
-            n_cnt[b] += 1;
-            linked += i->linked;
-            counted += 1;
-            e_sum[b] += i->lag_sum;
-            e_cnt[b] += i->lag_weight;
-            lag_total += i->lag_sum;
-            lag_count += i->lag_weight;
-        }
-    }
-};
+using detail::BinnedImpacts;
+using detail::RatioSums;
 
 // -log likelihood per hop of P0 ~ l^{alpha-1} e^{-l/mu} on [l_min, inf), each hop counted by its
 // record weight (Impact::weight); params (alpha, ln mu).
@@ -74,8 +39,14 @@ double minus_log_likelihood(const gsl_vector* v, void* p) {
     return -((alpha - 1) * d.mean_log - d.mean_l / mu - std::log(z));
 }
 
+// What the fit measures besides the laws: <n_up> and the prefactor of n_up(l) = n_up_1d l^gamma_n (the
+// power law of P0 n_up is normalised by the consumers; the table keeps the measured scale).
+struct FitExtras {
+    double mean_replacement = 0, n_up_1d = 0;
+};
+
 void fit_once(const std::vector<const Impact*>& impacts, double l_min, const FitOptions& o,
-              PowerLawTransport& out, double* mean_replacement) {
+              PowerLawTransport& out, FitExtras* extras) {
     Likelihood d{0, 0, l_min};
     double weights = 0;
     for (const Impact* i : impacts) {
@@ -99,7 +70,7 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
     out.mu = std::exp(gsl_vector_get(s->x, 1));
     out.l_min = l_min;
 
-    // Log-binned means for n_up, eps, cot theta; weighted fits of ln f = a + gamma ln l.
+    // Log-binned means for n_up, eps, cot theta, and the power laws through them (mean_law.hpp).
     double lo = 1e300, hi = 0;
     for (const Impact* i : impacts) {
         lo = std::min(lo, i->l);
@@ -107,29 +78,25 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
     }
     const int B = o.bins;
     const BinnedImpacts bins(impacts, lo, hi, B);
-    if (mean_replacement) *mean_replacement = bins.linked / std::max(bins.counted, 1.0);
-    auto fit_power = [&](const std::vector<double>& sum, const std::vector<double>& cnt, double& prefactor,
-                         double& exponent) {
-        std::vector<double> x, y, w;
-        for (int b = 0; b < B; ++b)
-            if (cnt[b] >= o.min_count && sum[b] / cnt[b] > 0) {
-                const double centre = std::exp(std::log(lo) + (b + 0.5) * std::log(hi / lo) / B);
-                x.push_back(std::log(centre));
-                y.push_back(std::log(sum[b] / cnt[b]));
-                w.push_back(cnt[b]);
-            }
-        if (x.size() < 2)
-            throw InputError(
-                "calibrate: fewer than two populated bins for a power-law fit; need more events");
-        double c0, c1, v00, v01, v11, chi2;
-        gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &v00, &v01, &v11, &chi2);
-        prefactor = std::exp(c0);
-        exponent = c1;
+    auto fit_power = [&](const std::vector<RatioSums>& sums, double& prefactor, double& exponent) {
+        std::vector<double> centre, mean, count;
+        for (int b = 0; b < B; ++b) {
+            centre.push_back(std::exp(std::log(lo) + (b + 0.5) * std::log(hi / lo) / B));
+            mean.push_back(sums[b].w > 0 ? sums[b].mean() : NAN);
+            // the bins the table keeps (table.hpp): a bin whose mean is not measured to
+            // bin_max_error would set the law it is then given
+            const bool measured = o.bin_max_error <= 0 || sums[b].standard_error() <= o.bin_max_error * std::abs(mean.back());
+            count.push_back(measured ? sums[b].w : 0.0);
+        }
+        const MeanLaw law = fit_mean_law(centre, mean, count, o.min_count);
+        prefactor = law.prefactor;
+        exponent = law.exponent;
     };
-    double unused;
-    fit_power(bins.n_sum, bins.n_cnt, unused, out.gamma_n);
-    fit_power(bins.e_sum, bins.e_cnt, out.eps_1d, out.gamma_eps);
-    fit_power(bins.c_sum, bins.c_cnt, out.cot_theta_1d, out.gamma_theta);
+    double n_up_1d;
+    fit_power(bins.n_up, n_up_1d, out.gamma_n);
+    fit_power(bins.lag, out.eps_1d, out.gamma_eps);
+    fit_power(bins.cot, out.cot_theta_1d, out.gamma_theta);
+    if (extras) *extras = {bins.linked / std::max(bins.counted, 1.0), n_up_1d};
 }
 
 }  // namespace
@@ -160,32 +127,6 @@ double integrated_autocorrelation_time(const std::vector<double>& t, double dura
 }
 
 namespace {
-
-// Tables on log bins of the hop length, with counts.
-void tabulate(const std::vector<const Impact*>& all, double l_min, int B, Calibration& c) {
-    double hi = 0;
-    for (const Impact* i : all) hi = std::max(hi, i->l);
-    const BinnedImpacts bins(all, l_min, hi, B);
-    c.mean_hop = bins.hop_total / bins.weight_total;
-    c.mean_lag = bins.lag_total / std::max(bins.lag_count, 1.0);
-    const auto& hop = bins.hops;
-    for (int b = 0; b < B; ++b) {
-        if (bins.n_cnt[b] < 1 || bins.c_cnt[b] < 1 || !(bins.e_cnt[b] >= 1)) continue;
-        if (!(bins.c_sum[b] > 0)) {
-            ++c.omitted_bins;
-            c.omitted_hops += static_cast<std::size_t>(hop[b]);
-            continue;
-        }
-        const double a = l_min * std::pow(hi / l_min, double(b) / B),
-                     z = l_min * std::pow(hi / l_min, double(b + 1) / B);
-        c.table.l.push_back(std::sqrt(a * z));
-        c.table.P0.push_back(bins.weighted_hops[b] / (bins.weight_total * (z - a)));
-        c.table.n_up.push_back(bins.n_sum[b] / bins.n_cnt[b]);
-        c.table.eps.push_back(bins.e_sum[b] / bins.e_cnt[b]);
-        c.table.cot_theta.push_back(bins.c_sum[b] / bins.c_cnt[b]);
-        c.table.count.push_back(hop[b]);
-    }
-}
 
 // The record cut into blocks of block_time (automatic: 4 rate correlation times, at most 1/20 of
 // the record), so that a resample keeps transport's bursts whole; t0 is the start of the first.
@@ -328,6 +269,10 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
     Calibration c;
     c.impacts = m.impacts.size();
     c.phi0 = m.phi0;
+    if (!(o.bin_max_error >= 0 && std::isfinite(o.bin_max_error)))
+        throw InputError("--bin-max-error", "--bin-max-error must be finite and >= 0 (0 = every measured mean)");
+    c.bin_max_error = o.bin_max_error;
+    c.table_min_count = o.min_count;
     std::vector<const Impact*> all;
     double l_min = 1e300;
     for (const Impact& i : m.impacts)
@@ -335,8 +280,10 @@ Calibration calibrate(const Measurement& m, const FitOptions& o) {
             all.push_back(&i);
             l_min = std::min(l_min, i.l);
         }
-    fit_once(all, l_min, o, c.fit, &c.mean_replacement);
-    tabulate(all, l_min, o.bins, c);
+    FitExtras extras;
+    fit_once(all, l_min, o, c.fit, &extras);
+    c.mean_replacement = extras.mean_replacement;
+    detail::tabulate(all, l_min, o, extras.n_up_1d, c);
     c.replicates = bootstrap_fits(m, time_blocks(all, o, c), l_min, o);
     c.stderr_ = replicate_stderr(c.replicates);
     return c;

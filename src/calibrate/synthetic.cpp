@@ -22,6 +22,8 @@ void check(const SyntheticOptions& o) {
     io::require("--burst-time", o.burst_time, o.burst_time > 0 && o.burst_time <= 1e6,
                 "in (0, 1e6] sqrt(d/g)");
     io::require("--angle-scatter", o.angle_scatter, o.angle_scatter >= 0 && o.angle_scatter < 3, "in [0, 3)");
+    io::require("--angle-tail", o.angle_tail, o.angle_tail == 0 || (o.angle_tail > 1 && o.angle_tail <= 100),
+                "0 (none) or in (1, 100] (the mean must exist)");
 }
 
 // Grains in flight, landed in time order; every random number from one counter-based stream
@@ -51,7 +53,7 @@ public:
         const double x = f.x_up + f.l;
         const double t_f = std::sqrt(2 * f.l / f.cot);
         const double vx = f.l / t_f;
-        log_.crossings.push_back({f.grain, f.t_land, x, 0.7, vx, -vx / f.cot, -1});
+        log_.crossings.push_back({f.grain, f.t_land, x, 0.7, vx, -vx / f.cot_impact, -1});
         double n_up, eps_mean;
         tables_.ejection(f.l, n_up, eps_mean);
         next_generation_ -= f.factor * n_up;
@@ -60,7 +62,7 @@ public:
         record.l = f.l;
         record.t = f.t_land;
         record.flight = t_f;
-        record.cot = f.cot;
+        record.cot = f.cot_impact;
         record.linked = ejecta;
         record.lag_weight = ejecta;
         for (int j = 0; j < ejecta; ++j) {
@@ -83,6 +85,7 @@ public:
 private:
     struct Flight {
         double t_land, x_up, l, cot;
+        double cot_impact;  // at the impact crossing: cot times the grazing factor
         double factor;  // set at launch (steer)
         std::uint64_t grain;
         bool operator>(const Flight& b) const { return t_land > b.t_land; }
@@ -110,7 +113,15 @@ private:
                                  0.1, 10.0)
                     : 1.0;
         next_generation_ += factor * n_up;
-        flights_.push({t + t_f, x, hop.length, cot, factor, grain});
+        flights_.push({t + t_f, x, hop.length, cot, cot * grazing(splash::to_unit(b[2])), factor, grain});
+    }
+
+    // A crossing's cot theta = vx / |vz| diverges where the trajectory meets the plane near its apex; the
+    // crossings come at a rate proportional to |vz|, so P(cot > C) ~ C^-2: a Pareto factor of index
+    // angle_tail, of mean 1 (1 for angle_tail = 0).
+    double grazing(double u) const {
+        const double a = o_.angle_tail;
+        return a > 0 ? (a - 1) / a * std::pow(u, -1 / a) : 1.0;
     }
 
     // The mean n_up(l) over landings (P0) and over the grains in flight, whose hops count by their

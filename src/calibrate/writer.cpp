@@ -70,6 +70,15 @@ void write_replicates_section(std::ostream& t, const Calibration& c) {
         t << key << " = " << array(v) << "\n";
     }
 }
+// Which table bins hold the fitted law, and the rule that chose them.
+std::string fitted_bins_comment(const Calibration& c) {
+    const FittedBins& f = c.fitted_bins;
+    std::ostringstream t;
+    t << "# [table] bins holding the fitted law instead of the measured mean (fewer than " << c.table_min_count
+      << " hops, or relative standard error above " << number(c.bin_max_error) << "): P0 " << f.P0 << ", n_up "
+      << f.n_up << ", eps " << f.eps << ", cot_theta " << f.cot_theta << " of " << c.table.l.size() << ".\n";
+    return t.str();
+}
 }  // namespace
 
 std::string params_toml(const Calibration& c, const std::string& source, const std::string& command) {
@@ -87,7 +96,7 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
                                std::to_string(c.omitted_hops) +
                                " hops) are left out of [table]; the fits use every hop.\n"
                          : std::string())
-      << "\n"
+      << fitted_bins_comment(c) << "\n"
       << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha)
       << "\nl_min = " << number(f.l_min) << "\ngamma_n = " << number(f.gamma_n)
       << "\ngamma_eps = " << number(f.gamma_eps) << "\neps_1d = " << number(f.eps_1d)

@@ -24,10 +24,12 @@ struct CalibrateArgs {
     double min_hop = calibrate::FitOptions{}.min_hop,
            flight_density = calibrate::SyntheticOptions{}.flight_density;
     double ejection_delay = calibrate::SyntheticOptions{}.ejection_delay,
-           angle_scatter = calibrate::SyntheticOptions{}.angle_scatter;
+           angle_scatter = calibrate::SyntheticOptions{}.angle_scatter,
+           angle_tail = calibrate::SyntheticOptions{}.angle_tail;
     double burst_amplitude = calibrate::SyntheticOptions{}.burst_amplitude,
            burst_time = calibrate::SyntheticOptions{}.burst_time;
     double block_time = calibrate::FitOptions{}.block_time;
+    double bin_max_error = calibrate::FitOptions{}.bin_max_error;
     int bins = calibrate::FitOptions{}.bins, bootstrap = calibrate::FitOptions{}.bootstrap;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::uint64_t seed = 1;
@@ -50,6 +52,8 @@ void check(const CalibrateArgs& a) {
     io::require("--window-dt", a.window_dt, a.window_dt > 0 && a.window_dt <= 1e6, "in (0, 1e6] sqrt(d/g)");
     io::require("--block-time", a.block_time, a.block_time >= 0 && std::isfinite(a.block_time),
                 ">= 0 sqrt(d/g) (0 = automatic)");
+    io::require("--bin-max-error", a.bin_max_error, a.bin_max_error >= 0 && std::isfinite(a.bin_max_error),
+                ">= 0 (0 = every measured mean)");
     io::require("--min-hop", a.min_hop, a.min_hop >= 0 && std::isfinite(a.min_hop), ">= 0 d");
     if (a.synthetic.empty()) return;
     io::require("--impacts", a.impacts,
@@ -80,6 +84,7 @@ Source synthetic_source(const CalibrateArgs& a) {
     so.flight_density = a.flight_density;
     so.ejection_delay = a.ejection_delay;
     so.angle_scatter = a.angle_scatter;
+    so.angle_tail = a.angle_tail;
     so.burst_amplitude = a.burst_amplitude;
     so.burst_time = a.burst_time;
     so.seed = a.seed;
@@ -176,6 +181,7 @@ void run(const CalibrateArgs& a) {
     fo.min_hop = a.min_hop;
     fo.seed = a.seed;
     fo.block_time = a.block_time;
+    fo.bin_max_error = a.bin_max_error;
     fo.threads = a.threads;
     const calibrate::Calibration c = calibrate::calibrate(m, fo);
     const std::string toml = calibrate::params_toml(c, src.description, a.command);
@@ -217,6 +223,10 @@ void add_synthetic_options(CLI::App* c, CalibrateArgs& a) {
     c->add_option("--angle-scatter", a.angle_scatter,
                   "synthetic: log standard deviation of a hop's cot theta about the law (log-normal, mean 1)")
         ->capture_default_str();
+    c->add_option("--angle-tail", a.angle_tail,
+                  "synthetic: Pareto index of a further factor (mean 1) on the impact crossing's cot theta, the "
+                  "grazing crossings of a DEM's plane (2: crossings at a rate proportional to |vz|; 0 = none)")
+        ->capture_default_str();
     c->add_option("--burst-amplitude", a.burst_amplitude,
                   "synthetic: log standard deviation of the slowly drifting number in flight (transport in "
                   "bursts; 0 = steady)")
@@ -240,6 +250,11 @@ void add_fit_options(CLI::App* c, CalibrateArgs& a) {
          "window, for comparison (biased where windows overlap: validation/calibration_coverage)")
         ->capture_default_str();
     c->add_option("--bins", a.bins, "log bins of the tables")->capture_default_str();
+    c->add_option("--bin-max-error", a.bin_max_error,
+                  "a bin's mean of n_up, eps or cot theta enters the power-law fit and the table only where its "
+                  "relative standard error is at most this and the bin has 20 hops or more; the table's other "
+                  "bins take the fitted law (0 = every mean of 20 hops or more)")
+        ->capture_default_str();
     c->add_option("--block-time", a.block_time,
                   "bootstrap block (sqrt(d/g)): impacts are resampled in blocks of time, since transport "
                   "comes in bursts; 0 = 4 integrated "

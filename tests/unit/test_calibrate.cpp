@@ -280,10 +280,10 @@ TEST(Calibrate, DeclusteringRecoversReplacementAndLagWithoutALinkingRule) {
 }
 
 // Declustered linking is refitted on every bootstrap resample, so the attribution's own
-// uncertainty enters the errors of n_up and eps: at DEM size (10,000 impacts on 500 d) the errors
-// with the attribution held fixed were 0.66-0.75 of the scatter between data sets
-// (validation/calibration_coverage); the refit widens them (here 1.30x for eps_1d, 1.29x for
-// gamma_eps).
+// uncertainty enters the errors of n_up and eps: on the same resampled blocks (P0's replicates
+// identical) every replicate's n_up and eps laws move when the linking is refitted. (At DEM size
+// the refit widens eps_1d's error by a few per cent only; validation/calibration_coverage shows
+// the intervals that result.)
 TEST(Calibrate, BootstrapRefitsTheDeclustering) {
     const TransportLaws laws = io::load_params(test::params_path("earth.toml")).laws();
     calibrate::SyntheticOptions so;
@@ -299,8 +299,14 @@ TEST(Calibrate, BootstrapRefitsTheDeclustering) {
     const calibrate::Calibration refit = calibrate::calibrate(m, fo), held = calibrate::calibrate(fixed, fo);
     EXPECT_EQ(refit.fit.gamma_n, held.fit.gamma_n);
     EXPECT_EQ(refit.stderr_.mu, held.stderr_.mu);
-    EXPECT_GT(refit.stderr_.eps_1d, 1.15 * held.stderr_.eps_1d);
-    EXPECT_GT(refit.stderr_.gamma_eps, 1.15 * held.stderr_.gamma_eps);
+    ASSERT_EQ(refit.replicates.size(), held.replicates.size());
+    int moved = 0;
+    for (std::size_t r = 0; r < refit.replicates.size(); ++r) {
+        EXPECT_EQ(refit.replicates[r].mu, held.replicates[r].mu);
+        moved += refit.replicates[r].eps_1d != held.replicates[r].eps_1d &&
+                 refit.replicates[r].gamma_n != held.replicates[r].gamma_n;
+    }
+    EXPECT_GE(moved, static_cast<int>(refit.replicates.size()) - 1);
 }
 
 // Events in clusters of K = 50 spread uniformly over w = 10 sqrt(d/g), clusters at Poisson times

@@ -24,6 +24,22 @@ struct FitOptions {
     // rate, at most a twentieth of the record (at least 20 blocks).
     double block_time = 0;
     int threads = 1;  // bootstrap resamples in parallel; the result does not depend on it
+    // A bin's mean of n_up, eps or cot theta enters the fits, and stays in the table, only where its
+    // relative standard error is at most this (and the bin has min_count hops); the table's other
+    // bins take the fitted law. One grazing crossing (cot theta = vx/|vz| of order 1e3) can otherwise
+    // set a tail bin and, through it, the law and the dispersion relation. 0 keeps every mean.
+    double bin_max_error = 0.25;
+};
+
+// Table bins per column that hold the fitted law instead of the measured mean.
+struct FittedBins {
+    std::size_t P0 = 0, n_up = 0, eps = 0, cot_theta = 0;
+    void add(const FittedBins& o) {
+        P0 += o.P0;
+        n_up += o.n_up;
+        eps += o.eps;
+        cot_theta += o.cot_theta;
+    }
 };
 
 // Integrated autocorrelation time (sqrt(d/g)) of the rate of events at times t (any order) over
@@ -47,6 +63,9 @@ struct Calibration {
     // Bins left out of the table: mean cot theta <= 0 (the shortest hops of a bed-load regime can
     // end moving upwind), which the laws cannot take; the power-law fits use those hops.
     std::size_t omitted_bins = 0, omitted_hops = 0;
+    FittedBins fitted_bins;  // of the bins in table
+    double bin_max_error = 0;  // FitOptions::bin_max_error used
+    int table_min_count = 0;     // FitOptions::min_count used
 };
 
 Calibration calibrate(const Measurement& m, const FitOptions& options);
