@@ -78,7 +78,7 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
     }
     const int B = o.bins;
     const BinnedImpacts bins(impacts, lo, hi, B);
-    auto fit_power = [&](const std::vector<RatioSums>& sums, double& prefactor, double& exponent) {
+    auto fit_power = [&](const std::vector<RatioSums>& sums, const char* what, double& prefactor, double& exponent) {
         std::vector<double> centre, mean, count;
         for (int b = 0; b < B; ++b) {
             centre.push_back(std::exp(std::log(lo) + (b + 0.5) * std::log(hi / lo) / B));
@@ -88,14 +88,14 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
             const bool measured = o.bin_max_error <= 0 || sums[b].standard_error() <= o.bin_max_error * std::abs(mean.back());
             count.push_back(measured ? sums[b].w : 0.0);
         }
-        const MeanLaw law = fit_mean_law(centre, mean, count, o.min_count);
+        const MeanLaw law = fit_mean_law(centre, mean, count, o.min_count, what);
         prefactor = law.prefactor;
         exponent = law.exponent;
     };
     double n_up_1d;
-    fit_power(bins.n_up, n_up_1d, out.gamma_n);
-    fit_power(bins.lag, out.eps_1d, out.gamma_eps);
-    fit_power(bins.cot, out.cot_theta_1d, out.gamma_theta);
+    fit_power(bins.n_up, "n_up (ejecta per impact)", n_up_1d, out.gamma_n);
+    fit_power(bins.lag, "eps (lags)", out.eps_1d, out.gamma_eps);
+    fit_power(bins.cot, "cot theta", out.cot_theta_1d, out.gamma_theta);
     if (extras) *extras = {bins.linked / std::max(bins.counted, 1.0), n_up_1d};
 }
 

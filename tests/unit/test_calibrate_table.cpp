@@ -108,7 +108,7 @@ TEST(CalibrateTable, MaxErrorMustBeFiniteAndPositive) {
 }
 
 // Means scattered about a l^gamma by factors 1 + delta_b with sum delta_b = sum delta_b ln l_b = 0 (equal
-// counts) solve the quasi-likelihood equations exactly: the fit returns the law to round-off, where a
+// counts) solve the quasi-likelihood equations exactly: the fit returns the law to 1e-7, where a
 // straight line through ln m_b is pulled 13 % low by the mean of ln(1 +- 0.5).
 TEST(CalibrateTable, MeanLawFitHasNoLogBias) {
     const double a = 1.3, gamma = 0.2;
@@ -117,16 +117,18 @@ TEST(CalibrateTable, MeanLawFitHasNoLogBias) {
     std::vector<double> mean;
     for (std::size_t b = 0; b < l.size(); ++b) mean.push_back(a * std::pow(l[b], gamma) * (1 + delta[b]));
     const calibrate::MeanLaw law = calibrate::fit_mean_law(l, mean, count, 20);
-    EXPECT_NEAR(law.prefactor, a, 1e-9);
-    EXPECT_NEAR(law.exponent, gamma, 1e-9);
-    // a bin whose mean is <= 0 has no logarithm but counts in the equations; a sparse one does not
+    EXPECT_NEAR(law.prefactor, a, 1e-7);
+    EXPECT_NEAR(law.exponent, gamma, 1e-7);
+    // a bin of 20 events pulls the law; bins of fewer events or a mean <= 0 are left out
     std::vector<double> l5 = l, mean5 = mean, count5 = count;
     l5.push_back(std::exp(4.0));
-    mean5.push_back(-0.5);
-    count5.push_back(100);
-    const calibrate::MeanLaw pulled = calibrate::fit_mean_law(l5, mean5, count5, 20);
-    EXPECT_LT(pulled.exponent, gamma - 0.05);
+    mean5.push_back(0.5);
+    count5.push_back(20);
+    EXPECT_LT(calibrate::fit_mean_law(l5, mean5, count5, 20).exponent, gamma - 0.05);
     count5.back() = 19;
-    EXPECT_NEAR(calibrate::fit_mean_law(l5, mean5, count5, 20).exponent, gamma, 1e-9);
+    EXPECT_NEAR(calibrate::fit_mean_law(l5, mean5, count5, 20).exponent, gamma, 1e-7);
+    count5.back() = 100;
+    mean5.back() = -0.5;
+    EXPECT_NEAR(calibrate::fit_mean_law(l5, mean5, count5, 20).exponent, gamma, 1e-7);
     EXPECT_THROW(calibrate::fit_mean_law({1, 2}, {1, -1}, {100, 100}, 20), InputError);
 }

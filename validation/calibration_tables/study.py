@@ -30,7 +30,7 @@ work = os.path.join(out_dir, "cache")
 os.makedirs(work, exist_ok=True)
 version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
 COLS = ("P0", "n_up", "eps", "cot_theta")
-BOUNDS = (0, 0.1, 0.25, 0.5)  # --bin-max-error; 0.25 is calibrate's default
+BOUNDS = (0, 0.25, 0.5, 1)  # --bin-max-error; 0.5 is calibrate's default
 
 
 def fits_on(table, p):
@@ -98,10 +98,12 @@ for planet in ("earth", "venus", "titan"):
     if not os.path.exists(events):
         subprocess.run(["gunzip", "-k", events + ".gz"], check=True)
     raw, p = calibrated(os.path.join(work, f"{planet}-raw.toml"), ["--events", events], 0)
-    rule, _ = calibrated(os.path.join(work, f"{planet}-rule.toml"), ["--events", events], 0.25)
+    rule, _ = calibrated(os.path.join(work, f"{planet}-rule.toml"), ["--events", events], 0.5)
+    strict, _ = calibrated(os.path.join(work, f"{planet}-strict.toml"), ["--events", events], 0.25)
     dem[planet] = (raw, rule, p)
     lines.append(f"== {planet} ({int(sum(raw['count']))} hops of at least 0.1 d)")
-    variants = [("raw tables (--bin-max-error 0)", raw), ("tables with the rule (0.25, the default)", rule)]
+    variants = [("raw tables (--bin-max-error 0)", raw), ("tables with the rule (0.5, the default)", rule),
+                ("tables with --bin-max-error 0.25", strict)]
     for name, base in (("raw", raw), ("rule", rule)):
         fit = fits_on(base, p)
         variants += [(f"{name}: fit for {c}", {**base, c: fit[c]}) for c in COLS]
@@ -131,7 +133,7 @@ for planet in dem:
             with open(part, "w") as f:
                 f.writelines(header)
                 f.writelines(r for r, t in zip(rows, times) if q * end / 4 <= t < (q + 1) * end / 4 or (q == 3 and t == end))
-        calibrated(part + ".toml", ["--events", part], 0.25)
+        calibrated(part + ".toml", ["--events", part], 0.5)
         for laws in got:
             s = summary(part + ".toml", laws)
             got[laws].append(s[0] if s else float("nan"))
@@ -158,9 +160,9 @@ with open(os.path.join(out_dir, "synthetic.csv.tmp"), "w") as csv:
             for e in BOUNDS:
                 table, p = calibrated(os.path.join(work, f"synthetic-{planet}-{seed}-e{e:g}.toml"), source, e)
                 rows.setdefault(f"tables e={e:g}", []).append(dispersion_of(f"s-{planet}-{seed}-e{e:g}", p, table))
-                if e == 0.25:
-                    rows.setdefault("tables e=0.25 h=0.3", []).append(dispersion_of(f"s-{planet}-{seed}-h", p, smooth(table, 0.3)))
-            rows["fits"].append(summary(os.path.join(work, f"synthetic-{planet}-{seed}-e0.25.toml"), "power-law"))
+                if e == 0.5:
+                    rows.setdefault("tables e=0.5 h=0.3", []).append(dispersion_of(f"s-{planet}-{seed}-h", p, smooth(table, 0.3)))
+            rows["fits"].append(summary(os.path.join(work, f"synthetic-{planet}-{seed}-e0.5.toml"), "power-law"))
         t = truth[planet]
         lines += ["", f"(2) {sets} synthetic calibrations of params/{planet}.toml at DEM size (calibrate --synthetic's defaults: 10,000 impacts "
                   "on 500 d, bursts, 1 sqrt(d/g) ejection delays, grazing crossings)",

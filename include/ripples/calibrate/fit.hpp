@@ -28,7 +28,7 @@ struct FitOptions {
     // relative standard error is at most this (and the bin has min_count hops); the table's other
     // bins take the fitted law. One grazing crossing (cot theta = vx/|vz| of order 1e3) can otherwise
     // set a tail bin and, through it, the law and the dispersion relation. 0 keeps every mean.
-    double bin_max_error = 0.25;
+    double bin_max_error = 0.5;
 };
 
 // Table bins per column that hold the fitted law instead of the measured mean.
