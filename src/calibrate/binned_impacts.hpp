@@ -17,6 +17,11 @@ inline int log_bin(double l, double lo, double hi, int B) {
     return std::min(B - 1, static_cast<int>(B * std::log(l / lo) / std::log(hi / lo * (1 + 1e-12))));
 }
 
+// A mean measured to a relative standard error of at most max_error (FitOptions::bin_max_error; 0 = any).
+inline bool measured_to(double mean, double standard_error, double max_error) {
+    return std::isfinite(mean) && (max_error <= 0 || standard_error <= max_error * std::abs(mean));
+}
+
 // One bin's ratio mean sum(s_i) / sum(w_i) over its impacts, with the sums for its variance.
 struct RatioSums {
     double s = 0, w = 0, ss = 0, sw = 0, ww = 0;
@@ -34,6 +39,7 @@ struct RatioSums {
         const double m = mean();
         return std::sqrt(std::max(0.0, ss - 2 * m * sw + m * m * ww)) / w;
     }
+    bool measured_to(double max_error) const { return w > 0 && detail::measured_to(mean(), standard_error(), max_error); }
 };
 
 struct BinnedImpacts {

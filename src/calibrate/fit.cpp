@@ -83,10 +83,9 @@ void fit_once(const std::vector<const Impact*>& impacts, double l_min, const Fit
         for (int b = 0; b < B; ++b) {
             centre.push_back(std::exp(std::log(lo) + (b + 0.5) * std::log(hi / lo) / B));
             mean.push_back(sums[b].w > 0 ? sums[b].mean() : NAN);
-            // the bins the table keeps (table.hpp): a bin whose mean is not measured to
-            // bin_max_error would set the law it is then given
-            const bool measured = o.bin_max_error <= 0 || sums[b].standard_error() <= o.bin_max_error * std::abs(mean.back());
-            count.push_back(measured ? sums[b].w : 0.0);
+            // the table's precision rule (table.hpp): a bin whose mean is not measured to bin_max_error
+            // would set the law it is then given
+            count.push_back(sums[b].measured_to(o.bin_max_error) ? sums[b].w : 0.0);
         }
         const MeanLaw law = fit_mean_law(centre, mean, count, o.min_count, what);
         prefactor = law.prefactor;

@@ -21,7 +21,7 @@ struct Chooser {
     bool enough_hops;
     std::size_t* fitted;
     double operator()(double mean, double standard_error, double law) const {
-        const bool measured = enough_hops && std::isfinite(mean) && (max_error <= 0 || standard_error <= max_error * std::abs(mean));
+        const bool measured = enough_hops && measured_to(mean, standard_error, max_error);
         if (measured) return mean;
         ++*fitted;
         return law;
