@@ -3,6 +3,7 @@
 #include "binned_impacts.hpp"
 #include "ripples/math/power_moment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ripples::calibrate::detail {
@@ -44,9 +45,9 @@ void tabulate(const std::vector<const Impact*>& all, double l_min, const FitOpti
         const double a = l_min * std::pow(hi / l_min, double(b) / B), z = l_min * std::pow(hi / l_min, double(b + 1) / B),
                      l = std::sqrt(a * z);
         const bool enough = bins.hops[b] >= o.min_count;
-        const double P0 = Chooser{o.bin_max_error, enough, &fitted.P0}(
-            bins.weighted_hops[b] / (bins.weight_total * (z - a)),
-            bins.weighted_hops[b] / (bins.weight_total * (z - a)) / std::sqrt(bins.hops[b]), fitted_P0(f, a, z));
+        const double density = bins.weighted_hops[b] / (bins.weight_total * (z - a));  // Poisson error: 1/sqrt(hops)
+        const double P0 =
+            Chooser{o.bin_max_error, enough, &fitted.P0}(density, density / std::sqrt(bins.hops[b]), fitted_P0(f, a, z));
         const double n_up = Chooser{o.bin_max_error, enough, &fitted.n_up}(
             bins.n_up[b].mean(), bins.n_up[b].standard_error(), n_up_1d * std::pow(l, f.gamma_n));
         const double eps = Chooser{o.bin_max_error, enough, &fitted.eps}(
