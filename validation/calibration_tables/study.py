@@ -143,6 +143,49 @@ for planet in dem:
         lines.append(f"{planet:6} {laws:9}: quarters {' '.join(f'{x:5.0f}' for x in a)}   sd {np.nanstd(a, ddof=1):4.0f}  "
                      f"whole record {whole[laws][0]:5.0f} +- {np.nanstd(a, ddof=1) / 2:3.0f}")
 
+# (1c) two properties of the DEM's events behind the rule: the tail of a crossing's cot theta, and what
+# follows the impacts of short hops
+def hops_of(events):
+    """(t, x_down, l, grain, cot) of each complete hop of at least 0.1 d, and the lift-offs (t, x, grain)."""
+    length = float(next(l for l in open(events) if l.startswith("# command")).split("--length ")[1].split()[0])
+    rows = sorted((float(r[1]), int(r[0]), float(r[2]), float(r[4]), float(r[5]), int(r[6]))
+                  for r in (l.split(",") for l in open(events) if l[0].isdigit()))
+    up, hops, lifts = {}, [], []
+    for t, g, x, vx, vz, d in rows:
+        if d == 1:
+            up[g] = x
+            lifts.append((t, x, g))
+        elif g in up:
+            l = (x - up.pop(g)) % length
+            if l >= 0.1:
+                hops.append((t, x, l, g, vx / abs(vz)))
+    return length, np.array(hops), np.array(lifts)
+
+
+lines += ["", "(1c) the DEM's crossings: the fraction of hops whose cot theta exceeds C times its bin's median (bins of a quarter decade",
+          "     in l), and for short hops the lift-offs within 40 d in the 2 sqrt(d/g) after the impact against the 2 before (other grains)"]
+for planet in dem:
+    length, hops, lifts = hops_of(os.path.join(root, "validation", "dem_calibration", planet, "events.csv"))
+    b = np.floor(4 * np.log10(hops[:, 2] / 0.1)).astype(int)
+    ratio = np.empty(len(hops))
+    for k in np.unique(b):
+        ratio[b == k] = hops[b == k, 4] / np.median(hops[b == k, 4])
+    tail = " ".join(f"C = {c:g}: {np.mean(ratio > c):.4f}" for c in (3, 10, 30, 100))
+    counts = []
+    for lo, hi in ((0.1, 0.5), (0.5, 3), (3, 30)):
+        sel = hops[(hops[:, 2] >= lo) & (hops[:, 2] < hi)]
+        after = before = 0
+        for t, x, _, g, _ in sel:
+            for t0, t1 in ((t, t + 2), (t - 2, t)):
+                a, z = np.searchsorted(lifts[:, 0], [t0, t1])
+                near = (np.abs((lifts[a:z, 1] - x + length / 2) % length - length / 2) <= 40) & (lifts[a:z, 2] != g)
+                if t0 == t:
+                    after += near.sum()
+                else:
+                    before += near.sum()
+        counts.append(f"{lo:g}-{hi:g} d: {after / len(sel):.2f} after, {before / len(sel):.2f} before")
+    lines.append(f"{planet:6} cot theta tail: {tail}; lift-offs per impact: " + "; ".join(counts))
+
 # (2) synthetic calibrations of DEM size
 sets = int(os.environ.get("SETS", "20"))
 truth = {}
