@@ -94,7 +94,7 @@ std::string params_toml(const Calibration& c, const std::string& source, const s
       << number(c.rate_correlation_time) << ").\n"
       << (c.omitted_bins ? "# " + std::to_string(c.omitted_bins) + " bin(s) with mean cot theta <= 0 (" +
                                std::to_string(c.omitted_hops) +
-                               " hops) are left out of [table]; the fits use every hop.\n"
+                               " hops) are left out of [table] and of the cot theta fit; P0's fit uses every hop.\n"
                          : std::string())
       << fitted_bins_comment(c) << "\n"
       << "[transport]\nmu = " << number(f.mu) << "\nalpha = " << number(f.alpha)

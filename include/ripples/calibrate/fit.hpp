@@ -61,7 +61,7 @@ struct Calibration {
     std::size_t blocks = 0;            // blocks of the record resampled
     double rate_correlation_time = 0;  // integrated autocorrelation time of the impact rate, sqrt(d/g)
     // Bins left out of the table: mean cot theta <= 0 (the shortest hops of a bed-load regime can
-    // end moving upwind), which the laws cannot take; the power-law fits use those hops.
+    // end moving upwind), which the laws cannot take; P0's fit uses those hops.
     std::size_t omitted_bins = 0, omitted_hops = 0;
     FittedBins fitted_bins;  // of the bins in table
     double bin_max_error = 0;  // FitOptions::bin_max_error used
