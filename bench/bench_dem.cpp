@@ -10,17 +10,18 @@
 //                             (validation/dem_resting); columns = 1 keeps
 //                             make_bed's memory order (columns along x), 0 re-sorts the same
 //                             grains into rows (the order before columns: the baseline);
-//                             portable = 1 runs the portable loops instead of the AVX-512
-//                             time step (the same bits; the baseline for it)
+//                             isa: the build of the time step's passes, 0 the widest vector
+//                             build the CPU runs (AVX-512 or AVX2), 1 the portable loops (the
+//                             same bits; the baseline for it), 2 the AVX2 build
 //   Transport/threads/sleep   Earth saltation on a 300 d bed after a 50 sqrt(d/g) spin-up (wind
 //                             started at the full u*), every grain integrated (sleep = 0, the
 //                             default of `ripples dem`), with the resting rule (sleep = 1), with
 //                             resting grains only deeper than 3 d (sleep = 2), and with them
 //                             not woken by contacts (sleep = 3), or deeper than 2 d (sleep = 4);
-//                             portable as above
+//                             isa as above
 //   SlabTransport/threads     the same transport in the quasi-3-D slab (--geometry slab: every
 //                             grain integrated, portable loops); compare per particle-step with
-//                             Transport/threads/0/portable:1 of the same run (more grains per d
+//                             Transport/threads/0/isa:1 of the same run (more grains per d
 //                             of bed: about 9 against 7)
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/dem/simulation.hpp"
@@ -37,6 +38,8 @@ using namespace ripples::dem;
 namespace {
 
 constexpr double kBedLength = 1600;  // with 8 d of bed: about 11,000 grains
+
+void use_isa(long isa) { Simulation::request_step_isa(isa == 1 ? "portable" : isa == 2 ? "avx2" : "avx512"); }
 
 SimulationConfig earth(double length) {
     SimulationConfig c;
@@ -113,7 +116,7 @@ void SettledBed(benchmark::State& state) {
     if (state.range(1) >= 2) c.sleep.sleep_depth = state.range(1) == 4 ? 2 : 3;
     if (state.range(1) == 3) c.sleep.wake_depth = 3;
     Grains g = state.range(2) == 0 ? in_rows(settled_bed()) : settled_bed();
-    Simulation::use_portable_contacts(state.range(3) != 0);
+    use_isa(state.range(3));
     Simulation sim(c, g);
     sim.run(2000);
     const double rest = c.sleep.sleep_depth > 0 ? 2.0 : 5.0;  // the grains that may rest come to rest
@@ -121,7 +124,7 @@ void SettledBed(benchmark::State& state) {
         while (sim.time() < rest && sim.awake() > g.size() / 100) sim.run(1000);
     const int steps = 200;
     for (auto _ : state) sim.run(steps);
-    Simulation::use_portable_contacts(false);
+    use_isa(0);
     state.counters["particle_steps_per_second"] =
         benchmark::Counter(static_cast<double>(g.size()) * steps * static_cast<double>(state.iterations()),
                            benchmark::Counter::kIsRate);
@@ -133,10 +136,11 @@ BENCHMARK(SettledBed)
     ->Args({1, 0, 0, 0})
     ->Args({2, 0, 0, 0})
     ->Args({1, 0, 1, 1})
+    ->Args({1, 0, 1, 2})
     ->Args({1, 2, 1, 1})
     ->Args({1, 4, 1, 0})
     ->Args({2, 4, 1, 0})
-    ->ArgNames({"threads", "sleep", "columns", "portable"})
+    ->ArgNames({"threads", "sleep", "columns", "isa"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3);
@@ -170,7 +174,7 @@ void Transport(benchmark::State& state) {
     c.sleep.sleep_depth = sleep_depth;
     c.sleep.wake_depth = wake_depth;
     c.threads = static_cast<int>(state.range(0));
-    Simulation::use_portable_contacts(state.range(2) != 0);
+    use_isa(state.range(2));
     Simulation sim(c);
     sim.restore(spun_up[mode]);
     const int steps = 2000;
@@ -179,7 +183,7 @@ void Transport(benchmark::State& state) {
         sim.run(steps);
         awake += static_cast<double>(sim.awake());
     }
-    Simulation::use_portable_contacts(false);
+    use_isa(0);
     state.counters["particle_steps_per_second"] = benchmark::Counter(
         static_cast<double>(sim.grains().size()) * steps * static_cast<double>(state.iterations()),
         benchmark::Counter::kIsRate);
@@ -188,9 +192,10 @@ void Transport(benchmark::State& state) {
 BENCHMARK(Transport)
     ->ArgsProduct({{1, 2}, {0, 1, 2, 3}, {0}})
     ->Args({1, 0, 1})
+    ->Args({1, 0, 2})
     ->Args({1, 4, 0})
     ->Args({2, 4, 0})
-    ->ArgNames({"threads", "sleep", "portable"})
+    ->ArgNames({"threads", "sleep", "isa"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5);

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libgsl-dev libeigen3-dev libfftw3-dev libcli11-dev libtomlplusplus-dev libnetcdf-dev nlohmann-json3-dev
+  libgsl-dev libeigen3-dev libfftw3-dev libcli11-dev libtomlplusplus-dev libnetcdf-dev nlohmann-json3-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-scipy python3-netcdf4
 )

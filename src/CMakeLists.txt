@@ -65,17 +65,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
   set_source_files_properties(splash/automaton_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
   set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
 endif()
-# The DEM's time step for AVX-512 likewise (src/dem/step_kernel_avx512.cpp; F, VL, BW, DQ as
-# every AVX-512 CPU since Skylake-SP has), in native builds too: the compiler does not write
-# these passes from the portable loops. GCC 12 warns falsely about the undefined vectors inside
-# its own AVX-512 intrinsics' headers.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_sources(ripples PRIVATE dem/step_kernel_avx512.cpp)
-  set_source_files_properties(dem/step_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")
-  set_source_files_properties(dem/forces.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX512_CONTACTS)
-endif()
-target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)
+# The DEM's time step for SIMD vectors (src/dem/step_kernel_simd.cpp, Highway: AVX-512 and AVX2
+# builds of one source, chosen at run time) without FMA contraction, so that it rounds like the
+# portable loops; GCC 12 warns falsely about the undefined vectors inside its own AVX-512
+# intrinsics' headers.
+find_package(hwy 1.0 REQUIRED)
+target_sources(ripples PRIVATE dem/step_kernel_simd.cpp)
+set_source_files_properties(dem/step_kernel_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
+target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE hwy::hwy tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 
 add_executable(ripples_cli

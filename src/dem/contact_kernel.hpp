@@ -2,8 +2,8 @@
 // entries of its neighbour list (contact_law.hpp), summed in list order, and what the run records
 // of them (fixed and resting partners' share, wake bits, stress planes); contacts_slab for the
 // quasi-3-D slab (portable only). Plane contacts have two builds, the same bits:
-// contacts_portable here, and grain_contacts in step_kernel_avx512.cpp, which evaluates eight
-// list entries at once with the scalar operations in their order and sums them in list order.
+// contacts_portable here, and the vector pass of step_kernel_simd.cpp, which evaluates a vector of
+// list entries at once with the same operations in their order and sums them in list order.
 // Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
 #pragma once
 
@@ -167,9 +167,11 @@ struct SlabGrain {
 
 }  // namespace
 
-// Where the build has it (x86-64, not RIPPLES_NATIVE) and the CPU runs it; RIPPLES_DEM_ISA=portable
-// in the environment or use_portable(true) asks for the portable loop (tests compare the two).
-bool avx512_enabled();
-void use_portable(bool portable);
+// The build of the time step's passes in use: the widest vector build (step_kernel_simd.cpp) the
+// CPU runs, at most the one asked for (RIPPLES_DEM_ISA=portable, avx2 or avx512 in the
+// environment, or request_isa; tests compare them), else the portable loops.
+enum class Isa;
+Isa step_isa();
+void request_isa(Isa widest);
 
 }  // namespace ripples::dem::kernel

@@ -3,9 +3,10 @@
 // rebuilt when some awake grain has moved more than skin/2 since its list was made; then the
 // integration. Each grain sums its own contacts (no Newton's-third-law sharing between grains),
 // so the loops run in parallel without races and the sums' order does not depend on the threads.
-// Both passes are written twice, the same bits: the portable loops here (one grain's contacts in
-// contact_kernel.hpp) and, where the CPU has AVX-512, step_kernel_avx512.cpp over blocks of eight
-// grain ids (the few tests that need the surface Z(x) finish here).
+// Both passes have two builds, the same bits: the portable loops here (one grain's contacts in
+// contact_kernel.hpp) and, where the CPU has AVX-512 or AVX2, step_kernel_simd.cpp over blocks of
+// eight grain ids (the few tests that need the surface Z(x) finish here); the laws in both are
+// laws_generic.inc's.
 // Each contact is evaluated from both sides so that no pass has to scatter into a partner's
 // sums (bench/RESULTS.md has the figures of the alternatives).
 #include "contact_kernel.hpp"
@@ -25,40 +26,47 @@ namespace ripples::dem {
 
 namespace kernel {
 namespace {
-std::atomic<bool> portable_requested{[] {
+Isa isa_from_environment() {
     const char* isa = std::getenv("RIPPLES_DEM_ISA");
-    return isa != nullptr && std::strcmp(isa, "portable") == 0;
-}()};
+    if (isa == nullptr) return Isa::avx512;
+    if (std::strcmp(isa, "portable") == 0) return Isa::portable;
+    if (std::strcmp(isa, "avx2") == 0) return Isa::avx2;
+    return Isa::avx512;
+}
+std::atomic<Isa> requested_isa{isa_from_environment()};
 // Blocks per parallel work item: at most 32, and four items per thread at least (small beds).
 long chunk_size(long blocks, int threads) {
     return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L);
 }
 }  // namespace
 
-void use_portable(bool portable) { portable_requested = portable; }
+void request_isa(Isa widest) { requested_isa = widest; }
 
-bool avx512_enabled() {
-#ifdef RIPPLES_HAVE_AVX512_CONTACTS
-    static const bool cpu = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-    return cpu && !portable_requested;
-#else
-    return false;
-#endif
+Isa step_isa() {
+    static const Isa cpu = widest_simd_isa();
+    return std::min(cpu, requested_isa.load());
 }
-
-#ifndef RIPPLES_HAVE_AVX512_CONTACTS
-double forces_avx512(const ForcePass&, const AwakeBlock*, long, double) {
-    throw std::logic_error("dem: no AVX-512 kernel in this build");
-}
-IntegrateResult integrate_avx512(const IntegratePass&, const AwakeBlock*, long, int*) {
-    throw std::logic_error("dem: no AVX-512 kernel in this build");
-}
-#endif
 }  // namespace kernel
 
-bool Simulation::contacts_use_avx512() { return kernel::avx512_enabled(); }
-void Simulation::use_portable_contacts(bool portable) { kernel::use_portable(portable); }
+const char* Simulation::step_isa() {
+    switch (kernel::step_isa()) {
+        case kernel::Isa::avx512:
+            return "avx512";
+        case kernel::Isa::avx2:
+            return "avx2";
+        case kernel::Isa::portable:
+            break;
+    }
+    return "portable";
+}
+bool Simulation::request_step_isa(const std::string& widest) {
+    if (widest != "portable" && widest != "avx2" && widest != "avx512") return false;
+    kernel::request_isa(widest == "portable" ? kernel::Isa::portable
+                        : widest == "avx2"   ? kernel::Isa::avx2
+                                             : kernel::Isa::avx512);
+    return step_isa() == widest;
+}
+void Simulation::use_portable_contacts(bool portable) { request_step_isa(portable ? "portable" : "avx512"); }
 
 void Simulation::remake_blocks() {
     resting_.blocks.clear();
@@ -200,13 +208,13 @@ void Simulation::compute_forces() {
     // not evaluated and carry nothing).
     const StressPlaneBand band = stress_plane_band();
     const kernel::ContactInputs in = contact_inputs(band);
-    if (kernel::avx512_enabled())
-        forces_avx512(in, band);
+    if (kernel::step_isa() != kernel::Isa::portable)
+        forces_simd(in, band);
     else
         forces_portable(in, band);
 }
 
-void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+void Simulation::forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     if (resting_.blocks_stale) remake_blocks();
     if (lists_.entries_stale) lay_out_lists();
     kernel::ForcePass p{};
@@ -242,13 +250,14 @@ void Simulation::forces_avx512(const kernel::ContactInputs& in, const StressPlan
                chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;
     double overlap = max_overlap_;
+    const kernel::Isa isa = kernel::step_isa();
 // clang-format off
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (resting_.awake.size() > 512)
     // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         overlap =
-            kernel::forces_avx512(p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), overlap);
+            kernel::forces_simd(isa, p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), overlap);
     }
     max_overlap_ = overlap;
 }
@@ -339,11 +348,11 @@ Simulation::StepBounds Simulation::step_bounds() const {
                                                                       long& bad) {
     const double dt = b.dt;
     if (!std::isfinite(fy_[i] + torque_x_[i] + torque_z_[i])) bad = static_cast<long>(i);
-    const double vy = g_.vy[i] + fy_[i] / g_.mass[i] * dt;
+    const double vy = kicked(g_.vy[i], fy_[i], g_.mass[i], dt);
     g_.vy[i] = vy;
-    g_.spin_x[i] += torque_x_[i] / g_.inertia[i] * dt;
-    g_.spin_z[i] += torque_z_[i] / g_.inertia[i] * dt;
-    double y = g_.y[i] + vy * dt;
+    g_.spin_x[i] = kicked(g_.spin_x[i], torque_x_[i], g_.inertia[i], dt);
+    g_.spin_z[i] = kicked(g_.spin_z[i], torque_z_[i], g_.inertia[i], dt);
+    double y = drifted(g_.y[i], vy, dt);
     y -= kSlabWidth * std::floor(y / kSlabWidth);
     if (!(y < kSlabWidth)) y = 0;  // floor of a tiny negative y rounds up to the period
     g_.y[i] = y;
@@ -390,12 +399,12 @@ Simulation::StepBounds Simulation::step_bounds() const {
         bad = static_cast<long>(i);
     old_x_[i] = x0;
     old_z_[i] = z0;
-    const double vx = g_.vx[i] + fx_[i] / g_.mass[i] * dt, vz = g_.vz[i] + fz_[i] / g_.mass[i] * dt;
-    const double w = g_.spin[i] + torque_[i] / g_.inertia[i] * dt;
+    const double vx = kicked(g_.vx[i], fx_[i], g_.mass[i], dt), vz = kicked(g_.vz[i], fz_[i], g_.mass[i], dt);
+    const double w = kicked(g_.spin[i], torque_[i], g_.inertia[i], dt);
     g_.vx[i] = vx;
     g_.vz[i] = vz;
     g_.spin[i] = w;
-    double x = x0 + vx * dt;
+    double x = drifted(x0, vx, dt);
     if (!(std::abs(vx) + std::abs(vz) < 0.25 * L / dt)) bad = static_cast<long>(i);
     if (x >= L) {
         x -= L;
@@ -405,7 +414,7 @@ Simulation::StepBounds Simulation::step_bounds() const {
         x += L;
         --g_.image[i];
     }
-    const double z = z0 + vz * dt;
+    const double z = drifted(z0, vz, dt);
     g_.x[i] = x;
     g_.z[i] = z;
     double dx = x - lists_.ref_x[i];
@@ -423,8 +432,8 @@ void Simulation::integrate() {
     const StepBounds b = step_bounds();
     double moved = 0;
     long bad = -1;
-    if (kernel::avx512_enabled() && !slab_) {
-        integrate_avx512(b, moved, bad);
+    if (kernel::step_isa() != kernel::Isa::portable && !slab_) {
+        integrate_simd(b, moved, bad);
     } else {
         const auto n_awake = static_cast<long>(resting_.awake.size());
 // clang-format off
@@ -445,7 +454,7 @@ void Simulation::integrate() {
     }
 }
 
-void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad) {
+void Simulation::integrate_simd(const StepBounds& b, double& moved, long& bad) {
     if (resting_.blocks_stale) remake_blocks();
     kernel::IntegratePass p{};
     p.x = g_.x.data();
@@ -486,14 +495,15 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     const long chunks = (blocks + chunk - 1) / chunk;
     double m = moved;
     long worst = bad;
+    const kernel::Isa isa = kernel::step_isa();
 // clang-format off
 #pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : m, worst) if (resting_.awake.size() > 512)
     // clang-format on
     for (long c = 0; c < chunks; ++c) {
         const long b0 = c * chunk;
         int* pending = resting_.pending.data() + b0 * 8;
-        const kernel::IntegrateResult r =
-            kernel::integrate_avx512(p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), pending);
+        const kernel::IntegrateResult r = kernel::integrate_simd(isa, p, resting_.blocks.data() + b0,
+                                                                 std::min(chunk, blocks - b0), pending);
         m = std::max(m, r.moved);
         worst = std::max(worst, r.bad);
         for (int n = 0; n < r.pending; ++n) finish_pending(static_cast<std::size_t>(pending[n]), b);
@@ -502,7 +512,7 @@ void Simulation::integrate_avx512(const StepBounds& b, double& moved, long& bad)
     bad = worst;
 }
 
-// The tests the AVX-512 pass leaves to the portable code: they need the surface Z(x).
+// The tests the vector pass leaves to the portable code: they need the surface Z(x).
 void Simulation::finish_pending(std::size_t i, const StepBounds& b) {
     std::uint8_t f = flags_[i];
     const double x = g_.x[i], z = g_.z[i];

@@ -1,5 +1,5 @@
-// The time step's two passes over the awake grains (forces.cpp) built for AVX-512
-// (step_kernel_avx512.cpp): eight consecutive grain ids at a time, the awake ones of them
+// The time step's two passes over the awake grains (forces.cpp) built for SIMD vectors
+// (step_kernel_simd.cpp): eight consecutive grain ids at a time, the awake ones of them
 // masked in, each operation of the portable loops applied lane by lane in the same order (no
 // FMA), so the same bits. The grains' drag and gravity, the integration and the tests it makes
 // run across the eight grains; each grain's contacts run over its list as in contact_kernel.hpp.
@@ -40,7 +40,7 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
 };
 
 // What integrate() found for a grain this step (Simulation::flags_, one byte per grain), for the
-// serial bookkeeping pass; the two pending flags are left by the AVX-512 pass for its portable
+// serial bookkeeping pass; the two pending flags are left by the vector pass for its portable
 // caller to finish (the tests that need the surface Z(x)).
 enum class StepFlag : std::uint8_t {
     crossed = 1,            // crossed the plane crossing_height above the local surface
@@ -77,9 +77,13 @@ struct IntegrateResult {
     int pending = 0;   // grains written to the pending array
 };
 
+// The vector builds of the passes (step_kernel_simd.cpp), widest first; portable: the loops of forces.cpp.
+enum class Isa { portable, avx2, avx512 };
+Isa widest_simd_isa();  // the widest this build has and the CPU runs
 // Over blocks [0, count): returns the largest overlap (starting from `overlap`).
-double forces_avx512(const ForcePass& p, const AwakeBlock* blocks, long count, double overlap);
+double forces_simd(Isa isa, const ForcePass& p, const AwakeBlock* blocks, long count, double overlap);
 // Over blocks [0, count); pending: room for 8 count grain ids.
-IntegrateResult integrate_avx512(const IntegratePass& p, const AwakeBlock* blocks, long count, int* pending);
+IntegrateResult integrate_simd(Isa isa, const IntegratePass& p, const AwakeBlock* blocks, long count,
+                               int* pending);
 
 }  // namespace ripples::dem::kernel

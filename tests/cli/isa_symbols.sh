@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The objects built for a wider instruction set than the baseline (the automaton's stage for AVX2,
-# the DEM's time step for AVX-512) must define nothing but their own strong functions, which
+# the DEM's time step for AVX2 and AVX-512) must define nothing but their own strong functions, which
 # run only where the CPU has that set: a weak (inline or template) function compiled there could be
 # the copy the linker keeps for the portable code, and crash on a CPU without it.
 bin=$1; src=$2
@@ -17,5 +17,6 @@ defines_only() {  # object-file regex-of-the-sorted-';'-joined-definitions
   expect_exit 0 "$2" -- echo "$defined"
 }
 defines_only 'automaton_stage_avx2\.cpp\.o' '^ripples::splash::Automaton::land_near_avx2\(double const\*, double const\*, double const\*, double\*, bool\*, unsigned long\) const;ripples::splash::Automaton::land_window_avx2\(double const\*, double const\*, double const\*, double\*, int const\*, unsigned long\) const;ripples::splash::Automaton::stage_avx2\(unsigned long\);$'
-defines_only 'step_kernel_avx512\.cpp\.o' '^ripples::dem::kernel::forces_avx512\(ripples::dem::kernel::ForcePass const&, ripples::dem::AwakeBlock const\*, long, double\);ripples::dem::kernel::integrate_avx512\(ripples::dem::kernel::IntegratePass const&, ripples::dem::AwakeBlock const\*, long, int\*\);$'
+# the time step's vector builds: each target's passes in its own namespace, and the dispatch
+defines_only 'step_kernel_simd\.cpp\.o' '^(ripples::dem::kernel::(N_[A-Z0-9_]+::(ForcesSimd|IntegrateSimd)|forces_simd|integrate_simd|widest_simd_isa)\([^;]*\);)+$'
 finish

@@ -35,7 +35,8 @@ double overlap(const Grains& g) {
 TEST(DemContact, BinaryCollisionRestitution) {
     for (bool portable : {true, false})
         for (double e : {0.9, 0.5}) {
-            Simulation::use_portable_contacts(portable);  // both force passes (AVX-512 where the CPU has it)
+            Simulation::use_portable_contacts(
+                portable);  // both force passes (the vector build where the CPU has one)
             SimulationConfig c = quiet_config();
             c.contact.restitution = e;
             Grains g;
@@ -316,21 +317,26 @@ TEST_F(DemTransport, SameResultWhateverTheThreadsAndAfterRestore) {
     EXPECT_EQ(one.grains().x, two.grains().x);
 }
 
-// The AVX-512 passes of the time step against the portable loops: the whole state after
-// transport, and the crossing events, bit for bit, with resting grains (wake bits), the fixed
-// bottom and stress planes in play.
-TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
-    if (!Simulation::contacts_use_avx512()) GTEST_SKIP() << "no AVX-512 time step on this CPU or build";
+// The vector passes of the time step (AVX2 and AVX-512, as the CPU has them) against the portable
+// loops: the whole state after transport, and the crossing events, bit for bit, with resting
+// grains (wake bits), the fixed bottom and stress planes in play.
+TEST_F(DemTransport, VectorPassesGiveTheSameBits) {
 #ifdef RIPPLES_NATIVE_BUILD
     GTEST_SKIP() << "-march=native: the portable loops may be contracted to FMA";
 #endif
-    auto transport = [](const SimulationConfig& c, const Grains* bed, std::uint64_t settle, bool portable) {
-        Simulation::use_portable_contacts(portable);
+    std::vector<std::string> builds;
+    for (const char* isa : {"avx2", "avx512"})
+        if (Simulation::request_step_isa(isa)) builds.push_back(isa);
+    Simulation::request_step_isa("avx512");
+    if (builds.empty()) GTEST_SKIP() << "no vector time step on this CPU or build";
+    auto transport = [](const SimulationConfig& c, const Grains* bed, std::uint64_t settle,
+                        const std::string& isa) {
+        EXPECT_TRUE(Simulation::request_step_isa(isa));
         Simulation sim = bed ? Simulation(c, *bed) : Simulation(c);
         sim.run(settle);
         sim.begin_transport();
         sim.run(8000);
-        Simulation::use_portable_contacts(false);
+        Simulation::request_step_isa("avx512");
         EXPECT_GT(sim.budget().fixed + sim.budget().resting, 0.0);  // contacts with fixed or resting grains
         std::vector<char> state = sim.save();
         for (const auto& e : sim.crossings()) {  // the crossing test is left to the portable code
@@ -343,11 +349,8 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
         EXPECT_GT(sim.crossings().size(), 0u);
         return std::pair{state, sim.budget().resting};
     };
-    {  // a fresh bed, one thread, the resting rule's bookkeeping on (nothing comes to rest this soon)
-        const auto portable = transport(config(1), nullptr, 1500, true),
-                   avx512 = transport(config(1), nullptr, 1500, false);
-        EXPECT_TRUE(portable.first == avx512.first);
-    }
+    // A fresh bed, one thread, the resting rule's bookkeeping on (nothing comes to rest this soon).
+    const auto fresh = transport(config(1), nullptr, 1500, "portable");
     // A bed settled at rest, two threads, only grains 2 d down resting (the depth test is left to
     // the portable code too) and quick to fall asleep again: contacts with resting grains.
     SimulationConfig quiet = config(1);
@@ -359,10 +362,12 @@ TEST_F(DemTransport, Avx512ContactsGiveTheSameBits) {
     SimulationConfig c = config(2);
     c.sleep.sleep_depth = 2;
     c.sleep.sleep_time = 0.05;
-    const auto portable = transport(c, &settle.grains(), 0, true),
-               avx512 = transport(c, &settle.grains(), 0, false);
-    EXPECT_GT(portable.second, 0.0);
-    EXPECT_TRUE(portable.first == avx512.first);
+    const auto settled = transport(c, &settle.grains(), 0, "portable");
+    EXPECT_GT(settled.second, 0.0);
+    for (const std::string& isa : builds) {
+        EXPECT_TRUE(fresh.first == transport(config(1), nullptr, 1500, isa).first) << isa;
+        EXPECT_TRUE(settled.first == transport(c, &settle.grains(), 0, isa).first) << isa;
+    }
 }
 
 // LAMMPS-style regression: the contact law against tests/reference/dem_contact_force.py.

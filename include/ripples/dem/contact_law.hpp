@@ -7,6 +7,7 @@
 #pragma once
 
 #include "ripples/dem/conditions.hpp"
+#include "ripples/dem/laws.hpp"
 
 #include <cmath>
 
@@ -39,14 +40,12 @@ struct PairForce {
     double fx, fz, torque_arm_force;  // torque on i = -r_i * torque_arm_force
     double normal;                    // F_n, for the wake rule
 };
+
 inline PairForce contact_force(double nx, double nz, double delta, double vrx, double vrz, double spin_i,
                                double spin_j, double k, double gamma, double mu) {
-    const double spring_dashpot = k * delta - gamma * (vrx * nx + vrz * nz);
-    const double fn = spring_dashpot > 0 ? spring_dashpot : 0.0;
-    const double vt = -vrx * nz + vrz * nx - spin_i - spin_j;
-    const double viscous = gamma * std::fabs(vt), coulomb = mu * fn;
-    const double ft = -std::copysign(viscous < coulomb ? viscous : coulomb, vt);
-    return {fn * nx - ft * nz, fn * nz + ft * nx, ft, fn};
+    const PairForceOf<double> f =
+        contact_force_of<ScalarMath>(nx, nz, delta, vrx, vrz, spin_i, spin_j, k, gamma, mu);
+    return {f.fx, f.fz, f.torque_arm_force, f.normal};
 }
 
 // The same law between spheres in 3-D (the slab). n = (x_i - x_j)/|x_i - x_j| (3-vector), v_r =

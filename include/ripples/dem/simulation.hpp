@@ -25,6 +25,7 @@
 #include "ripples/dem/wind.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ripples::dem {
@@ -58,7 +59,7 @@ struct SleepRule {
 inline constexpr std::size_t kMaxStressPlanes = 16;
 
 // Grains first .. first + 7 (first a multiple of 8) and which of them are awake (bit n: grain
-// first + n): the unit the AVX-512 passes of the time step work on (src/dem/step_kernel.hpp).
+// first + n): the unit the vector passes of the time step work on (src/dem/step_kernel.hpp).
 struct AwakeBlock {
     std::int32_t first;
     std::uint32_t awake;
@@ -115,7 +116,7 @@ struct MomentumBudget {
 };
 
 // The Verlet lists: per grain its partners within the skin, each entry with the pair's dashpot,
-// the positions the lists were built at; and the awake blocks' lists end to end for the AVX-512
+// the positions the lists were built at; and the awake blocks' lists end to end for the vector
 // force pass, remade when a list or the blocks change.
 struct NeighbourLists {
     std::vector<int> partner, count;
@@ -130,7 +131,7 @@ struct NeighbourLists {
 };
 
 // Which grains are integrated (SleepRule): the awake ones, in blocks of eight ids remade when they
-// change; the grains the AVX-512 integration leaves to the portable tests; this step's wakings.
+// change; the grains the vector integration leaves to the portable tests; this step's wakings.
 struct RestingState {
     std::vector<int> awake;
     std::vector<AwakeBlock> blocks;
@@ -198,11 +199,13 @@ public:
     std::vector<double> plane_momentum() const;
     std::vector<double> plane_contact_momentum() const;  // the contacts' part of it
 
-    // The time step's passes built for AVX-512, used where the CPU has it (the same bits as the
-    // portable loops; RIPPLES_DEM_ISA=portable or use_portable_contacts(true) asks for those).
-    static bool contacts_use_avx512();
-    static constexpr int kListCapacity = 24;  // neighbour list entries per grain (a multiple of 8)
-    static void use_portable_contacts(bool portable);
+    // The build of the time step's passes in use: "avx512" or "avx2" (vector builds, the same bits
+    // as the portable loops) where the CPU has it, else "portable". RIPPLES_DEM_ISA (portable, avx2,
+    // avx512) or request_step_isa caps it; request_step_isa returns whether the cap is now in use.
+    static const char* step_isa();
+    static bool request_step_isa(const std::string& widest);
+    static void use_portable_contacts(bool portable);  // request_step_isa("portable" or "avx512")
+    static constexpr int kListCapacity = 24;           // neighbour list entries per grain (a multiple of 8)
 
     std::vector<char> save() const;  // the complete state, for checkpoints
     void restore(const std::vector<char>& state);
@@ -222,14 +225,14 @@ private:
     void compute_forces_slab();  // slab.cpp
     double grain_forces_slab(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
                              double overlap);
-    void forces_avx512(const kernel::ContactInputs& in, const StressPlaneBand& band);
+    void forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band);
     void forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band);
     double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
                         double overlap);
     struct StepBounds;
     StepBounds step_bounds() const;
     void integrate();
-    void integrate_avx512(const StepBounds& b, double& moved, long& bad);
+    void integrate_simd(const StepBounds& b, double& moved, long& bad);
     void finish_pending(std::size_t i, const StepBounds& b);
     void integrate_grain(std::size_t i, const StepBounds& b, double& moved, long& bad);
     double integrate_cross_wind(std::size_t i, const StepBounds& b, long& bad);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "ripples/dem/conditions.hpp"
+#include "ripples/dem/laws.hpp"
 
 #include <cmath>
 #include <string>
@@ -91,8 +92,7 @@ inline DragConstants drag_constants(double rho_f, double nu, double diameter) {
     return {0.125 * 3.14159265358979323846 * rho_f * diameter * diameter, std::sqrt(24.0 * nu / diameter)};
 }
 inline double drag_from_constants(DragConstants c, double relative_speed) {
-    const double a = std::sqrt(0.5 * relative_speed) + c.root;
-    return c.area * a * a;
+    return drag_of<ScalarMath>(c.area, c.root, relative_speed);
 }
 inline double drag_coefficient(double rho_f, double nu, double diameter, double relative_speed) {
     // C_d |u - v| = (sqrt(C_inf |u - v|) + sqrt(24 nu / D))^2

@@ -1,0 +1,649 @@
+// step_kernel.hpp's two passes with Highway vectors, compiled for AVX-512 and AVX2 and chosen at
+// run time (forces.cpp): a block of eight grain ids is one vector of doubles on AVX-512 and two on
+// AVX2. The laws are laws_generic.inc's templates instantiated for the target's vectors, so each
+// build applies the portable loops' operations in their order (-ffp-contract=off: no FMA) and gives
+// their bits. A grain's touching contacts are evaluated a vector of list entries at a time and
+// summed one by one in list order. What needs the surface Z(x) is left to the portable caller.
+// Both targets use fault-free masked loads and stores (a block may end past the last grain).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "dem/step_kernel_simd.cpp"
+#ifndef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SSE4 | HWY_AVX3_DL)
+#endif
+#include <hwy/foreach_target.h>  // re-includes this file once per target
+#include <hwy/highway.h>
+
+#include "step_kernel.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+HWY_BEFORE_NAMESPACE();
+namespace ripples::dem::kernel::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<double>;
+using DI = hn::RebindToSigned<D>;     // 64-bit lanes: gather indices
+using DI32 = hn::Rebind<int32_t, D>;  // grain ids, list positions, wind cells
+using DU8 = hn::Rebind<uint8_t, D>;
+using DF = hn::Rebind<float, D>;  // the calm times
+using V = hn::Vec<D>;
+using VI = hn::Vec<DI>;
+using Mask = hn::Mask<D>;
+constexpr int kLanes = static_cast<int>(HWY_LANES(double));
+constexpr int kParts = 8 / kLanes;  // vectors per block of eight grains
+
+// The arithmetic of laws_generic.inc for this target's vectors of doubles.
+struct VectorMath {
+    using V = hn::Vec<D>;
+    HWY_INLINE static V zero() { return hn::Zero(D()); }
+    HWY_INLINE static V set(double c) { return hn::Set(D(), c); }
+    HWY_INLINE static V max(V a, V b) { return hn::Max(a, b); }
+    HWY_INLINE static V min(V a, V b) { return hn::Min(a, b); }
+    HWY_INLINE static V abs(V a) { return hn::Abs(a); }
+    HWY_INLINE static V neg(V a) { return hn::Neg(a); }
+    HWY_INLINE static V copysign(V magnitude, V sign) { return hn::CopySign(magnitude, sign); }
+    HWY_INLINE static V sqrt(V a) { return hn::Sqrt(a); }
+};
+#include "ripples/dem/laws_generic.inc"
+
+// The lanes of awake bits m (one bit per grain of the block) for part `part` of the block.
+HWY_INLINE Mask part_mask(unsigned m, int part) {
+    const uint8_t bits = static_cast<uint8_t>((m >> (part * kLanes)) & ((1u << kLanes) - 1u));
+    return hn::LoadMaskBits(D(), &bits);
+}
+HWY_INLINE unsigned mask_bits(Mask m) {
+    uint8_t bits[8] = {};
+    hn::StoreMaskBits(D(), m, bits);
+    return bits[0];
+}
+
+// The awake lanes of one part of a block. A part of all-awake lanes lies inside the arrays and is
+// read and written whole; any other through fault-free masked loads and stores (a block may end
+// past the last grain), which are slow on some CPUs.
+struct Part {
+    Mask m;
+    bool full;
+    unsigned bits;  // of m
+};
+HWY_INLINE Part block_part(unsigned awake, int part) {
+    const unsigned lanes = (1u << kLanes) - 1u, bits = (awake >> (part * kLanes)) & lanes;
+    return {part_mask(awake, part), bits == lanes, bits};
+}
+template <class DT>
+HWY_INLINE hn::Vec<DT> load(DT dt, const Part& q, const hn::TFromD<DT>* from) {
+    const hn::Mask<DT> m = hn::LoadMaskBits(dt, reinterpret_cast<const uint8_t*>(&q.bits));
+    if (HWY_TARGET == HWY_AVX3) return hn::MaskedLoad(m, dt, from);  // as fast as a whole load
+    return q.full ? hn::LoadU(dt, from) : hn::MaskedLoad(m, dt, from);
+}
+template <class DT>
+HWY_INLINE void store(DT dt, const Part& q, hn::Vec<DT> v, hn::TFromD<DT>* to) {
+    const hn::Mask<DT> m = hn::LoadMaskBits(dt, reinterpret_cast<const uint8_t*>(&q.bits));
+    if (HWY_TARGET != HWY_AVX3 && q.full)
+        hn::StoreU(v, dt, to);
+    else
+        hn::BlendedStore(v, m, dt, to);
+}
+HWY_INLINE V load(const Part& q, const double* from) {
+    if (HWY_TARGET == HWY_AVX3) return hn::MaskedLoad(q.m, D(), from);
+    return q.full ? hn::LoadU(D(), from) : hn::MaskedLoad(q.m, D(), from);
+}
+HWY_INLINE void store(const Part& q, V v, double* to) {
+    if (HWY_TARGET != HWY_AVX3 && q.full)
+        hn::StoreU(v, D(), to);
+    else
+        hn::BlendedStore(v, q.m, D(), to);
+}
+// The lanes of v under m moved to the front (in order) and stored at `to`, with don't-care lanes
+// after them; returns their count. AVX-512 has the instruction (its register form: the memory form
+// is slow on some CPUs); elsewhere a permutation from a table of every mask's lane order.
+template <class T>
+struct CompressLanes {
+    T lane[1 << kLanes][kLanes];
+};
+template <class T>
+constexpr CompressLanes<T> compress_lanes() {
+    CompressLanes<T> t{};
+    for (int bits = 0; bits < (1 << kLanes); ++bits) {
+        int n = 0;
+        for (int lane = 0; lane < kLanes; ++lane)
+            if (bits >> lane & 1) t.lane[bits][n++] = static_cast<T>(lane);
+        for (int lane = 0; lane < kLanes; ++lane)
+            if (!(bits >> lane & 1)) t.lane[bits][n++] = static_cast<T>(lane);
+    }
+    return t;
+}
+#if HWY_TARGET != HWY_AVX3
+constexpr CompressLanes<int64_t> kOrder64 = compress_lanes<int64_t>();
+constexpr CompressLanes<int32_t> kOrder32 = compress_lanes<int32_t>();
+#endif
+template <class DT>
+HWY_INLINE int pack(DT dt, hn::Vec<DT> v, Mask m, hn::TFromD<DT>* to) {
+    using T = hn::TFromD<DT>;
+    static_assert(sizeof(T) == 8 || sizeof(T) == 4);
+#if HWY_TARGET == HWY_AVX3
+    if constexpr (sizeof(T) == 8) {
+        const V packed{_mm512_maskz_compress_pd(m.raw, hn::BitCast(D(), v).raw)};
+        hn::StoreU(hn::BitCast(dt, packed), dt, to);
+    } else {
+        hn::StoreU(hn::Vec<DT>{_mm256_maskz_compress_epi32(m.raw, v.raw)}, dt, to);
+    }
+    return __builtin_popcount(m.raw);
+#else
+    const unsigned bits = mask_bits(m);
+    if constexpr (sizeof(T) == 8)
+        hn::StoreU(hn::TableLookupLanes(v, hn::SetTableIndices(dt, kOrder64.lane[bits])), dt, to);
+    else
+        hn::StoreU(hn::TableLookupLanes(v, hn::SetTableIndices(dt, kOrder32.lane[bits])), dt, to);
+    return __builtin_popcount(bits);
+#endif
+}
+HWY_INLINE VI index_mask(Mask m, VI v) { return hn::IfThenElseZero(hn::RebindMask(DI(), m), v); }
+
+// dx into (-L/2, L/2] as the scalar `if (dx > half) dx -= L; else if (dx < -half) dx += L;`.
+HWY_INLINE V wrap(V dx, V L, V half) {
+    const Mask down = hn::Gt(dx, half), up = hn::AndNot(down, hn::Lt(dx, hn::Neg(half)));
+    return hn::IfThenElse(down, hn::Sub(dx, L), hn::IfThenElse(up, hn::Add(dx, L), dx));
+}
+
+// A block's grain values, lane by lane, and the lookup of entry owners' values in them.
+#if HWY_TARGET == HWY_AVX3
+using BlockLanes = V;  // the block's eight lanes: one register
+HWY_INLINE void set_lanes(BlockLanes& to, int, V v) { to = v; }
+HWY_INLINE V by_owner(const BlockLanes& block, VI owner) {
+    return hn::TableLookupLanes(block, hn::IndicesFromVec(D(), owner));
+}
+#else
+struct BlockLanes {
+    HWY_ALIGN double v[8];
+};
+HWY_INLINE void set_lanes(BlockLanes& to, int o, V v) { hn::Store(v, D(), to.v + o); }
+HWY_INLINE V by_owner(const BlockLanes& block, VI owner) { return hn::GatherIndex(D(), block.v, owner); }
+#endif
+struct BlockGrains {
+    BlockLanes x, z, vx, vz, spin, r;  // spin = r w
+};
+
+// base[j] in the lanes of valid, 0 elsewhere (AVX-512 gathers only those lanes).
+HWY_INLINE V gather(Mask valid, hn::Vec<DI32> j, const double* base) {
+#if HWY_TARGET == HWY_AVX3
+    return V{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), valid.raw, j.raw, base, 8)};
+#elif HWY_TARGET == HWY_AVX2
+    return V{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, j.raw, hn::VecFromMask(D(), valid).raw, 8)};
+#else
+    return hn::IfThenElseZero(valid, hn::GatherIndex(D(), base, index_mask(valid, hn::PromoteTo(DI(), j))));
+#endif
+}
+
+// The contacts of the awake grains of one block: their lists laid end to end
+// (Simulation::lay_out_lists), so that a vector of entries of any grains fills the lanes (a list
+// holds about five entries, two or three of them touching). The touching entries are packed in
+// order, their forces computed a vector at a time, then summed grain by grain in list order.
+constexpr int kMaxEntries = 8 * Simulation::kListCapacity + 8;  // eight lists and a vector of slack
+
+struct BlockContacts {  // the touching entries, packed in entry order, and their forces
+    HWY_ALIGN int32_t t_partner[kMaxEntries], t_owner[kMaxEntries], t_position[kMaxEntries];
+    HWY_ALIGN double t_dx[kMaxEntries], t_dz[kMaxEntries], t_d2[kMaxEntries], t_rs[kMaxEntries],
+        t_rj[kMaxEntries], t_gamma[kMaxEntries];
+    HWY_ALIGN double fx[kMaxEntries], fz[kMaxEntries], ft[kMaxEntries], fn[kMaxEntries], overlap[kMaxEntries];
+    HWY_ALIGN double torque_arm[kMaxEntries];  // r_i F_t
+    int touching = 0;
+    double largest_overlap = 0;
+};
+
+HWY_INLINE hn::Vec<DI32> load_entries(const uint8_t* v) { return hn::PromoteTo(DI32(), hn::LoadU(DU8(), v)); }
+
+HWY_INLINE void find_touching(const ForcePass& p, const AwakeBlock& block, const BlockGrains& g,
+                              BlockContacts& c) {
+    const D d;
+    const ContactInputs& in = p.contacts;
+    const int* partner = p.entry_partner + block.entry_begin;
+    const uint8_t* owner = p.entry_owner + block.entry_begin;
+    const uint8_t* position = p.entry_position + block.entry_begin;
+    const double* gamma = p.entry_gamma + block.entry_begin;
+    const V L = hn::Set(d, in.length), half = hn::Set(d, in.half_length), zero = hn::Zero(d);
+    c.touching = 0;
+    for (int base = 0; base < block.entry_count; base += kLanes) {
+        const Mask valid = hn::FirstN(d, static_cast<size_t>(block.entry_count - base));
+        const auto j32 = hn::LoadU(DI32(), partner + base), own32 = load_entries(owner + base);
+        const VI own =
+            hn::And(hn::PromoteTo(DI(), own32), hn::Set(DI(), 7));  // lanes in [0, 8), the slack too
+        const V xj = gather(valid, j32, in.x), zj = gather(valid, j32, in.z),
+                rj = gather(valid, j32, in.radius);
+        const V dx = wrap(hn::Sub(by_owner(g.x, own), xj), L, half);
+        const V dz = hn::Sub(by_owner(g.z, own), zj), rs = hn::Add(by_owner(g.r, own), rj);
+        const V d2 = hn::Add(hn::Mul(dx, dx), hn::Mul(dz, dz));
+        // Touching: !(d2 >= rs^2) && d2 != 0, as the scalar loop's test (true for a NaN d2).
+        const Mask touch = hn::AndNot(hn::Ge(d2, hn::Mul(rs, rs)), hn::AndNot(hn::Eq(d2, zero), valid));
+        if (hn::AllFalse(d, touch)) continue;
+        const int t = c.touching;
+        pack(DI32(), j32, touch, c.t_partner + t);
+        pack(DI32(), own32, touch, c.t_owner + t);
+        pack(DI32(), load_entries(position + base), touch, c.t_position + t);
+        pack(d, dx, touch, c.t_dx + t);
+        pack(d, dz, touch, c.t_dz + t);
+        pack(d, d2, touch, c.t_d2 + t);
+        pack(d, rs, touch, c.t_rs + t);
+        pack(d, rj, touch, c.t_rj + t);
+        c.touching += pack(d, hn::LoadU(d, gamma + base), touch, c.t_gamma + t);
+    }
+}
+
+// contact_force_of for the packed touching entries.
+HWY_INLINE void touching_forces(const ContactInputs& in, const BlockGrains& g, BlockContacts& c) {
+    const D d;
+    const V k = hn::Set(d, in.stiffness), mu = hn::Set(d, in.friction), one = hn::Set(d, 1.0);
+    V largest = hn::Zero(d);
+    for (int t = 0; t < c.touching; t += kLanes) {
+        const Mask valid = hn::FirstN(d, static_cast<size_t>(c.touching - t));
+        const auto j = hn::LoadU(DI32(), c.t_partner + t);
+        const VI own = index_mask(valid, hn::PromoteTo(DI(), hn::LoadU(DI32(), c.t_owner + t)));
+        // Lanes past the last touching entry hold stale values: zeros instead, and d2 = 1.
+        const V dx = hn::IfThenElseZero(valid, hn::Load(d, c.t_dx + t)),
+                dz = hn::IfThenElseZero(valid, hn::Load(d, c.t_dz + t));
+        const V rs = hn::IfThenElseZero(valid, hn::Load(d, c.t_rs + t)),
+                gamma = hn::IfThenElseZero(valid, hn::Load(d, c.t_gamma + t));
+        const V d2 = hn::IfThenElse(valid, hn::Load(d, c.t_d2 + t), one);
+        const V dist = hn::Sqrt(d2), nx = hn::Div(dx, dist), nz = hn::Div(dz, dist),
+                delta = hn::Sub(rs, dist);
+        const V vrx = hn::Sub(by_owner(g.vx, own), gather(valid, j, in.vx)),
+                vrz = hn::Sub(by_owner(g.vz, own), gather(valid, j, in.vz));
+        const V spin_j =
+            hn::Mul(hn::IfThenElseZero(valid, hn::Load(d, c.t_rj + t)), gather(valid, j, in.spin));
+        const PairForceOf<V> f = contact_force_of<VectorMath>(nx, nz, delta, vrx, vrz, by_owner(g.spin, own),
+                                                              spin_j, k, gamma, mu);
+        hn::Store(f.fx, d, c.fx + t);
+        hn::Store(f.fz, d, c.fz + t);
+        hn::Store(f.torque_arm_force, d, c.ft + t);
+        hn::Store(f.normal, d, c.fn + t);
+        hn::Store(delta, d, c.overlap + t);
+        hn::Store(hn::Mul(by_owner(g.r, own), f.torque_arm_force), d, c.torque_arm + t);
+        largest = hn::IfThenElse(valid, hn::Max(delta, largest), largest);
+    }
+    HWY_ALIGN double lanes[kLanes];
+    hn::Store(largest, d, lanes);
+    c.largest_overlap = 0;
+    for (const double o : lanes) c.largest_overlap = o > c.largest_overlap ? o : c.largest_overlap;
+}
+
+// WindColumn::at for a vector of heights: linear to 0 at the wall below the first cell centre,
+// linear between centres, constant above the last.
+HWY_INLINE V wind_at(const ForcePass& p, V z, Mask m) {
+    const D d;
+    const V zero = hn::Zero(d);
+    const V s = hn::Sub(hn::Div(z, hn::Set(d, p.wind_dz)), hn::Set(d, 0.5));
+    const Mask low = hn::And(m, hn::Le(s, zero));
+    const Mask top =
+        hn::AndNot(low, hn::And(m, hn::Ge(s, hn::Set(d, static_cast<double>(p.wind_cells - 1)))));
+    const Mask mid = hn::AndNot(hn::Or(low, top), m);
+    // max(0, u_0 z / (dz/2)) as std::max(0.0, v): the second operand unless the first is greater.
+    const V near_wall =
+        hn::Max(hn::Mul(hn::Set(d, p.wind[0]), hn::Div(z, hn::Set(d, 0.5 * p.wind_dz))), zero);
+    const auto cell = hn::DemoteTo(DI32(), hn::IfThenElseZero(mid, s));  // truncation, as size_t(s)
+    const V w = hn::Sub(s, hn::PromoteTo(d, cell));
+    const V u0 = gather(mid, cell, p.wind), u1 = gather(mid, hn::Add(cell, hn::Set(DI32(), 1)), p.wind);
+    const V u = hn::Add(u0, hn::Mul(w, hn::Sub(u1, u0)));
+    return hn::IfThenElse(top, hn::Set(d, p.wind[p.wind_cells - 1]), hn::IfThenElse(low, near_wall, u));
+}
+
+struct LaneSums {  // each lane's sums, stored together at the end of the block
+    HWY_ALIGN double fx[8], fz[8], torque[8], fixed[8], resting[8];
+    int contacts[8];
+    std::uint32_t wakes[8];
+};
+
+struct BlockStart {  // per lane: gravity and drag, and what the contact sums need of the grain
+    HWY_ALIGN double fx[8], fz[8], z[8], radius[8], wake[8];
+    unsigned fast = 0, near = 0;  // faster than the wake speed; near a stress plane
+};
+
+// DragConstants {area, root} of the part's grains; 0 in lanes not awake.
+HWY_INLINE void drag_constants(const Part& q, const DragConstants* at, V& area, V& root) {
+    const D d;
+    const double* constants = reinterpret_cast<const double*>(at);
+    if (q.full) {
+        hn::LoadInterleaved2(d, constants, area, root);
+        return;
+    }
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2
+    // Each vector of constants holds half the part's grains: a grain's bit spread to its two lanes.
+    constexpr unsigned half = kLanes / 2;
+    const auto spread = [](unsigned grains) {
+        unsigned lanes = 0;
+        for (unsigned g = 0; g < half; ++g) lanes |= (grains >> g & 1u) * (3u << (2 * g));
+        return static_cast<uint8_t>(lanes);
+    };
+    const uint8_t lo = spread(q.bits & ((1u << half) - 1u)), hi = spread(q.bits >> half);
+    const V a = hn::MaskedLoad(hn::LoadMaskBits(d, &lo), d, constants),
+            b = hn::MaskedLoad(hn::LoadMaskBits(d, &hi), d, constants + kLanes);
+    area = hn::ConcatEven(d, b, a);
+    root = hn::ConcatOdd(d, b, a);
+#else
+    const VI lane = index_mask(q.m, hn::Add(hn::Iota(DI(), 0), hn::Iota(DI(), 0)));
+    area = hn::GatherIndex(d, constants, lane);
+    root = hn::GatherIndex(d, constants, hn::Add(lane, hn::Set(DI(), 1)));
+#endif
+}
+
+// The block's grains (BlockGrains), and their gravity and drag; without wind the fluid is at rest.
+HWY_INLINE void block_start(const ForcePass& p, int first, unsigned awake, BlockGrains& g, BlockStart& s) {
+    const D d;
+    const ContactInputs& in = p.contacts;
+    const V zero = hn::Zero(d);
+    s.fast = s.near = 0;
+    for (int part = 0; part < kParts; ++part) {
+        const int o = part * kLanes, at = first + o;
+        const Part q = block_part(awake, part);
+        const Mask m = q.m;
+        if (hn::AllFalse(d, m)) {
+            for (BlockLanes* lanes : {&g.x, &g.z, &g.vx, &g.vz, &g.spin, &g.r}) set_lanes(*lanes, o, zero);
+            continue;
+        }
+        const V x = load(q, in.x + at), z = load(q, in.z + at);
+        const V vx = load(q, in.vx + at), vz = load(q, in.vz + at);
+        const V r = load(q, in.radius + at), mass = load(q, p.mass + at);
+        set_lanes(g.x, o, x);
+        set_lanes(g.z, o, z);
+        set_lanes(g.vx, o, vx);
+        set_lanes(g.vz, o, vz);
+        set_lanes(g.spin, o, hn::Mul(r, load(q, in.spin + at)));
+        set_lanes(g.r, o, r);
+        V area, root;
+        drag_constants(q, p.drag + at, area, root);
+        const V rx = hn::Sub(p.wind ? wind_at(p, hn::Sub(z, load(q, p.wind_shift + at)), m) : zero, vx);
+        const V rz = hn::Neg(vz);
+        const V cd = drag_of<VectorMath>(area, root, hn::Sqrt(hn::Add(hn::Mul(rx, rx), hn::Mul(rz, rz))));
+        const V drag_x = hn::Mul(cd, rx);
+        hn::Store(hn::Add(zero, drag_x), d, s.fx + o);
+        hn::Store(hn::Add(hn::Mul(hn::Neg(mass), hn::Set(d, p.gravity)), hn::Mul(cd, rz)), d, s.fz + o);
+        store(q, hn::Add(load(q, p.drag_sum + at), drag_x), p.drag_sum + at);
+        const V speed2 = hn::Add(hn::Mul(vx, vx), hn::Mul(vz, vz));
+        s.fast |= mask_bits(hn::And(m, hn::Gt(speed2, hn::Set(d, p.wake_speed2)))) << o;
+        if (in.planes)
+            s.near |= mask_bits(hn::And(
+                          m, hn::And(hn::Gt(z, hn::Set(d, p.planes_lo)), hn::Lt(z, hn::Set(d, p.planes_hi)))))
+                      << o;
+        hn::Store(z, d, s.z + o);
+        hn::Store(r, d, s.radius + o);
+        hn::Store(hn::Mul(hn::Set(d, p.wake_force), mass), d, s.wake + o);
+    }
+}
+
+// A lane near a stress plane: add_contact over its touching entries, with the planes.
+HWY_INLINE int lane_with_planes(const ForcePass& p, const BlockContacts& c, const BlockStart& s, int lane,
+                                int i, int t, LaneSums& sums) {
+    const ContactInputs& in = p.contacts;
+    const auto si = static_cast<std::size_t>(i);
+    const Grain me{s.z[lane], s.radius[lane], s.wake[lane], (s.fast >> lane & 1) != 0, true};
+    ContactSums cs;
+    cs.fx = s.fx[lane];
+    cs.fz = s.fz[lane];
+    double carried[kMaxStressPlanes];
+    for (std::size_t q = 0; q < in.planes; ++q) carried[q] = 0.0;
+    for (; t < c.touching && c.t_owner[t] == lane; ++t)
+        add_contact(in, me, cs, carried, static_cast<int>(c.t_position[t]), static_cast<int>(c.t_partner[t]),
+                    c.fx[t], c.fz[t], c.ft[t], c.fn[t], c.overlap[t]);
+    for (std::size_t q = 0; q < in.planes; ++q) p.plane_contact[si * in.planes + q] += carried[q] * p.dt;
+    sums.fx[lane] = cs.fx;
+    sums.fz[lane] = cs.fz;
+    sums.torque[lane] = cs.torque;
+    sums.fixed[lane] = cs.fixed_x;
+    sums.resting[lane] = cs.resting_x;
+    sums.wakes[lane] = cs.wakes;
+    return t;
+}
+
+// Any other lane: add_contact's sums in its order; the overlap is in c.largest_overlap.
+HWY_INLINE int lane_sums(const ContactInputs& in, const BlockContacts& c, const BlockStart& s, int lane,
+                         int t, LaneSums& sums) {
+    double fx = s.fx[lane], fz = s.fz[lane], torque = 0, fixed = 0, resting = 0;
+    std::uint32_t wakes = 0;
+    const bool fast_i = (s.fast >> lane & 1) != 0;
+    const double wake_i = s.wake[lane];
+    for (; t < c.touching && c.t_owner[t] == lane; ++t) {
+        fx += c.fx[t];
+        fz += c.fz[t];
+        torque -= c.torque_arm[t];
+        const Motion mj = in.motion[c.t_partner[t]];
+        if (mj == Motion::fixed)
+            fixed += c.fx[t];
+        else if (mj == Motion::asleep) {
+            resting += c.fx[t];
+            if (fast_i || c.fn[t] > wake_i) wakes |= 1u << c.t_position[t];
+        }
+    }
+    sums.fx[lane] = fx;
+    sums.fz[lane] = fz;
+    sums.torque[lane] = torque;
+    sums.fixed[lane] = fixed;
+    sums.resting[lane] = resting;
+    sums.wakes[lane] = wakes;
+    return t;
+}
+
+HWY_INLINE void store_sums(const ForcePass& p, int first, unsigned awake, const LaneSums& sums) {
+    const D d;
+    const V dt = hn::Set(d, p.dt);
+    for (int part = 0; part < kParts; ++part) {
+        const int o = part * kLanes, at = first + o;
+        const Part q = block_part(awake, part);
+        store(q, hn::Load(d, sums.fx + o), p.fx + at);
+        store(q, hn::Load(d, sums.fz + o), p.fz + at);
+        store(q, hn::Load(d, sums.torque + o), p.torque + at);
+        store(q, hn::Add(load(q, p.fixed_sum + at), hn::Mul(hn::Load(d, sums.fixed + o), dt)),
+              p.fixed_sum + at);
+        store(q, hn::Add(load(q, p.resting_sum + at), hn::Mul(hn::Load(d, sums.resting + o), dt)),
+              p.resting_sum + at);
+    }
+    const auto lane_out = [&](int lane) {
+        p.contacts_out[first + lane] =
+            static_cast<uint8_t>(sums.contacts[lane] > 255 ? 255 : sums.contacts[lane]);
+        p.wake_mask[first + lane] = sums.wakes[lane];
+    };
+    if (awake == 0xffu)
+        for (int lane = 0; lane < 8; ++lane) lane_out(lane);
+    else
+        for (unsigned bits = awake; bits != 0; bits &= bits - 1) lane_out(__builtin_ctz(bits));
+}
+
+double ForcesSimd(const ForcePass& p, const AwakeBlock* blocks, long count, double overlap) {
+    BlockContacts c;
+    BlockGrains grains;
+    BlockStart start;
+    LaneSums sums{};
+    for (long b = 0; b < count; ++b) {
+        const int first = blocks[b].first;
+        const unsigned awake = blocks[b].awake;
+        block_start(p, first, awake, grains, start);
+        find_touching(p, blocks[b], grains, c);
+        touching_forces(p.contacts, grains, c);
+        int t = 0;  // the packed touching entries, grain by grain (lane order), each grain's in list order
+        for (unsigned bits = awake; bits != 0; bits &= bits - 1) {
+            const int lane = __builtin_ctz(bits), t0 = t;
+            t = (start.near >> lane & 1) ? lane_with_planes(p, c, start, lane, first + lane, t, sums)
+                                         : lane_sums(p.contacts, c, start, lane, t, sums);
+            sums.contacts[lane] = t - t0;
+        }
+        if (c.largest_overlap > overlap) overlap = c.largest_overlap;
+        store_sums(p, first, awake, sums);
+    }
+    return overlap;
+}
+
+struct PartMotion {  // one part of a block's step: before and after, and the lanes that went wrong
+    V x0, z0, x, z, vx, vz, w;
+    Mask bad;
+};
+
+// Symplectic Euler (laws_generic.inc) for the awake lanes m, as Simulation::integrate_grain:
+// velocities, spin, positions wrapped into [0, L) with their periodic images, old positions kept.
+HWY_INLINE PartMotion advance(const IntegratePass& p, int at, const Part& q) {
+    const D d;
+    const Mask m = q.m;
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0), dt = hn::Set(d, p.dt), L = hn::Set(d, p.length);
+    PartMotion s;
+    const V fx = load(q, p.fx + at), fz = load(q, p.fz + at);
+    const V torque = load(q, p.torque + at);
+    s.bad = hn::AndNot(hn::Lt(hn::Abs(hn::Add(hn::Add(fx, fz), torque)),
+                              hn::Set(d, std::numeric_limits<double>::infinity())),
+                       m);
+    s.bad = hn::Or(s.bad, hn::And(m, hn::Gt(hn::Add(hn::Abs(fx), hn::Abs(fz)), hn::Set(d, 1e12))));
+    s.x0 = load(q, p.x + at);
+    s.z0 = load(q, p.z + at);
+    store(q, s.x0, p.old_x + at);
+    store(q, s.z0, p.old_z + at);
+    const V mass = hn::IfThenElse(m, load(q, p.mass + at), one),
+            inertia = hn::IfThenElse(m, load(q, p.inertia + at), one);
+    s.vx = kicked(load(q, p.vx + at), fx, mass, dt);
+    s.vz = kicked(load(q, p.vz + at), fz, mass, dt);
+    s.w = kicked(load(q, p.spin + at), torque, inertia, dt);
+    store(q, s.vx, p.vx + at);
+    store(q, s.vz, p.vz + at);
+    store(q, s.w, p.spin + at);
+    V x = drifted(s.x0, s.vx, dt);
+    s.bad = hn::Or(s.bad,
+                   hn::AndNot(hn::Lt(hn::Add(hn::Abs(s.vx), hn::Abs(s.vz)), hn::Set(d, p.speed_limit)), m));
+    const Mask past_end = hn::And(m, hn::Ge(x, L));
+    x = hn::IfThenElse(past_end, hn::Sub(x, L), x);
+    const Mask before_start = hn::And(m, hn::Lt(x, zero));
+    s.x = hn::IfThenElse(before_start, hn::Add(x, L), x);
+    const unsigned up = mask_bits(past_end), down = mask_bits(before_start);
+    for (unsigned bits = up | down; bits != 0; bits &= bits - 1) {
+        const int lane = __builtin_ctz(bits);
+        p.image[at + lane] += static_cast<int>(up >> lane & 1) - static_cast<int>(down >> lane & 1);
+    }
+    s.z = drifted(s.z0, s.vz, dt);
+    store(q, s.x, p.x + at);
+    store(q, s.z, p.z + at);
+    return s;
+}
+
+// The flags (Simulation::step_flags); the crossing and depth tests that need Z(x) are left
+// pending. Returns the lanes (bits) left to the portable code.
+HWY_INLINE unsigned part_flags(const IntegratePass& p, int at, const Part& q, const PartMotion& s) {
+    const D d;
+    const Mask m = q.m;
+    const Mask rising = hn::Lt(s.z0, s.z);
+    const V low = hn::IfThenElse(rising, s.z0, s.z), high = hn::IfThenElse(rising, s.z, s.z0);
+    const unsigned band = mask_bits(
+        hn::And(m, hn::And(hn::Gt(high, hn::Set(d, p.band_lo)), hn::Lt(low, hn::Set(d, p.band_hi)))));
+    unsigned near_planes = 0, asleep = 0, deep = 0;
+    if (p.planes)
+        near_planes = mask_bits(
+            hn::And(m, hn::And(hn::Gt(high, hn::Set(d, p.plane_lo)), hn::Lt(low, hn::Set(d, p.plane_hi)))));
+    if (p.sleep) {
+        const V rw = hn::Mul(load(q, p.radius + at), s.w);
+        const V speed2 = hn::Add(hn::Add(hn::Mul(s.vx, s.vx), hn::Mul(s.vz, s.vz)), hn::Mul(rw, rw));
+        const unsigned slow = mask_bits(hn::And(m, hn::Lt(speed2, hn::Set(d, p.sleep_speed2))));
+        unsigned touching = 0;  // lanes with a contact
+        if (q.full) {
+            const DI32 di;
+            uint8_t bits[8] = {};
+            hn::StoreMaskBits(di, hn::Gt(hn::PromoteTo(di, hn::LoadU(DU8(), p.contacts + at)), hn::Zero(di)),
+                              bits);
+            touching = bits[0];
+        } else {
+            for (unsigned bits = q.bits; bits != 0; bits &= bits - 1)
+                if (p.contacts[at + __builtin_ctz(bits)] > 0) touching |= bits & -bits;
+        }
+        // The calm time (float) grows by dt in calm lanes and restarts elsewhere.
+        const DF df;
+        const uint8_t calm = static_cast<uint8_t>(slow & touching);
+        const auto calm_lanes = hn::LoadMaskBits(df, &calm);
+        const auto calm_time = hn::IfThenElseZero(
+            calm_lanes, hn::Add(load(df, q, p.calm_time + at), hn::Set(df, static_cast<float>(p.dt))));
+        store(df, q, calm_time, p.calm_time + at);
+        uint8_t ready[8] = {};
+        hn::StoreMaskBits(df, hn::And(calm_lanes, hn::Ge(calm_time, hn::Set(df, p.sleep_time))), ready);
+        if (p.sleep_depth <= 0)
+            asleep = ready[0];
+        else if (ready[0])
+            deep = ready[0] & mask_bits(hn::Lt(s.z, hn::Set(d, p.deep_below)));
+    }
+    const DI32 di;
+    const auto flag = [&](unsigned lanes, StepFlag f) {
+        const uint8_t bits = static_cast<uint8_t>(lanes);
+        return hn::IfThenElseZero(hn::LoadMaskBits(di, &bits), hn::Set(di, bit(f)));
+    };
+    const auto flags =
+        hn::Or(hn::Or(flag(band, StepFlag::pending_crossing), flag(near_planes, StepFlag::near_stress_plane)),
+               hn::Or(flag(asleep, StepFlag::falls_asleep), flag(deep, StepFlag::pending_depth)));
+    store(DU8(), q, hn::DemoteTo(DU8(), flags), p.flags + at);
+    return band | deep;
+}
+
+IntegrateResult IntegrateSimd(const IntegratePass& p, const AwakeBlock* blocks, long count, int* pending) {
+    const D d;
+    const V L = hn::Set(d, p.length), half = hn::Set(d, 0.5 * p.length);
+    IntegrateResult out;
+    V moved = hn::Zero(d);
+    for (long b = 0; b < count; ++b) {
+        const int first = blocks[b].first;
+        unsigned left = 0, bad = 0;
+        for (int part = 0; part < kParts; ++part) {
+            const int o = part * kLanes, at = first + o;
+            const Part q = block_part(blocks[b].awake, part);
+            const Mask m = q.m;
+            if (hn::AllFalse(d, m)) continue;
+            const PartMotion s = advance(p, at, q);
+            const V dx = wrap(hn::Sub(s.x, load(q, p.ref_x + at)), L, half);
+            const V dz = hn::Sub(s.z, load(q, p.ref_z + at));
+            moved = hn::IfThenElse(m, hn::Max(hn::Add(hn::Mul(dx, dx), hn::Mul(dz, dz)), moved), moved);
+            left |= part_flags(p, at, q, s) << o;
+            bad |= mask_bits(s.bad) << o;
+        }
+        for (unsigned bits = left; bits != 0; bits &= bits - 1)
+            pending[out.pending++] = first + __builtin_ctz(bits);
+        if (bad) out.bad = first + 31 - __builtin_clz(bad);
+    }
+    HWY_ALIGN double lanes[kLanes];
+    hn::Store(moved, d, lanes);
+    for (const double d2 : lanes) out.moved = d2 > out.moved ? d2 : out.moved;
+    return out;
+}
+
+}  // namespace ripples::dem::kernel::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace ripples::dem::kernel {
+
+// The widest target compiled here that the CPU runs; none where only the baseline is (the
+// portable loops are then the faster choice).
+Isa widest_simd_isa() {
+    const int64_t cpu = hwy::SupportedTargets();
+#if HWY_TARGETS & HWY_AVX3
+    if (cpu & HWY_AVX3) return Isa::avx512;
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    if (cpu & HWY_AVX2) return Isa::avx2;
+#endif
+    return Isa::portable;
+}
+
+double forces_simd(Isa isa, const ForcePass& p, const AwakeBlock* blocks, long count, double overlap) {
+#if HWY_TARGETS & HWY_AVX3
+    if (isa == Isa::avx512) return N_AVX3::ForcesSimd(p, blocks, count, overlap);
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    if (isa == Isa::avx2) return N_AVX2::ForcesSimd(p, blocks, count, overlap);
+#endif
+    (void)isa, (void)p, (void)blocks, (void)count;
+    return overlap;
+}
+
+IntegrateResult integrate_simd(Isa isa, const IntegratePass& p, const AwakeBlock* blocks, long count,
+                               int* pending) {
+#if HWY_TARGETS & HWY_AVX3
+    if (isa == Isa::avx512) return N_AVX3::IntegrateSimd(p, blocks, count, pending);
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    if (isa == Isa::avx2) return N_AVX2::IntegrateSimd(p, blocks, count, pending);
+#endif
+    (void)isa, (void)p, (void)blocks, (void)count, (void)pending;
+    return {};
+}
+
+}  // namespace ripples::dem::kernel
+#endif
