@@ -117,10 +117,12 @@ def measure(planet):
 
 def automaton(planet, laws, lambdas):
     """One round of 8 antithetic members at a coarser quantum per wavelength (a prediction, not a test),
-    cached under the laws file's content: a recalibration reruns them."""
+    cached under the laws file's content (without the sigma_dem_over_pred line this script writes): a
+    recalibration reruns them."""
     cache = os.path.join(here, "automaton_cache.json")
     auto = json.load(open(cache)) if os.path.exists(cache) else {}
-    digest = hashlib.sha1(open(laws, "rb").read()).hexdigest()[:12]
+    content = "".join(l for l in open(laws) if not l.startswith("sigma_dem_over_pred"))
+    digest = hashlib.sha1(content.encode()).hexdigest()[:12]
     unstable = (ripples("dispersion", "--params", laws, "--summary").get("sigma_max") or 0) > 0
     for lam in lambdas:
         key = f"{planet}/{lam:g}/{digest}"
