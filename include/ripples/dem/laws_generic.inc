@@ -1,6 +1,6 @@
 // The DEM's pointwise laws, written once as templates on the value type: the contact force, the
 // drag coefficient and the symplectic Euler step. M is the arithmetic of one value type V = M::V:
-// + - * / as operators, and M::max, min, abs, neg, copysign, sqrt, zero, set. contact_law.hpp
+// + - * / as operators, and M::max, min, abs, neg, copysign, sqrt, zero, set. laws.hpp
 // instantiates them for double (ScalarMath); the SIMD time step (src/dem/step_kernel_simd.cpp)
 // for each vector target's lanes of doubles, so that every build applies the same operations in
 // the same order and rounds alike (no FMA: -ffp-contract=off where bit-identity is promised).
