@@ -48,52 +48,41 @@ struct VectorMath {
 };
 #include "ripples/dem/laws_generic.inc"
 
-// The lanes of awake bits m (one bit per grain of the block) for part `part` of the block.
-HWY_INLINE Mask part_mask(unsigned m, int part) {
-    const uint8_t bits = static_cast<uint8_t>((m >> (part * kLanes)) & ((1u << kLanes) - 1u));
-    return hn::LoadMaskBits(D(), &bits);
-}
 HWY_INLINE unsigned mask_bits(Mask m) {
     uint8_t bits[8] = {};
     hn::StoreMaskBits(D(), m, bits);
     return bits[0];
 }
 
-// The awake lanes of one part of a block. A part of all-awake lanes lies inside the arrays and is
-// read and written whole; any other through fault-free masked loads and stores (a block may end
-// past the last grain), which are slow on some CPUs.
+// The awake lanes of one part of a block (m, and the same as bits). A part of all-awake lanes lies
+// inside the arrays and is read and written whole; any other through fault-free masked loads and
+// stores (a block may end past the last grain), which are slow on some CPUs but AVX-512's.
 struct Part {
     Mask m;
     bool full;
-    unsigned bits;  // of m
+    uint8_t bits;
 };
 HWY_INLINE Part block_part(unsigned awake, int part) {
     const unsigned lanes = (1u << kLanes) - 1u, bits = (awake >> (part * kLanes)) & lanes;
-    return {part_mask(awake, part), bits == lanes, bits};
+    const uint8_t b = static_cast<uint8_t>(bits);
+    return {hn::LoadMaskBits(D(), &b), bits == lanes, b};
 }
+HWY_INLINE Mask lanes_of(D, const Part& q) { return q.m; }
 template <class DT>
-HWY_INLINE hn::Vec<DT> load(DT dt, const Part& q, const hn::TFromD<DT>* from) {
-    const hn::Mask<DT> m = hn::LoadMaskBits(dt, reinterpret_cast<const uint8_t*>(&q.bits));
-    if (HWY_TARGET == HWY_AVX3) return hn::MaskedLoad(m, dt, from);  // as fast as a whole load
-    return q.full ? hn::LoadU(dt, from) : hn::MaskedLoad(m, dt, from);
+HWY_INLINE hn::Mask<DT> lanes_of(DT dt, const Part& q) {
+    return hn::LoadMaskBits(dt, &q.bits);
 }
-template <class DT>
-HWY_INLINE void store(DT dt, const Part& q, hn::Vec<DT> v, hn::TFromD<DT>* to) {
-    const hn::Mask<DT> m = hn::LoadMaskBits(dt, reinterpret_cast<const uint8_t*>(&q.bits));
-    if (HWY_TARGET != HWY_AVX3 && q.full)
+template <class DT = D>
+HWY_INLINE hn::Vec<DT> load(const Part& q, const hn::TFromD<DT>* from, DT dt = DT()) {
+    if (HWY_TARGET == HWY_AVX3 || !q.full) return hn::MaskedLoad(lanes_of(dt, q), dt, from);
+    return hn::LoadU(dt, from);
+}
+template <class DT = D>
+HWY_INLINE void store(const Part& q, hn::Vec<DT> v, hn::TFromD<DT>* to, DT dt = DT()) {
+    if (HWY_TARGET == HWY_AVX3 || !q.full)
+        hn::BlendedStore(v, lanes_of(dt, q), dt, to);
+    else
         hn::StoreU(v, dt, to);
-    else
-        hn::BlendedStore(v, m, dt, to);
-}
-HWY_INLINE V load(const Part& q, const double* from) {
-    if (HWY_TARGET == HWY_AVX3) return hn::MaskedLoad(q.m, D(), from);
-    return q.full ? hn::LoadU(D(), from) : hn::MaskedLoad(q.m, D(), from);
-}
-HWY_INLINE void store(const Part& q, V v, double* to) {
-    if (HWY_TARGET != HWY_AVX3 && q.full)
-        hn::StoreU(v, D(), to);
-    else
-        hn::BlendedStore(v, q.m, D(), to);
 }
 // The lanes of v under m moved to the front (in order) and stored at `to`, with don't-care lanes
 // after them; returns their count. AVX-512 has the instruction (its register form: the memory form
@@ -552,8 +541,8 @@ HWY_INLINE unsigned part_flags(const IntegratePass& p, int at, const Part& q, co
         const uint8_t calm = static_cast<uint8_t>(slow & touching);
         const auto calm_lanes = hn::LoadMaskBits(df, &calm);
         const auto calm_time = hn::IfThenElseZero(
-            calm_lanes, hn::Add(load(df, q, p.calm_time + at), hn::Set(df, static_cast<float>(p.dt))));
-        store(df, q, calm_time, p.calm_time + at);
+            calm_lanes, hn::Add(load(q, p.calm_time + at, df), hn::Set(df, static_cast<float>(p.dt))));
+        store(q, calm_time, p.calm_time + at, df);
         uint8_t ready[8] = {};
         hn::StoreMaskBits(df, hn::And(calm_lanes, hn::Ge(calm_time, hn::Set(df, p.sleep_time))), ready);
         if (p.sleep_depth <= 0)
@@ -569,7 +558,7 @@ HWY_INLINE unsigned part_flags(const IntegratePass& p, int at, const Part& q, co
     const auto flags =
         hn::Or(hn::Or(flag(band, StepFlag::pending_crossing), flag(near_planes, StepFlag::near_stress_plane)),
                hn::Or(flag(asleep, StepFlag::falls_asleep), flag(deep, StepFlag::pending_depth)));
-    store(DU8(), q, hn::DemoteTo(DU8(), flags), p.flags + at);
+    store(q, hn::DemoteTo(DU8(), flags), p.flags + at, DU8());
     return band | deep;
 }
 
