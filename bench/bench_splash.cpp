@@ -18,8 +18,8 @@ const TransportLaws& earth() {
 }
 
 void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh = 64,
-             bool portable_stage = false) {
-    splash::Automaton::use_portable_stage(portable_stage);
+             const char* stage = "avx512") {
+    splash::Automaton::request_stage_isa(stage);
     splash::Settings s;
     s.length = 2000;
     s.bed_refresh = bed_refresh;
@@ -30,20 +30,22 @@ void impacts(benchmark::State& state, splash::Surface surface, int bed_refresh =
     const std::uint64_t chunk = 1'000'000;
     for (auto _ : state) a.run(chunk);
     state.SetItemsProcessed(state.iterations() * chunk);
-    state.counters["avx2_stage"] = splash::Automaton::stage_uses_avx2();
-    splash::Automaton::use_portable_stage(false);
+    state.SetLabel(splash::Automaton::stage_isa());
+    splash::Automaton::request_stage_isa("avx512");
 }
 void BM_Impacts_Default(benchmark::State& state) { impacts(state, splash::Surface::linear); }
 void BM_Impacts_GenericLanding(benchmark::State& state) { impacts(state, splash::Surface::smoothed); }
 // The strictly sequential automaton (every landing sees the bed of the event before): the baseline
 // of the staged loop.
 void BM_Impacts_Sequential(benchmark::State& state) { impacts(state, splash::Surface::linear, 1); }
-// The stage's portable build where the CPU would take the AVX2 one (same bits): the baseline of
-// the run-time ISA choice.
-void BM_Impacts_PortableStage(benchmark::State& state) { impacts(state, splash::Surface::linear, 64, true); }
+// The stage's portable build and its AVX2 build where the CPU would take a wider one (same bits):
+// the baselines of the run-time ISA choice.
+void BM_Impacts_PortableStage(benchmark::State& state) { impacts(state, splash::Surface::linear, 64, "portable"); }
+void BM_Impacts_Avx2Stage(benchmark::State& state) { impacts(state, splash::Surface::linear, 64, "avx2"); }
 BENCHMARK(BM_Impacts_Default)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_Sequential)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_PortableStage)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Impacts_Avx2Stage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Impacts_GenericLanding)->Unit(benchmark::kMillisecond);
 
 void BM_Ensemble(benchmark::State& state) {

@@ -58,18 +58,21 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(netCDF REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(hwy 1.0 REQUIRED)
 # The automaton's staged loop again for AVX2 (no FMA: it rounds like the baseline), chosen at run
-# time (src/splash/automaton_stage.cpp); not needed when the whole build targets this machine.
+# time (src/splash/automaton_stage.cpp), with its landing search in Highway vectors
+# (src/splash/landing_simd.cpp: AVX-512 and AVX2 builds of one source); not needed when the whole
+# build targets this machine.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
-  target_sources(ripples PRIVATE splash/automaton_stage_avx2.cpp)
+  target_sources(ripples PRIVATE splash/automaton_stage_avx2.cpp splash/landing_simd.cpp)
   set_source_files_properties(splash/automaton_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(splash/landing_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
 endif()
 # The DEM's time step for SIMD vectors (src/dem/step_kernel_simd.cpp, Highway: AVX-512 and AVX2
 # builds of one source, chosen at run time) without FMA contraction, so that it rounds like the
 # portable loops; GCC 12 warns falsely about the undefined vectors inside its own AVX-512
 # intrinsics' headers.
-find_package(hwy 1.0 REQUIRED)
 target_sources(ripples PRIVATE dem/step_kernel_simd.cpp)
 set_source_files_properties(dem/step_kernel_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
 target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE hwy::hwy tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)

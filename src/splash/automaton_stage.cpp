@@ -5,6 +5,9 @@
 // inversion without data-dependent branches for the usual counts. automaton_run.hpp commits them.
 #include "ripples/splash/automaton.hpp"
 
+#include "landing_simd.hpp"
+
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -16,29 +19,48 @@
 namespace ripples::splash {
 
 namespace {
-// RIPPLES_SPLASH_ISA=portable in the environment, or Automaton::use_portable_stage(true), asks for
-// the baseline build of the stage (tests compare the two bit for bit).
-std::atomic<bool> portable_requested{[] {
+using landing::Isa;
+// RIPPLES_SPLASH_ISA=portable|avx2|avx512 in the environment, or Automaton::request_stage_isa,
+// caps the stage (tests compare the builds bit for bit).
+Isa isa_from_environment() {
     const char* isa = std::getenv("RIPPLES_SPLASH_ISA");
-    return isa != nullptr && std::strcmp(isa, "portable") == 0;
-}()};
+    if (isa == nullptr) return Isa::avx512;
+    if (std::strcmp(isa, "portable") == 0) return Isa::portable;
+    if (std::strcmp(isa, "avx2") == 0) return Isa::avx2;
+    return Isa::avx512;
+}
+std::atomic<Isa> requested_isa{isa_from_environment()};
 }  // namespace
 
-void Automaton::use_portable_stage(bool portable) { portable_requested = portable; }
-
-// The AVX2 build of the stage where the CPU has it (bench/RESULTS.md).
-bool Automaton::stage_uses_avx2() {
+Isa landing::in_use() {
 #ifdef RIPPLES_HAVE_AVX2_STAGE
-    static const bool cpu = __builtin_cpu_supports("avx2");
-    return cpu && !portable_requested;
+    static const Isa cpu = widest_simd_isa();
+    return std::min(cpu, requested_isa.load());
 #else
-    return false;
+    return Isa::portable;
 #endif
+}
+
+const char* Automaton::stage_isa() {
+    switch (landing::in_use()) {
+        case Isa::avx512:
+            return "avx512";
+        case Isa::avx2:
+            return "avx2";
+        case Isa::portable:
+            break;
+    }
+    return "portable";
+}
+
+bool Automaton::request_stage_isa(const std::string& widest) {
+    requested_isa = widest == "portable" ? Isa::portable : widest == "avx2" ? Isa::avx2 : Isa::avx512;
+    return stage_isa() == widest;
 }
 
 void Automaton::stage(std::size_t n) {
 #ifdef RIPPLES_HAVE_AVX2_STAGE
-    if (stage_uses_avx2()) return stage_avx2(n);
+    if (landing::in_use() != Isa::portable) return stage_avx2(n);
 #endif
     stage_portable(n);
 }

@@ -1,6 +1,6 @@
 // The body of Automaton::stage, compiled twice: for the portable x86-64 baseline
-// (automaton_stage.cpp) and for AVX2 without FMA (automaton_stage_avx2.cpp), which rounds every
-// operation alike, so both give the same bits. Define RIPPLES_STAGE_NAME and
+// (automaton_stage.cpp) and for AVX2 without FMA (automaton_stage_avx2.cpp, with the vector landing
+// search of landing_simd.hpp), which rounds every operation alike, so both give the same bits. Define RIPPLES_STAGE_NAME and
 // RIPPLES_STAGE_ATTRIBUTES before including it.
 #include "ripples/splash/automaton.hpp"
 
@@ -99,20 +99,25 @@ RIPPLES_STAGE_ATTRIBUTES void Automaton::RIPPLES_STAGE_NAME(std::size_t n) {
     }
     if (surface_ == Surface::linear) {
         bool near[kBatch];
-#ifdef RIPPLES_STAGE_LANDING_AVX2
-        const std::size_t done = land_near_avx2(s.x_up, s.l0, cot, s.l, near, n);  // groups of four
+#ifdef RIPPLES_STAGE_LANDING_SIMD
+        const landing::Isa isa = landing::in_use();
+        const landing::Lattice bed{seen_.data() + kPad, dx_, inv_dx_, length_, inv_length_};
+        const std::size_t done = landing::near(isa, bed, s.x_up, s.l0, cot, s.l, near, n);  // whole vectors
 #else
         const std::size_t done = 0;
 #endif
         for (std::size_t j = done; j < n; ++j) near[j] = land_near(s.x_up[j], s.l0[j], cot[j], s.l[j]);
-#ifdef RIPPLES_STAGE_LANDING_AVX2
+#ifdef RIPPLES_STAGE_LANDING_SIMD
         int far[kBatch];
         std::size_t count = 0;
         for (std::size_t j = 0; j < n; ++j) {
             far[count] = static_cast<int>(j);
             count += !near[j];
         }
-        if (count > 0) land_window_avx2(s.x_up, s.l0, cot, s.l, far, count);
+        bool found[kBatch];
+        if (count > 0) landing::window(isa, bed, kWindow, s.x_up, s.l0, cot, s.l, far, found, count);
+        for (std::size_t g = 0; g < count; ++g)
+            if (!found[g]) s.l[far[g]] = land_linear(s.x_up[far[g]], s.l0[far[g]], cot[far[g]]);
 #else
         for (std::size_t j = 0; j < n; ++j)
             if (!near[j]) s.l[j] = land_linear(s.x_up[j], s.l0[j], cot[j]);

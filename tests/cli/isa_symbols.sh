@@ -16,7 +16,9 @@ defines_only() {  # object-file regex-of-the-sorted-';'-joined-definitions
   defined=$(nm -C "$tmp/$member" | awk '$2 ~ /^[TtWwVvuDdBb]$/ && $2 != "t" && $2 != "d" && $2 != "b" {sub(/^[0-9a-f]+ . /, ""); print}' | sort | tr '\n' ';')
   expect_exit 0 "$2" -- echo "$defined"
 }
-defines_only 'automaton_stage_avx2\.cpp\.o' '^ripples::splash::Automaton::land_near_avx2\(double const\*, double const\*, double const\*, double\*, bool\*, unsigned long\) const;ripples::splash::Automaton::land_window_avx2\(double const\*, double const\*, double const\*, double\*, int const\*, unsigned long\) const;ripples::splash::Automaton::stage_avx2\(unsigned long\);$'
+defines_only 'automaton_stage_avx2\.cpp\.o' '^ripples::splash::Automaton::stage_avx2\(unsigned long\);$'
+# the landing search's vector builds: each target's in its own namespace, and the dispatch
+defines_only 'landing_simd\.cpp\.o' '^(ripples::splash::landing::(N_[A-Z0-9_]+::(Near|Window)|near|window|widest_simd_isa)\([^;]*\);)+$'
 # the time step's vector builds: each target's passes in its own namespace, and the dispatch
 defines_only 'step_kernel_simd\.cpp\.o' '^(ripples::dem::kernel::(N_[A-Z0-9_]+::(ForcesSimd|IntegrateSimd)|forces_simd|integrate_simd|widest_simd_isa)\([^;]*\);)+$'
 finish

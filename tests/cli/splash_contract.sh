@@ -45,13 +45,16 @@ assert 2 <= j['members'] <= 6 and j['members'] % 2 == 0, j
 assert j['target_reached'] == (j['sigma_err'] <= j['sigma_err_target']), j
 print('ok')" "$json"
 
-# The AVX2 build of the staged loop (chosen where the CPU has it) and the portable one give the same bits.
+# The vector builds of the staged loop (the widest the CPU has, and AVX2) and the portable one give
+# the same bits.
 args=(splash --params "$src/params/mars.toml" --lambda 1000 --members 2 --target-error 0 --duration 40 --summary)
 a=$("$bin" "${args[@]}" 2>/dev/null); b=$(RIPPLES_SPLASH_ISA=portable "$bin" "${args[@]}" 2>/dev/null)
+c=$(RIPPLES_SPLASH_ISA=avx2 "$bin" "${args[@]}" 2>/dev/null)
 expect_exit 0 'same' -- "$py" -c "
-import json,sys; a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
-assert a == b, (a, b)
-print('same')" "$a" "$b"
+import json,sys; a, b, c = (json.loads(x) for x in sys.argv[1:4])
+for j in (a, b, c): j.pop('seconds', None)
+assert a == b == c, (a, b, c)
+print('same')" "$a" "$b" "$c"
 
 # Kill a flat-bed run after 12 of 24 snapshots, rerun the same command: identical NetCDF data.
 args=(splash --params "$p" --flat --length 256 --duration 40 --snapshots 24 --quantum 0.05 --no-plot)

@@ -106,45 +106,55 @@ TEST(Splash, ChunkedRunsEqualOneRun) {
 }
 
 namespace {
-// The same events on the AVX2 stage and on the portable one, from the same bed: (heights, mode,
-// bed grains + grains in flight) at the end.
+// The same events on each vector build of the stage (AVX2, AVX-512 landings) and on the portable
+// one, from the same bed: (heights, mode, bed grains + grains in flight) at the end.
 struct StageRun {
     std::vector<double> heights;
     std::complex<double> mode;
     std::int64_t grains;
     bool operator==(const StageRun&) const = default;
 };
-StageRun run_stage(bool portable, const Settings& s, const std::vector<double>& bed, double k,
+StageRun run_stage(const std::string& isa, const Settings& s, const std::vector<double>& bed, double k,
                    std::uint64_t events) {
-    Automaton::use_portable_stage(portable);
+    EXPECT_TRUE(Automaton::request_stage_isa(isa)) << isa;
     Automaton a(planet("venus.toml"), s);
     a.set_bed(bed);
     a.track_mode(k);
     a.run(events);
-    Automaton::use_portable_stage(false);
+    Automaton::request_stage_isa("avx512");
     return {a.heights(), a.mode(), a.conserved_grains()};
+}
+// The vector builds this CPU runs.
+std::vector<std::string> vector_stages() {
+    std::vector<std::string> isas;
+    for (const char* isa : {"avx2", "avx512"})
+        if (Automaton::request_stage_isa(isa)) isas.emplace_back(isa);
+    Automaton::request_stage_isa("avx512");
+    return isas;
 }
 }  // namespace
 
-TEST(Splash, AvxStageGivesTheSameBits) {
-    if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
+TEST(Splash, VectorStagesGiveTheSameBits) {
+    const auto isas = vector_stages();
+    if (isas.empty()) GTEST_SKIP() << "no vector stage on this CPU or build";
     Settings s;
     s.length = 400;
     const std::vector<double> bed = sine_bed(Automaton(planet("venus.toml"), s), 200, 2.0);
-    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 200, 400'000),
-              run_stage(true, s, bed, 2 * M_PI / 200, 400'000));
+    const StageRun portable = run_stage("portable", s, bed, 2 * M_PI / 200, 400'000);
+    for (const auto& isa : isas) EXPECT_EQ(run_stage(isa, s, bed, 2 * M_PI / 200, 400'000), portable) << isa;
 }
 
-TEST(Splash, AvxStageGivesTheSameBitsOnALatticeShorterThanItsImages) {
+TEST(Splash, VectorStagesGiveTheSameBitsOnALatticeShorterThanItsImages) {
     // 6 cells, fewer than the kPad = 16 images on each side: they wrap around the lattice more
     // than once, and the windowed landing reads them.
-    if (!Automaton::stage_uses_avx2()) GTEST_SKIP() << "no AVX2 stage on this CPU or build";
+    const auto isas = vector_stages();
+    if (isas.empty()) GTEST_SKIP() << "no vector stage on this CPU or build";
     Settings s;
     s.length = 6;
     s.resolution.dx = 1;
     const std::vector<double> bed{0.0, 0.4, 0.9, 0.5, 0.1, -0.2};
-    EXPECT_EQ(run_stage(false, s, bed, 2 * M_PI / 6, 100'000),
-              run_stage(true, s, bed, 2 * M_PI / 6, 100'000));
+    const StageRun portable = run_stage("portable", s, bed, 2 * M_PI / 6, 100'000);
+    for (const auto& isa : isas) EXPECT_EQ(run_stage(isa, s, bed, 2 * M_PI / 6, 100'000), portable) << isa;
 }
 
 TEST(Splash, RejectsBadBedRefresh) {

@@ -171,17 +171,8 @@ private:
                                   (std::bit_cast<std::uint64_t>(second) & ~pick));
         return in_first | in_second;
     }
-    // land_linear for the grains listed in `which` (indices into the arrays), four at a time: the
-    // walk's first kWindow nodes with AVX2 gathers and the walk's operations in its order, so the
-    // same bits; the walk itself for grains whose landing lies further (automaton_stage_avx2.cpp).
-    void land_window_avx2(const double* x_up, const double* l0, const double* cot, double* l,
-                          const int* which, std::size_t count) const;
-    // land_near for the first n - n % 4 of n grains, four at a time with AVX2 gathers, the same
-    // operations in the same order (automaton_stage_avx2.cpp only); returns how many it did.
-    std::size_t land_near_avx2(const double* x_up, const double* l0, const double* cot, double* l, bool* near,
-                               std::size_t n) const;
     double surface(double x) const;
-    static constexpr int kWindow = 16;    // nodes land_window_avx2 looks at
+    static constexpr int kWindow = 16;    // nodes the vector landing search looks at (landing_simd.hpp)
     static constexpr int kPad = kWindow;  // periodic images on each side of seen_ (its reach)
     double node_height(int i) const {
         return seen_[(i < 0 ? i + cells_ : (i >= cells_ ? i - cells_ : i)) + kPad];
@@ -200,11 +191,15 @@ private:
     void refresh_all();                  // the bed seen by landings := the bed
     void begin_interval();               // refresh the bed seen by landings and f
     void stage(std::size_t n);           // landings and draws of the next n events (n <= queue size)
-    void stage_portable(std::size_t n);  // the same, for the x86-64 baseline and for AVX2:
-    void stage_avx2(std::size_t n);      // src/splash/automaton_stage.inc, bit-identical
+    void stage_portable(std::size_t n);  // the same, for the x86-64 baseline and for AVX2 with the
+    void stage_avx2(std::size_t n);      // vector landing search: src/splash/automaton_stage.inc, bit-identical
 public:
-    static bool stage_uses_avx2();  // the AVX2 stage is in use (CPU has it, RIPPLES_SPLASH_ISA != portable)
-    static void use_portable_stage(bool portable);  // for tests: the baseline stage even where AVX2 is
+    // The stage in use: "portable", "avx2" (the AVX2 stage, four landings per vector) or "avx512" (the
+    // AVX2 stage with eight landings per vector); the widest the CPU runs unless capped by
+    // RIPPLES_SPLASH_ISA or request_stage_isa. All give the same bits.
+    static const char* stage_isa();
+    // Caps the stage at "portable", "avx2" or "avx512"; true if that is the one now in use.
+    static bool request_stage_isa(const std::string& widest);
 private:
     void deposit(int cell) {
         if (frozen_) return;
