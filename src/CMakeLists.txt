@@ -44,6 +44,7 @@ add_library(ripples
   dem/simulation.cpp
   dem/simulation_state.cpp
   dem/run.cpp
+  dem/run_outputs.cpp
   dem/analyzers.cpp
   dem/impact.cpp
   dem/mode_growth.cpp

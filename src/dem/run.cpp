@@ -1,6 +1,6 @@
 #include "ripples/dem/run.hpp"
 
-#include "analyzers.hpp"
+#include "run_outputs.hpp"
 
 #include "ripples/io/journal.hpp"
 #include "ripples/io/output.hpp"
@@ -47,36 +47,19 @@ std::string describe(const RunOptions& o) {
     return s.str();
 }
 
-double averaging_start(const RunOptions& o) { return o.average_after < 0 ? 0.5 * o.time : o.average_after; }
-
 std::string fingerprint(const std::string& text) { return io::fnv1a_hex(text); }  // stable across platforms
 
 // The loop's own state beyond the simulation's and the analyzers': the phase and the kernel timing.
 struct Loop {
     bool settled = false;
-    double awake_sum = 0, steps_counted = 0, seconds = 0;
+    analysis::LoopTiming timing;
     template <class IO>
     void fields(IO& io) {
         io.scalar(settled);
-        io.scalar(awake_sum);
-        io.scalar(steps_counted);
-        io.scalar(seconds);
+        timing.fields(io);
     }
 };
-
-struct Analyzers {
-    analysis::CrossingLog crossings;
-    analysis::SurfaceSnapshots surface;
-    analysis::TransportSampler transport;
-    analysis::ModeMeasurement mode;
-    template <class IO>
-    void fields(IO& io) {
-        crossings.fields(io);
-        surface.fields(io);
-        transport.fields(io);
-        mode.fields(io);
-    }
-};
+using analysis::Analyzers;
 
 // Checkpoints on the wall clock, at the end of each phase, and (tests) as if killed after
 // --stop-after steps. The tag names the layout (8: the analyzers' sections, with the mode's and the wind at
@@ -166,10 +149,10 @@ void transport(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, C
              a.mode.trigger().steps_to_next(sim.steps()), total - sim.steps()});
         for (std::uint64_t s = 0; s < chunk; ++s) {
             sim.step();
-            loop.awake_sum += static_cast<double>(sim.awake());
+            loop.timing.awake_sum += static_cast<double>(sim.awake());
         }
-        loop.steps_counted += static_cast<double>(chunk);
-        loop.seconds += std::chrono::duration<double>(clock::now() - t0).count();
+        loop.timing.steps_counted += static_cast<double>(chunk);
+        loop.timing.seconds += std::chrono::duration<double>(clock::now() - t0).count();
         const std::uint64_t step = sim.steps();
         a.mode.count(sim.crossings(), sim);
         a.crossings.collect(sim);
@@ -180,49 +163,6 @@ void transport(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, C
         checkpoints.tick(loop, a, sim, step - first);
     }
     checkpoints.save(loop, a, sim);
-}
-
-RunSummary summarise(const Simulation& sim, const Loop& loop, const Analyzers& a, const RunOptions& o) {
-    RunSummary s;
-    s.finished = true;
-    s.grains = sim.grains().size();
-    s.steps = sim.steps();
-    s.time = sim.time();
-    s.dt = sim.dt();
-    s.stiffness = sim.config().stiffness();
-    s.loop_seconds = loop.seconds;
-    s.mean_awake = loop.awake_sum / std::max(1.0, loop.steps_counted);
-    s.particle_steps_per_second =
-        static_cast<double>(s.grains) * loop.steps_counted / std::max(loop.seconds, 1e-12);
-    s.awake_particle_steps_per_second = loop.awake_sum / std::max(loop.seconds, 1e-12);
-    s.max_overlap = sim.max_overlap();
-    s.packing = sim.packing();
-    a.transport.summarise(s, o.config.bed.length);
-    for (const auto& e : a.crossings.events()) (e.direction > 0 ? s.lift_offs : s.impacts) += 1;
-    const analysis::ImpactFlux phi0 =
-        analysis::impact_flux(a.crossings.events(), sim, averaging_start(o), sim.time());
-    s.impact_flux = phi0.value;
-    s.impact_flux_err = phi0.err;
-    const MomentumBudget& b = sim.budget();
-    s.momentum_imbalance = b.top > 0 ? std::abs(sim.momentum_imbalance()) / b.top : 0.0;
-    return s;
-}
-
-// The outputs are written into a staging folder, then moved into --out together, so that the
-// folder never holds files of two runs (a kill between the moves is mended by rerunning: the
-// checkpoint is complete and the outputs are written again).
-void write_outputs(const Simulation& sim, const Analyzers& a, const RunOptions& o, RunSummary& summary) {
-    const analysis::RunContext run{o, sim, o.out + "/.staging"};
-    std::filesystem::create_directories(run.stage);
-    a.crossings.write(run);
-    a.surface.write(run);
-    a.transport.write_wind(run);
-    a.mode.write(run, {summary.impact_flux, summary.impact_flux_err}, averaging_start(o));
-    summary.stress_balance_max_deviation = a.transport.write_stress(run);
-    io::write_atomically(run.stage + "/summary.json", summary.json(o).str() + "\n");
-    for (const auto& entry : std::filesystem::directory_iterator(run.stage))
-        std::filesystem::rename(entry.path(), o.out + "/" + entry.path().filename().string());
-    std::filesystem::remove(run.stage);
 }
 
 }  // namespace
@@ -259,23 +199,16 @@ RunSummary run_dem(const RunOptions& o) {
     const io::OutputLock lock = io::prepare_output_directory(o.out);
     Simulation sim(o.config);
     const double dt = sim.dt();
-    const double average_after = averaging_start(o);
     Loop loop;
-    Analyzers a{{},
-                analysis::SurfaceSnapshots(analysis::every(o.snapshot_interval, dt)),
-                analysis::TransportSampler(analysis::every(o.config.surface_interval, dt),
-                                           static_cast<std::uint64_t>(std::llround(average_after / dt)),
-                                           o.config.stress_planes.size()),
-                analysis::ModeMeasurement(analysis::every(o.snapshot_interval, dt), o.config.bed.length,
-                                          o.config.bed.wavelength)};
+    Analyzers a = Analyzers::for_run(o, dt);
     Checkpointer checkpoints(o);
     const bool resumed = checkpoints.load(loop, a, sim);
     if (resumed && o.progress) std::fprintf(stderr, "dem: resumed at t = %.2f sqrt(d/g)\n", sim.time());
     if (!loop.settled) settle(sim, o, loop, a, checkpoints);
     transport(sim, o, loop, a, checkpoints);
-    RunSummary summary = summarise(sim, loop, a, o);
+    RunSummary summary = analysis::summarise(sim, loop.timing, a, o);
     summary.resumed = resumed;
-    write_outputs(sim, a, o, summary);
+    analysis::write_outputs(sim, a, o, summary);
     return summary;
 }
 

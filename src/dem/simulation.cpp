@@ -10,37 +10,6 @@
 #include <numbers>
 
 namespace ripples::dem {
-namespace {
-
-// Spread `amount` over the wind cells a sphere (centre zc, radius r) occupies, in proportion
-// to its volume in each; the part above the column goes to the top cell.
-void deposit(std::vector<double>& cells, double zc, double r, double amount, double dz) {
-    const auto n = static_cast<long>(cells.size());
-    const double lo = zc - r > 0 ? zc - r : 0.0;
-    long k = static_cast<long>(lo / dz);
-    if (k >= n) {
-        cells[static_cast<std::size_t>(n - 1)] += amount;
-        return;
-    }
-    // Fraction of the volume below height a: F(s) = (2 + 3s/r - (s/r)^3)/4, s = a - zc.
-    auto below = [zc, r](double a) {
-        const double s = a - zc;
-        if (s <= -r) return 0.0;
-        if (s >= r) return 1.0;
-        const double q = s / r;
-        return 0.25 * (2.0 + 3.0 * q - q * q * q);
-    };
-    double prev = k == 0 ? 0.0 : below(static_cast<double>(k) * dz);  // any part below z = 0 goes to cell 0
-    for (; k < n; ++k) {
-        const double top = k == n - 1 ? 1.0 : below(static_cast<double>(k + 1) * dz);
-        cells[static_cast<std::size_t>(k)] += amount * (top - prev);
-        if (top >= 1.0) break;
-        prev = top;
-    }
-}
-
-}  // namespace
-
 double SimulationConfig::stiffness() const {
     return contact.stiffness > 0 ? contact.stiffness
                                  : stiffness_for_overlap(reference_impact_speed(conditions), max_overlap);
@@ -233,7 +202,7 @@ void Simulation::wake(int j) {
 void Simulation::fall_asleep(int i) {
     const auto si = static_cast<std::size_t>(i);
     if (config_.wind)
-        deposit(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
+        spread_over_column(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
                 wind_.dz());
     coupling_.drag_sum[si] = 0;
     coupling_.budget.slept += g_.mass[si] * g_.vx[si];
@@ -390,9 +359,7 @@ void Simulation::load_wind_column(std::vector<double>& awake_beta) {
     awake_beta.assign(n, 0.0);
     for (std::size_t i = 0; i < g_.size(); ++i) {
         const double zc = g_.z[i] - coupling_.shift[i], r = g_.radius[i];
-        const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
-        if (k0 >= n) continue;
-        const auto k1 = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));
+        if (static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz))) >= n) continue;  // above the column
         const bool resting = g_.motion[i] != Motion::awake;
         double beta = 0;
         const double u = wind_.at(zc);
@@ -407,12 +374,7 @@ void Simulation::load_wind_column(std::vector<double>& awake_beta) {
                 beta * std::abs(u) > config_.sleep.wake_drag * g_.mass[i] * gr)
                 wake(static_cast<int>(i));
         }
-        const double vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        for (std::size_t k = k0; k <= k1; ++k) {
-            const double v = sphere_slice_volume(zc, r, k * dz, (k + 1) * dz);
-            coupling_.phi[k] += v / (area * dz);
-            (resting ? coupling_.resting_beta : awake_beta)[k] += beta * v / vol / (area * dz);
-        }
+        add_to_column(zc, r, beta, dz, area, coupling_.phi, resting ? coupling_.resting_beta : awake_beta);
     }
 }
 
@@ -432,7 +394,7 @@ void Simulation::update_wind() {
     const double dz = wind_.dz(), area = config_.bed.length * 1.0;  // cross-wind width 1 d
     for (const int i : resting_.awake) {
         const auto si = static_cast<std::size_t>(i);
-        deposit(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
+        spread_over_column(coupling_.fluid_force, g_.z[si] - coupling_.shift[si], g_.radius[si], coupling_.drag_sum[si],
                 dz);
         coupling_.drag_sum[si] = 0;
     }

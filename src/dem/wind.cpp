@@ -1,5 +1,7 @@
 #include "ripples/dem/wind.hpp"
 
+#include "ripples/dem/surface.hpp"
+
 #include "ripples/error.hpp"
 
 #include <gsl/gsl_linalg.h>
@@ -7,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace ripples::dem {
@@ -195,6 +198,45 @@ WindStepBudget WindColumn::step(double dt, double surface, const std::vector<dou
     gsl_vector_free(x);
     if (status != 0) throw std::runtime_error("wind: tridiagonal solve failed");
     return b;
+}
+
+void spread_over_column(std::vector<double>& cells, double zc, double r, double amount, double dz) {
+    const auto n = static_cast<long>(cells.size());
+    const double lo = zc - r > 0 ? zc - r : 0.0;
+    long k = static_cast<long>(lo / dz);
+    if (k >= n) {
+        cells[static_cast<std::size_t>(n - 1)] += amount;
+        return;
+    }
+    // Fraction of the volume below height a: F(s) = (2 + 3s/r - (s/r)^3)/4, s = a - zc.
+    auto below = [zc, r](double a) {
+        const double s = a - zc;
+        if (s <= -r) return 0.0;
+        if (s >= r) return 1.0;
+        const double q = s / r;
+        return 0.25 * (2.0 + 3.0 * q - q * q * q);
+    };
+    double prev = k == 0 ? 0.0 : below(static_cast<double>(k) * dz);  // any part below z = 0 goes to cell 0
+    for (; k < n; ++k) {
+        const double top = k == n - 1 ? 1.0 : below(static_cast<double>(k + 1) * dz);
+        cells[static_cast<std::size_t>(k)] += amount * (top - prev);
+        if (top >= 1.0) break;
+        prev = top;
+    }
+}
+
+void add_to_column(double zc, double r, double beta, double dz, double area, std::vector<double>& phi,
+                   std::vector<double>& beta_cells) {
+    const std::size_t n = phi.size();
+    const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r) / dz)));
+    if (k0 >= n) return;
+    const auto k1 = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, std::floor((zc + r) / dz))));
+    const double vol = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    for (std::size_t k = k0; k <= k1; ++k) {
+        const double v = sphere_slice_volume(zc, r, k * dz, (k + 1) * dz);
+        phi[k] += v / (area * dz);
+        beta_cells[k] += beta * v / vol / (area * dz);
+    }
 }
 
 }  // namespace ripples::dem

@@ -82,6 +82,15 @@ private:
     std::vector<double> u_;
 };
 
+// Spread `amount` over the wind cells a sphere (centre zc, radius r) occupies, in proportion to
+// its volume in each; the part above the column goes to the top cell, any part below z = 0 to
+// the first.
+void spread_over_column(std::vector<double>& cells, double zc, double r, double amount, double dz);
+// A sphere's share of the column's grain volume fraction phi and drag coefficient per unit volume
+// beta_cells (its drag coefficient beta spread by volume), the column's cross-section `area`.
+void add_to_column(double zc, double r, double beta, double dz, double area, std::vector<double>& phi,
+                   std::vector<double>& beta_cells);
+
 // The grain's constants of drag_coefficient, for the force kernel: the same value, bit for bit,
 // as drag_coefficient(rho_f, nu, diameter, speed) = drag_from_constants(area, root, speed).
 struct DragConstants {
