@@ -100,10 +100,20 @@ set_target_properties(ripples_cli PROPERTIES OUTPUT_NAME ripples RUNTIME_OUTPUT_
 # The sweep over MPI ranks, when OpenMPI (or another MPI) is installed.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp cli/cli_util.cpp)
+  add_executable(ripples_mpi cli/ripples_mpi.cpp cli/sweep_command.cpp cli/dem_command.cpp cli/cli_util.cpp)
   target_link_libraries(ripples_mpi PRIVATE ripples CLI11::CLI11 MPI::MPI_CXX ripples_warnings)
   target_compile_definitions(ripples_mpi PRIVATE RIPPLES_PLOT_DIR="${PROJECT_SOURCE_DIR}/python")
   set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  # `ripples-mpi dem --engine lammps` (include/ripples/dem/lammps_engine.hpp), where liblammps-dev is
+  # installed (scripts/install-deps.sh --with-lammps).
+  find_package(LAMMPS CONFIG QUIET)
+  if(LAMMPS_FOUND)
+    add_library(ripples_lammps STATIC dem/lammps/engine.cpp dem/lammps/coupling.cpp)
+    target_link_libraries(ripples_lammps PUBLIC ripples MPI::MPI_CXX PRIVATE LAMMPS::lammps ripples_warnings)
+    target_link_libraries(ripples_mpi PRIVATE ripples_lammps)
+    target_compile_definitions(ripples_mpi PRIVATE RIPPLES_HAVE_LAMMPS)
+    message(STATUS "ripples-mpi: the LAMMPS engine (LAMMPS ${LAMMPS_VERSION})")
+  endif()
 endif()
 
 # `cmake --install`: the CLI and the plotting package it starts (found in ../share/ripples/python

@@ -1,6 +1,8 @@
 // Subcommands of the ripples CLI; each registers its options and a callback on the app.
 #pragma once
 
+#include "ripples/dem/run.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -14,7 +16,10 @@ namespace ripples::cli {
 // size and a gather that brings every rank's rows to rank 0.
 struct Distribution {
     int rank = 0, size = 1;
+    bool mpi = false;  // ripples-mpi
     std::function<void(std::vector<std::string>& rows)> gather;
+    // `dem --engine lammps` on the ranks (ripples-mpi built with LAMMPS); unset elsewhere.
+    std::function<dem::RunSummary(const dem::RunOptions&)> lammps_dem;
 };
 Distribution& distribution();
 

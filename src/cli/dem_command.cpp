@@ -17,7 +17,7 @@ struct DemArgs {
     dem::RunOptions run;
     std::optional<double> shields;
     bool sleep = false, no_wind = false, summary = false;
-    std::string mixing_length = "local", geometry = "plane", wind_frame = "surface";
+    std::string mixing_length = "local", geometry = "plane", wind_frame = "surface", engine = "ripples";
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
 
@@ -33,6 +33,22 @@ void run(DemArgs& a) {
     o.config.bed.geometry = dem::parse_geometry(a.geometry);
     o.config.stress_planes = a.planes;
     o.params_source = a.params;
+    const Distribution& d = distribution();
+    if (a.engine == "lammps") {
+        if (!d.lammps_dem)
+            throw InputError("--engine",
+                             d.mpi ? "--engine lammps: this ripples-mpi was built without LAMMPS; install it "
+                                     "with `bash scripts/install-deps.sh --with-lammps` and build again"
+                                   : "--engine lammps runs over MPI ranks: mpirun -np N ripples-mpi dem "
+                                     "--engine lammps ...");
+        o.engine = "lammps";
+        const dem::RunSummary s = d.lammps_dem(o);
+        if (a.summary && d.rank == 0) std::cout << s.json(o).str() << "\n";
+        return;
+    }
+    if (d.size > 1)
+        throw InputError("--engine", "--engine ripples runs in one process (threads: --threads); over " +
+                                         std::to_string(d.size) + " ranks give --engine lammps");
     const dem::RunSummary s = dem::run_dem(o);
     if (a.summary) std::cout << s.json(o).str() << "\n";
 }
@@ -50,6 +66,12 @@ void add_bed_options(CLI::App* cmd, DemArgs& a) {
                     "y over 1 d, 3-D translation "
                     "and rotation (the paper's DEM; every grain integrated, the portable kernel)")
         ->check(CLI::IsMember({"plane", "slab"}))
+        ->capture_default_str();
+    cmd->add_option("--engine", a.engine,
+                    "ripples: our time step (threads of one process); lammps: LAMMPS integrates the grains "
+                    "over MPI ranks (`mpirun -np N ripples-mpi dem --engine lammps`; plane, every grain "
+                    "integrated, no checkpoints; stress.csv without the contacts' part)")
+        ->check(CLI::IsMember({"ripples", "lammps"}))
         ->capture_default_str();
     cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")
         ->capture_default_str();

@@ -6,6 +6,10 @@
 #include "ripples/io/output.hpp"
 #include "ripples/math/gsl_setup.hpp"
 
+#ifdef RIPPLES_HAVE_LAMMPS
+#include "ripples/dem/lammps_engine.hpp"
+#endif
+
 #include <mpi.h>
 
 #include <iostream>
@@ -52,9 +56,15 @@ int main(int argc, char** argv) {
     MPI_Comm_rank(MPI_COMM_WORLD, &d.rank);
     MPI_Comm_size(MPI_COMM_WORLD, &d.size);
     d.gather = gather;
-    CLI::App app{"ripples-mpi " + ripples::io::version() + ": ripples sweep over MPI ranks"};
+    d.mpi = true;
+#ifdef RIPPLES_HAVE_LAMMPS
+    d.lammps_dem = [](const ripples::dem::RunOptions& o) { return ripples::dem::lammps::run(o, MPI_COMM_WORLD); };
+#endif
+    CLI::App app{"ripples-mpi " + ripples::io::version() +
+                 ": ripples sweep and dem --engine lammps over MPI ranks"};
     app.require_subcommand(1);
     ripples::cli::add_sweep_command(app);
+    ripples::cli::add_dem_command(app, argc, argv);
     int status = 0;
     try {
         app.parse(argc, argv);

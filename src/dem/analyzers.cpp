@@ -45,6 +45,10 @@ io::Header RunContext::header(const std::string& what) const {
                  (c.wind_frame == WindFrame::surface ? "local coarse-grained surface" : "mean surface"))
         .add("seed", std::to_string(c.bed.seed))
         .add("command", o.command);
+    if (o.engine != "ripples")
+        h.add("engine", o.engine + ": grains integrated by LAMMPS (pair granular: hooke, damping from the "
+                                   "restitution, linear tangential without history, limit_damping), drag and "
+                                   "wind by ripples");
     return h;
 }
 

@@ -16,7 +16,7 @@ void write_lammps_data(const std::string& path, const Grains& g, double length, 
     char line[160];
     for (std::size_t i = 0; i < g.size(); ++i) {
         // Our mass is pi/6 D^3 (rho_p = 1); LAMMPS' sphere mass is density * pi/6 D^3 too.
-        std::snprintf(line, sizeof line, "%zu %d %.9g 1 %.12g %.12g 0\n", i + 1,
+        std::snprintf(line, sizeof line, "%zu %d %.17g 1 %.17g %.17g 0\n", i + 1,
                       g.motion[i] == Motion::fixed ? 2 : 1, 2.0 * g.radius[i], g.x[i], g.z[i]);
         out << line;
     }

@@ -236,6 +236,8 @@ io::JsonObject RunSummary::json(const RunOptions& o) const {
         .add("momentum_imbalance", momentum_imbalance)
         .add("resumed", resumed)
         .add("finished", finished)
+        .add("engine", o.engine)
+        .add("ranks", static_cast<long long>(ranks))
         .add("shields", o.config.conditions.shields)
         .add("geometry", to_string(o.config.bed.geometry))
         .add("out", o.out);

@@ -33,6 +33,9 @@ struct RunOptions {
     bool progress = true;
     bool force = false;                  // discard another command's checkpoint in `out`
     std::uint64_t stop_after_steps = 0;  // testing: stop (as if killed) after this many steps
+    // The engine that integrates the grains: "ripples" (run_dem) or "lammps" (lammps_engine.hpp),
+    // named in every output's header and in the summary.
+    std::string engine = "ripples";
     void validate() const;
 };
 
@@ -53,6 +56,7 @@ struct RunSummary {
         0;  // max over the stress planes of |tau_f + tau_g + storage - rho u*^2| / rho u*^2
     double momentum_imbalance = 0;  // relative to the momentum put in at the top
     bool resumed = false, finished = false;
+    int ranks = 1;  // MPI ranks of the engine
     io::JsonObject json(const RunOptions& o) const;
 };
 

@@ -212,6 +212,7 @@ public:
 
 private:
     friend struct SimulationAccess;
+    friend struct ExternalEngineAccess;  // the LAMMPS engine's mirror (src/dem/lammps/mirror.hpp)
     void initialise();
     // The stress planes' heights for this step, and the band of grains whose contacts may straddle one.
     struct StressPlaneBand {

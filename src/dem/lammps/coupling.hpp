@@ -1,0 +1,56 @@
+// The LAMMPS engine's per-step coupling, called by `fix external` on every rank for its own grains
+// after LAMMPS has moved them: the drag of the wind column on each grain (wind.hpp's law, the
+// column's heights in the run's WindFrame), the drag fed back to the column, the crossings of the
+// plane crossing_height above the coarse-grained surface and the grain-borne momentum carried
+// through the stress planes. The wind update is collective: the column's loads are summed on rank
+// 0, which steps the column and broadcasts it. The previous position of each grain, which the
+// crossing tests need, travels with the grain as a LAMMPS per-atom property (d_xprev, d_zprev).
+#pragma once
+
+#include "ripples/calibrate/events.hpp"
+#include "ripples/dem/run.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace ripples::dem::lammps {
+
+class Coupling {
+public:
+    Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOptions& o);
+    // The callback of `fix external` (LAMMPS_SMALLBIG: tags are int).
+    static void callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f);
+    // Transport begins: the wind on, crossings recorded from the next step, the clock at zero;
+    // after_step runs on every rank at the end of each transport step (the run's measurements).
+    void begin_transport(std::function<void()> after_step);
+    double time() const { return time_; }
+    std::uint64_t steps() const { return steps_; }
+    // Collective: the crossings since the last call, on rank 0 in (time, grain) order (empty elsewhere).
+    std::vector<calibrate::Crossing> drain_crossings();
+    // Collective: the grain-borne x-momentum carried down through each stress plane so far, on rank 0.
+    std::vector<double> plane_momentum() const;
+
+private:
+    void step(int nlocal, int* ids, double** x, double** f);
+    void update_wind(int nlocal, double** x);
+    double column_height(double x, double z, double r) const;  // the grain's height in the wind column
+
+    void* lmp_;
+    MPI_Comm comm_;
+    int rank_ = 0;
+    Simulation& mirror_;
+    const RunOptions& o_;
+    double dt_, length_, rho_f_, nu_;
+    bool transport_ = false, primed_ = false;
+    double time_ = 0;
+    std::uint64_t steps_ = 0, next_wind_ = 0, samples_ = 0;
+    std::vector<double> fluid_force_;  // drag given to the grains since the last wind update, per cell
+    std::vector<calibrate::Crossing> crossings_;
+    std::vector<double> plane_momentum_;
+    std::function<void()> after_step_;
+};
+
+}  // namespace ripples::dem::lammps
