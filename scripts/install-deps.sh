@@ -8,8 +8,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-scipy python3-netcdf4
 )
-# --with-lammps: also LAMMPS (GRANULAR package), the baseline of bench/compare_lammps.sh.
-[[ "${1:-}" == "--with-lammps" ]] && packages+=(lammps)
+# --with-lammps: also LAMMPS (GRANULAR package): the library behind `ripples-mpi dem --engine lammps`
+# (rebuild after installing it) and the lmp binary, the baseline of bench/compare_lammps.sh.
+[[ "${1:-}" == "--with-lammps" ]] && packages+=(lammps liblammps-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -106,7 +106,7 @@ if(MPI_CXX_FOUND)
   set_target_properties(ripples_mpi PROPERTIES OUTPUT_NAME ripples-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   # `ripples-mpi dem --engine lammps` (include/ripples/dem/lammps_engine.hpp), where liblammps-dev is
   # installed (scripts/install-deps.sh --with-lammps).
-  find_package(LAMMPS CONFIG QUIET)
+  find_package(LAMMPS CONFIG QUIET GLOBAL)  # global: tests/ links it too
   if(LAMMPS_FOUND)
     add_library(ripples_lammps STATIC dem/lammps/engine.cpp dem/lammps/coupling.cpp)
     target_link_libraries(ripples_lammps PUBLIC ripples MPI::MPI_CXX PRIVATE LAMMPS::lammps ripples_warnings)

@@ -40,6 +40,14 @@ add_executable(ripples_dem_physics_tests physics/test_dem_physics.cpp)
 target_link_libraries(ripples_dem_physics_tests PRIVATE ripples GTest::gtest_main ripples_warnings)
 gtest_discover_tests(ripples_dem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics TIMEOUT 600)
 
+# The LAMMPS engine's contact law in LAMMPS (where ripples-mpi is built with it).
+if(TARGET ripples_lammps)
+  add_executable(ripples_lammps_tests lammps/test_lammps_engine.cpp)
+  target_link_libraries(ripples_lammps_tests PRIVATE ripples_lammps LAMMPS::lammps GTest::gtest ripples_warnings)
+  add_test(NAME lammps.engine COMMAND ripples_lammps_tests)
+  set_tests_properties(lammps.engine PROPERTIES LABELS unit)
+endif()
+
 # The committed dispersion references are what the independent Python evaluation gives.
 find_program(RIPPLES_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(RIPPLES_SYSTEM_PYTHON)

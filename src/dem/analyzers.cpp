@@ -46,8 +46,8 @@ io::Header RunContext::header(const std::string& what) const {
         .add("seed", std::to_string(c.bed.seed))
         .add("command", o.command);
     if (o.engine != "ripples")
-        h.add("engine", o.engine + ": grains integrated by LAMMPS (pair granular: hooke, damping from the "
-                                   "restitution, linear tangential without history, limit_damping), drag and "
+        h.add("engine", o.engine + ": grains integrated by LAMMPS (pair granular: hooke, Tsuji damping set to "
+                                   "our dashpot, limit_damping, linear tangential without history), drag and "
                                    "wind by ripples");
     return h;
 }

@@ -26,6 +26,9 @@ namespace ripples::dem::lammps {
 // (contact_law.hpp): alpha(e) = 2 zeta.
 double restitution_for_damping_ratio(double zeta);
 
+// The pair_coeff command of our contact law (contact_law.hpp) for pair_style granular.
+std::string contact_command(const SimulationConfig& c);
+
 // The input commands that set up the run in LAMMPS: the bed from `data_file` (lammps_data.hpp),
 // contacts, gravity, integration and the fix external `wind`.
 std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& data_file);

@@ -36,14 +36,25 @@ double restitution_for_damping_ratio(double zeta) {
     return 0.5 * (lo + hi);
 }
 
-std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& data_file) {
+namespace {
+// Every number LAMMPS is given to 17 digits: the same doubles as ours.
+std::string exact(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+}  // namespace
+
+// hooke's damping slot holds the restitution for tsuji damping
+std::string contact_command(const SimulationConfig& c) {
     ContactLaw law = c.contact;
     law.stiffness = c.stiffness();
-    const double e = restitution_for_damping_ratio(law.damping_ratio());
-    auto num = [](double v) { return io::format_number(v); };
-    // hooke's damping slot holds the restitution for tsuji damping: 17 digits, so the dashpot is ours
-    char e_text[32];
-    std::snprintf(e_text, sizeof e_text, "%.17g", e);
+    return "pair_coeff * * hooke " + exact(law.stiffness) + " " +
+           exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential linear_nohistory 1.0 " +
+           exact(law.friction) + " damping tsuji limit_damping";
+}
+
+std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& data_file) {
     return {"units lj",
             "dimension 2",
             "atom_style sphere",
@@ -53,19 +64,18 @@ std::vector<std::string> setup_commands(const SimulationConfig& c, const std::st
             "processors * 1 1",
             "read_data " + data_file,
             "pair_style granular",
-            "pair_coeff * * hooke " + num(law.stiffness) + " " + e_text + " tangential linear_nohistory 1.0 " +
-                num(law.friction) + " damping tsuji limit_damping",
+            contact_command(c),
             "neighbor 0.3 bin",
             "neigh_modify delay 0 every 1 check yes",
             "group mobile type 1",
             "group bottom type 2",
             "fix freeze bottom freeze",
             "fix integrate mobile nve/sphere",
-            "fix gravity mobile gravity " + num(c.conditions.reduced_gravity()) + " vector 0 -1 0",
+            "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) + " vector 0 -1 0",
             "fix previous all property/atom d_xprev d_zprev",
             "fix wind mobile external pf/callback 1 1",
             "fix plane all enforce2d",
-            "timestep " + num(c.step_length()),
+            "timestep " + exact(c.step_length()),
             "thermo 0"};
 }
 

@@ -1,0 +1,33 @@
+# ripples-mpi dem --engine lammps: a short Venus run on 2 ranks writes the native run's outputs,
+# `ripples calibrate` reads its events, and the engine's limits are refused with exit 2.
+bin=$1; src=$2; mpi_bin=$(dirname "$bin")/ripples-mpi
+source "$src/tests/cli/lib.bash"
+p=$src/params/venus.toml
+# without MPI: the option says where the engine runs
+expect_exit 2 'mpirun -np N ripples-mpi dem --engine lammps' -- "$bin" dem --engine lammps --params "$p" --out /tmp/x
+if [[ ! -x $mpi_bin ]] || ! command -v mpirun >/dev/null; then echo "ok: skipped the runs (no MPI build)"; finish; exit 0; fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+if ! "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/probe" --sleep 2>&1 | grep -q -- '--sleep'; then
+  expect_exit 2 'built without LAMMPS.*--with-lammps' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/none"
+  echo "ok: skipped the runs (ripples-mpi without LAMMPS)"; finish; exit 0
+fi
+expect_exit 2 'drop --sleep' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/s" --sleep
+expect_exit 2 'plane only' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/g" --geometry slab
+expect_exit 2 'one process.*--engine lammps' -- mpirun -np 2 "$mpi_bin" dem --params "$p" --out "$tmp/n"
+
+json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --length 150 --time 60 --settle-time 5 \
+       --out "$tmp/run" --summary 2>"$tmp/err"); rc=$?
+[[ $rc -eq 0 ]] && echo "ok: mpirun -np 2 exit 0" || { echo "FAIL: rc=$rc"; tail -5 "$tmp/err"; fails=$((fails+1)); }
+for f in events.csv surface.nc wind.csv stress.csv summary.json lammps.log; do
+  [[ -s $tmp/run/$f ]] && echo "ok: $f" || { echo "FAIL: no $f"; fails=$((fails+1)); }
+done
+expect_exit 0 '^# engine: lammps' -- head -20 "$tmp/run/events.csv"
+expect_exit 0 'ok' -- /usr/bin/python3 -c "
+import json, sys; j = json.loads(sys.argv[1])
+assert j['engine'] == 'lammps' and j['ranks'] == 2 and j['finished'], j
+assert 0.01 < j['moving_grains_per_area'] < 1 and j['mass_flux'] > 0 and j['impacts'] > 20, j
+print('ok')" "$json"
+# a short record: coarse bins, every mean of 20 hops
+expect_exit 0 "gamma_n" -- "$bin" calibrate --events "$tmp/run/events.csv" --out "$tmp/laws.toml" --bins 8 --bin-max-error 0 --summary
+finish
