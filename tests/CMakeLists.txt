@@ -44,8 +44,9 @@ gtest_discover_tests(ripples_dem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES L
 if(TARGET ripples_lammps)
   add_executable(ripples_lammps_tests lammps/test_lammps_engine.cpp)
   target_link_libraries(ripples_lammps_tests PRIVATE ripples_lammps LAMMPS::lammps GTest::gtest ripples_warnings)
+  # not with the unit label: the sanitizers' pass would report Open MPI's own allocations as leaks
   add_test(NAME lammps.engine COMMAND ripples_lammps_tests)
-  set_tests_properties(lammps.engine PROPERTIES LABELS unit)
+  set_tests_properties(lammps.engine PROPERTIES LABELS lammps)
 endif()
 
 # The committed dispersion references are what the independent Python evaluation gives.

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Our time step against LAMMPS (`ripples-mpi dem --engine lammps`, 2 ranks) on flat-bed transport at
+# Table M1's conditions: for each planet and seed one run of each engine (plane, every grain
+# integrated, L = 300 d, 600 sqrt(d/g) of transport after 10 of settling, averages over the second
+# half), each calibrated (`ripples calibrate`, the default declustered linking); compare.py tabulates
+# the means over the seeds with their standard errors and z = (LAMMPS - ours) / combined error.
+#   bash validation/dem_engines/run.sh          (PLANETS="venus earth", SEEDS="1 2 3"; about 15 min per
+#                                                 run pair; finished runs are skipped, so a killed
+#                                                 campaign resumes, run by run)
+# Outputs (committed): <planet>/<engine>-<seed>/{summary.json,wind.csv,calibration.json},
+# agreement.txt, agreement.csv. PLOT_ONLY=1 tabulates what is there.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+mpi_bin=${RIPPLES_MPI_BIN:-$(dirname "$bin")/ripples-mpi}
+py=${RIPPLES_PYTHON:-/usr/bin/python3}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+common=(--length 300 --time 600 --settle-time 10 --snapshot-interval 10)
+one_run() {  # planet engine seed
+  local planet=$1 engine=$2 seed=$3 out=$here/$1/$2-$3 work
+  [[ -s $out/calibration.json ]] && return
+  work=$(mktemp -d "${TMPDIR:-/tmp}/dem_engines.XXXXXX")
+  echo "dem_engines: $planet, $engine, seed $seed" >&2
+  if [[ $engine == lammps ]]; then
+    mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$root/params/$planet.toml" --seed "$seed" "${common[@]}" \
+      --out "$work" > /dev/null 2> "$work.log"
+  else
+    "$bin" dem --params "$root/params/$planet.toml" --seed "$seed" "${common[@]}" --threads 1 --out "$work" \
+      > /dev/null 2> "$work.log"
+  fi
+  "$bin" calibrate --events "$work/events.csv" --out "$work/laws.toml" --summary > "$work/calibration.json" 2>> "$work.log"
+  mkdir -p "$out"
+  cp "$work/summary.json" "$work/wind.csv" "$work/calibration.json" "$out/"
+  rm -rf "$work" "$work.log"
+}
+if [[ -z ${PLOT_ONLY:-} ]]; then
+  for planet in ${PLANETS:-venus earth}; do
+    for seed in ${SEEDS:-1 2 3}; do
+      one_run "$planet" ripples "$seed"
+      one_run "$planet" lammps "$seed"
+    done
+  done
+fi
+"$py" "$here/compare.py" "$here" | tee "$here/agreement.txt"
