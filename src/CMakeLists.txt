@@ -74,7 +74,7 @@ endif()
 # builds of one source, chosen at run time) without FMA contraction, so that it rounds like the
 # portable loops; GCC 12 warns falsely about the undefined vectors inside its own AVX-512
 # intrinsics' headers.
-target_sources(ripples PRIVATE dem/step_kernel_simd.cpp)
+target_sources(ripples PRIVATE dem/step_kernel_simd.cpp simd_isa.cpp)
 set_source_files_properties(dem/step_kernel_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
 target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE hwy::hwy tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)

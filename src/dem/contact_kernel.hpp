@@ -7,6 +7,8 @@
 // Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
 #pragma once
 
+#include "../simd_isa.hpp"
+
 #include "ripples/dem/contact_law.hpp"
 #include "ripples/dem/grains.hpp"
 #include "ripples/dem/simulation.hpp"
@@ -170,7 +172,7 @@ struct SlabGrain {
 // The build of the time step's passes in use: the widest vector build (step_kernel_simd.cpp) the
 // CPU runs, at most the one asked for (RIPPLES_DEM_ISA=portable, avx2 or avx512 in the
 // environment, or request_isa; tests compare them), else the portable loops.
-enum class Isa;
+using Isa = SimdIsa;
 Isa step_isa();
 void request_isa(Isa widest);
 

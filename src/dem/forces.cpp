@@ -26,14 +26,7 @@ namespace ripples::dem {
 
 namespace kernel {
 namespace {
-Isa isa_from_environment() {
-    const char* isa = std::getenv("RIPPLES_DEM_ISA");
-    if (isa == nullptr) return Isa::avx512;
-    if (std::strcmp(isa, "portable") == 0) return Isa::portable;
-    if (std::strcmp(isa, "avx2") == 0) return Isa::avx2;
-    return Isa::avx512;
-}
-std::atomic<Isa> requested_isa{isa_from_environment()};
+std::atomic<Isa> requested_isa{simd_isa_from_string(std::getenv("RIPPLES_DEM_ISA"))};
 // Blocks per parallel work item: at most 32, and four items per thread at least (small beds).
 long chunk_size(long blocks, int threads) {
     return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L);
@@ -48,22 +41,10 @@ Isa step_isa() {
 }
 }  // namespace kernel
 
-const char* Simulation::step_isa() {
-    switch (kernel::step_isa()) {
-        case kernel::Isa::avx512:
-            return "avx512";
-        case kernel::Isa::avx2:
-            return "avx2";
-        case kernel::Isa::portable:
-            break;
-    }
-    return "portable";
-}
+const char* Simulation::step_isa() { return to_string(kernel::step_isa()); }
 bool Simulation::request_step_isa(const std::string& widest) {
     if (widest != "portable" && widest != "avx2" && widest != "avx512") return false;
-    kernel::request_isa(widest == "portable" ? kernel::Isa::portable
-                        : widest == "avx2"   ? kernel::Isa::avx2
-                                             : kernel::Isa::avx512);
+    kernel::request_isa(simd_isa_from_string(widest.c_str()));
     return step_isa() == widest;
 }
 void Simulation::use_portable_contacts(bool portable) { request_step_isa(portable ? "portable" : "avx512"); }

@@ -77,9 +77,8 @@ struct IntegrateResult {
     int pending = 0;   // grains written to the pending array
 };
 
-// The vector builds of the passes (step_kernel_simd.cpp), widest first; portable: the loops of forces.cpp.
-enum class Isa { portable, avx2, avx512 };
-Isa widest_simd_isa();  // the widest this build has and the CPU runs
+// The vector builds of the passes (step_kernel_simd.cpp, Isa as in contact_kernel.hpp); portable: the
+// loops of forces.cpp.
 // Over blocks [0, count): returns the largest overlap (starting from `overlap`).
 double forces_simd(Isa isa, const ForcePass& p, const AwakeBlock* blocks, long count, double overlap);
 // Over blocks [0, count); pending: room for 8 count grain ids.

@@ -7,9 +7,7 @@
 // Both targets use fault-free masked loads and stores (a block may end past the last grain).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dem/step_kernel_simd.cpp"
-#ifndef HWY_DISABLED_TARGETS
-#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SSE4 | HWY_AVX3_DL)
-#endif
+#include "../simd_isa.hpp"     // the targets
 #include <hwy/foreach_target.h>  // re-includes this file once per target
 #include <hwy/highway.h>
 
@@ -597,19 +595,6 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace ripples::dem::kernel {
-
-// The widest target compiled here that the CPU runs; none where only the baseline is (the
-// portable loops are then the faster choice).
-Isa widest_simd_isa() {
-    const int64_t cpu = hwy::SupportedTargets();
-#if HWY_TARGETS & HWY_AVX3
-    if (cpu & HWY_AVX3) return Isa::avx512;
-#endif
-#if HWY_TARGETS & HWY_AVX2
-    if (cpu & HWY_AVX2) return Isa::avx2;
-#endif
-    return Isa::portable;
-}
 
 double forces_simd(Isa isa, const ForcePass& p, const AwakeBlock* blocks, long count, double overlap) {
 #if HWY_TARGETS & HWY_AVX3

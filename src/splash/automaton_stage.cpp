@@ -22,14 +22,7 @@ namespace {
 using landing::Isa;
 // RIPPLES_SPLASH_ISA=portable|avx2|avx512 in the environment, or Automaton::request_stage_isa,
 // caps the stage (tests compare the builds bit for bit).
-Isa isa_from_environment() {
-    const char* isa = std::getenv("RIPPLES_SPLASH_ISA");
-    if (isa == nullptr) return Isa::avx512;
-    if (std::strcmp(isa, "portable") == 0) return Isa::portable;
-    if (std::strcmp(isa, "avx2") == 0) return Isa::avx2;
-    return Isa::avx512;
-}
-std::atomic<Isa> requested_isa{isa_from_environment()};
+std::atomic<Isa> requested_isa{simd_isa_from_string(std::getenv("RIPPLES_SPLASH_ISA"))};
 }  // namespace
 
 Isa landing::in_use() {
@@ -41,20 +34,10 @@ Isa landing::in_use() {
 #endif
 }
 
-const char* Automaton::stage_isa() {
-    switch (landing::in_use()) {
-        case Isa::avx512:
-            return "avx512";
-        case Isa::avx2:
-            return "avx2";
-        case Isa::portable:
-            break;
-    }
-    return "portable";
-}
+const char* Automaton::stage_isa() { return to_string(landing::in_use()); }
 
 bool Automaton::request_stage_isa(const std::string& widest) {
-    requested_isa = widest == "portable" ? Isa::portable : widest == "avx2" ? Isa::avx2 : Isa::avx512;
+    requested_isa = simd_isa_from_string(widest.c_str());
     return stage_isa() == widest;
 }
 

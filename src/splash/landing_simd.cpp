@@ -5,9 +5,7 @@
 // FMA out, so every build gives the portable automaton's bits.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "splash/landing_simd.cpp"
-#ifndef HWY_DISABLED_TARGETS
-#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SSE4 | HWY_AVX3_DL)
-#endif
+#include "../simd_isa.hpp"     // the targets
 #include <hwy/foreach_target.h>  // re-includes this file once per target
 #include <hwy/highway.h>
 
@@ -176,17 +174,6 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace ripples::splash::landing {
-
-Isa widest_simd_isa() {
-    const int64_t cpu = hwy::SupportedTargets();
-#if HWY_TARGETS & HWY_AVX3
-    if (cpu & HWY_AVX3) return Isa::avx512;
-#endif
-#if HWY_TARGETS & HWY_AVX2
-    if (cpu & HWY_AVX2) return Isa::avx2;
-#endif
-    return Isa::portable;
-}
 
 std::size_t near(Isa isa, const Lattice& bed, const double* x_up, const double* l0, const double* cot, double* l,
                  bool* near, std::size_t n) {

@@ -5,12 +5,13 @@
 // (automaton_stage_avx2.cpp) calls them. Internal to src/splash.
 #pragma once
 
+#include "../simd_isa.hpp"
+
 #include <cstddef>
 
 namespace ripples::splash::landing {
 
-enum class Isa { portable, avx2, avx512 };
-Isa widest_simd_isa();  // the widest this build has and the CPU runs
+using Isa = SimdIsa;
 Isa in_use();           // the stage's: the widest, capped by Automaton::request_stage_isa (automaton_stage.cpp)
 
 // The bed as landings see it: z[c] the height of cell c, with periodic images for c in
