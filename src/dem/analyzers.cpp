@@ -48,7 +48,8 @@ io::Header RunContext::header(const std::string& what) const {
     if (o.engine != "ripples")
         h.add("engine", o.engine + ": grains integrated by LAMMPS (pair granular: hooke, Tsuji damping set to "
                                    "our dashpot, limit_damping, linear tangential without history), drag and "
-                                   "wind by ripples");
+                                   "wind by ripples; the grain-borne stress is the transport part only (the "
+                                   "contacts' part is not measured)");
     return h;
 }
 

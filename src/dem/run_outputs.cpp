@@ -1,6 +1,7 @@
 #include "run_outputs.hpp"
 
 #include <filesystem>
+#include <limits>
 
 namespace ripples::dem::analysis {
 
@@ -49,6 +50,8 @@ void write_outputs(const Simulation& sim, const Analyzers& a, const RunOptions& 
     a.transport.write_wind(run);
     a.mode.write(run, {summary.impact_flux, summary.impact_flux_err}, averaging_start(o));
     summary.stress_balance_max_deviation = a.transport.write_stress(run);
+    // another engine's contacts are not seen here: its grain-borne stress lacks their part
+    if (o.engine != "ripples") summary.stress_balance_max_deviation = std::numeric_limits<double>::quiet_NaN();
     io::write_atomically(run.stage + "/summary.json", summary.json(o).str() + "\n");
     for (const auto& entry : std::filesystem::directory_iterator(run.stage))
         std::filesystem::rename(entry.path(), o.out + "/" + entry.path().filename().string());
