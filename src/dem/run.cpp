@@ -2,7 +2,6 @@
 
 #include "run_outputs.hpp"
 
-#include "ripples/io/journal.hpp"
 #include "ripples/io/output.hpp"
 
 #include "ripples/calibrate/events.hpp"
@@ -16,38 +15,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 
 namespace ripples::dem {
 namespace {
 
-std::string describe(const RunOptions& o) {
-    const SimulationConfig& c = o.config;
-    std::ostringstream s;
-    s.precision(17);
-    s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta "
-      << c.conditions.shields << " L " << c.bed.length << " depth " << c.bed.depth << " poly "
-      << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A " << c.bed.amplitude << " seed "
-      << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
-      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " "
-      << c.sleep.sleep_speed << " " << c.sleep.sleep_time << " " << c.sleep.wake_speed << " "
-      << c.sleep.wake_force << " " << c.sleep.wake_drag << " " << c.sleep.wake_depth << " wind " << c.wind
-      << " " << c.wind_height << " " << c.wind_start << " " << c.wind_dz << " " << c.wind_interval
-      << " surface " << c.surface_bin << " " << c.surface_interval << " h " << c.crossing_height << " launch "
-      << c.launch_spacing << " T " << o.time << " settle " << o.settle_time << " avg " << o.average_after
-      << " snap " << o.snapshot_interval;
-    for (double p : c.stress_planes) s << " plane " << p;
-    if (c.sleep.sleep_depth > 0)
-        s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
-    if (c.bed.geometry != Geometry::plane) s << " geometry " << to_string(c.bed.geometry);
-    if (c.wind_frame != WindFrame::surface) s << " frame " << to_string(c.wind_frame);
-    if (c.wind_closure.form != MixingLength::local)
-        s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " "
-          << c.wind_closure.origin_depth;
-    return s.str();
-}
-
-std::string fingerprint(const std::string& text) { return io::fnv1a_hex(text); }  // stable across platforms
 
 // The loop's own state beyond the simulation's and the analyzers': the phase and the kernel timing.
 struct Loop {
@@ -67,7 +38,7 @@ using analysis::Analyzers;
 class Checkpointer {
 public:
     Checkpointer(const RunOptions& o)
-        : path_(o.out + "/checkpoint.bin"), print_(fingerprint(describe(o))), options_(o) {}
+        : path_(o.out + "/checkpoint.bin"), print_(analysis::run_fingerprint(o)), options_(o) {}
     void save(Loop& loop, Analyzers& a, const Simulation& sim) {
         io::BinaryWriter w;
         loop.fields(w);

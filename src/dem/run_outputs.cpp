@@ -1,9 +1,44 @@
 #include "run_outputs.hpp"
 
+#include "ripples/io/journal.hpp"
+
 #include <filesystem>
+#include <sstream>
 #include <limits>
 
 namespace ripples::dem::analysis {
+namespace {
+
+std::string describe(const RunOptions& o) {
+    const SimulationConfig& c = o.config;
+    std::ostringstream s;
+    s.precision(17);
+    s << "rho " << c.conditions.density_ratio << " Ga " << c.conditions.galileo << " Theta "
+      << c.conditions.shields << " L " << c.bed.length << " depth " << c.bed.depth << " poly "
+      << c.bed.polydispersity << " lambda " << c.bed.wavelength << " A " << c.bed.amplitude << " seed "
+      << c.bed.seed << " k " << c.stiffness() << " e " << c.contact.restitution << " mu "
+      << c.contact.friction << " dt " << c.step_length() << " sleep " << c.sleep.enabled << " "
+      << c.sleep.sleep_speed << " " << c.sleep.sleep_time << " " << c.sleep.wake_speed << " "
+      << c.sleep.wake_force << " " << c.sleep.wake_drag << " " << c.sleep.wake_depth << " wind " << c.wind
+      << " " << c.wind_height << " " << c.wind_start << " " << c.wind_dz << " " << c.wind_interval
+      << " surface " << c.surface_bin << " " << c.surface_interval << " h " << c.crossing_height << " launch "
+      << c.launch_spacing << " T " << o.time << " settle " << o.settle_time << " avg " << o.average_after
+      << " snap " << o.snapshot_interval;
+    for (double p : c.stress_planes) s << " plane " << p;
+    if (c.sleep.sleep_depth > 0)
+        s << " sleep-depth " << c.sleep.sleep_depth;  // appended: older runs keep their fingerprint
+    if (c.bed.geometry != Geometry::plane) s << " geometry " << to_string(c.bed.geometry);
+    if (c.wind_frame != WindFrame::surface) s << " frame " << to_string(c.wind_frame);
+    if (c.wind_closure.form != MixingLength::local)
+        s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " "
+          << c.wind_closure.origin_depth;
+    if (o.engine != "ripples") s << " engine " << o.engine;
+    return s.str();
+}
+
+}  // namespace
+
+std::string run_fingerprint(const RunOptions& o) { return io::fnv1a_hex(describe(o)); }  // stable across platforms
 
 double averaging_start(const RunOptions& o) { return o.average_after < 0 ? 0.5 * o.time : o.average_after; }
 

@@ -8,6 +8,9 @@
 namespace ripples::dem::analysis {
 
 double averaging_start(const RunOptions& o);  // average_after, or time / 2
+// What a checkpoint belongs to: the run's parameters (not its output folder), hashed; a checkpoint
+// of another run or engine is refused.
+std::string run_fingerprint(const RunOptions& o);
 
 struct Analyzers {
     CrossingLog crossings;
