@@ -108,7 +108,7 @@ if(MPI_CXX_FOUND)
   # installed (scripts/install-deps.sh --with-lammps).
   find_package(LAMMPS CONFIG QUIET GLOBAL)  # global: tests/ links it too
   if(LAMMPS_FOUND)
-    add_library(ripples_lammps STATIC dem/lammps/engine.cpp dem/lammps/coupling.cpp)
+    add_library(ripples_lammps STATIC dem/lammps/engine.cpp dem/lammps/coupling.cpp dem/lammps/state.cpp)
     target_link_libraries(ripples_lammps PUBLIC ripples MPI::MPI_CXX PRIVATE LAMMPS::lammps ripples_warnings)
     target_link_libraries(ripples_mpi PRIVATE ripples_lammps)
     target_compile_definitions(ripples_mpi PRIVATE RIPPLES_HAVE_LAMMPS)

@@ -28,6 +28,16 @@ import json, sys; j = json.loads(sys.argv[1])
 assert j['engine'] == 'lammps' and j['ranks'] == 2 and j['finished'], j
 assert 0.01 < j['moving_grains_per_area'] < 1 and j['mass_flux'] > 0 and j['impacts'] > 20, j
 print('ok')" "$json"
+# killed after its first checkpoint (10 sqrt(d/g)) and rerun: the same outputs as the run left alone
+short=(dem --engine lammps --params "$p" --length 100 --time 25 --settle-time 5)
+mpirun -np 2 "$mpi_bin" "${short[@]}" --out "$tmp/whole" >/dev/null 2>&1
+mpirun -np 2 "$mpi_bin" "${short[@]}" --out "$tmp/cut" --stop-after 1 >/dev/null 2>&1; rc=$?
+[[ $rc -eq 3 && -s $tmp/cut/checkpoint.bin ]] && echo "ok: stopped with a checkpoint" || { echo "FAIL: stop rc=$rc"; fails=$((fails+1)); }
+expect_exit 0 'resumed at t = 10' -- mpirun -np 2 "$mpi_bin" "${short[@]}" --out "$tmp/cut"
+for f in events.csv wind.csv stress.csv; do
+  if cmp -s <(grep -v '^#' "$tmp/whole/$f") <(grep -v '^#' "$tmp/cut/$f"); then echo "ok: resumed $f identical"
+  else echo "FAIL: resumed $f differs"; fails=$((fails+1)); fi
+done
 # a short record: coarse bins, every mean of 20 hops
 expect_exit 0 "gamma_n" -- "$bin" calibrate --events "$tmp/run/events.csv" --out "$tmp/laws.toml" --bins 8 --bin-max-error 0 --summary
 finish

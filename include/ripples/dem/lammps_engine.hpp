@@ -8,7 +8,8 @@
 //           reduced by buoyancy, velocity-Verlet integration (nve/sphere), the time step ours;
 //   ripples (coupling.hpp, through fix external on every rank): drag, the wind column, crossings
 //           and stress planes; the analyzers on rank 0 read a mirror of the run (mirror.hpp), so the
-//           outputs are those of run_dem. Not available: the resting rule, the slab, checkpoints, the
+//           outputs are those of run_dem. Checkpoints hold LAMMPS' restart file with our state, so a
+//           killed run resumes, on any number of ranks. Not available: the resting rule, the slab, the
 //           contacts' part of the grain-borne stress (stress.csv then holds the transport part only),
 //           the largest overlap (null).
 #pragma once
@@ -29,9 +30,10 @@ double restitution_for_damping_ratio(double zeta);
 // The pair_coeff command of our contact law (contact_law.hpp) for pair_style granular.
 std::string contact_command(const SimulationConfig& c);
 
-// The input commands that set up the run in LAMMPS: the bed from `data_file` (lammps_data.hpp),
-// contacts, gravity, integration and the fix external `wind`.
-std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& data_file);
+// The input commands that set up the run in LAMMPS: the bed from `bed_file` (a data file,
+// lammps_data.hpp, or with `restart` a LAMMPS restart file), contacts, gravity, integration and the
+// fix external `wind`.
+std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& bed_file, bool restart);
 
 // The whole run on the ranks of comm (collective); outputs and the returned summary on rank 0.
 RunSummary run(const RunOptions& options, MPI_Comm comm);

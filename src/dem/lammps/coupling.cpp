@@ -44,12 +44,14 @@ Coupling::Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOpt
     plane_momentum_.assign(o.config.stress_planes.size(), 0.0);
 }
 
-void Coupling::callback(void* self, std::int64_t, int nlocal, int* ids, double** x, double** f) {
-    static_cast<Coupling*>(self)->step(nlocal, ids, x, f);
+void Coupling::callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f) {
+    auto& c = *static_cast<Coupling*>(self);
+    const bool setup = step == c.last_timestep_;
+    c.last_timestep_ = step;
+    c.step(nlocal, ids, x, f, setup);
 }
 
-void Coupling::begin_transport(std::function<void()> after_step) {
-    after_step_ = std::move(after_step);
+void Coupling::begin_transport() {
     transport_ = true;
     primed_ = false;
     time_ = 0;
@@ -66,7 +68,7 @@ double Coupling::column_height(double x, double z, double r) const {
     return z - std::min(s.at(x) - s.mean(), z - r);
 }
 
-void Coupling::step(int nlocal, int* ids, double** x, double** f) {
+void Coupling::step(int nlocal, int* ids, double** x, double** f, bool setup) {
     double** v = per_atom<double*>(lmp_, "v");
     const double* radius = per_atom<double>(lmp_, "radius");
     const double* mass = per_atom<double>(lmp_, "rmass");
@@ -91,6 +93,7 @@ void Coupling::step(int nlocal, int* ids, double** x, double** f) {
         const double cd = drag_coefficient(rho_f_, nu_, 2.0 * r, std::sqrt(rx * rx + rz * rz));
         f[i][0] = cd * rx;
         f[i][1] = cd * rz;
+        if (setup) continue;
         if (wind) spread_over_column(fluid_force_, zc, r, cd * rx, dz);
         if (transport_ && primed_) {
             double x0 = x_prev[i] - length_ * std::floor(x_prev[i] / length_);
@@ -108,7 +111,7 @@ void Coupling::step(int nlocal, int* ids, double** x, double** f) {
         x_prev[i] = x[i][0];
         z_prev[i] = zi;
     }
-    if (!transport_) return;
+    if (!transport_ || setup) return;
     primed_ = true;
     ++steps_;
     time_ = static_cast<double>(steps_) * dt_;
@@ -187,6 +190,20 @@ std::vector<calibrate::Crossing> Coupling::drain_crossings() {
         return a.t < b.t || (a.t == b.t && a.grain < b.grain);
     });
     return all;
+}
+
+void Coupling::clear_sums() {
+    std::fill(fluid_force_.begin(), fluid_force_.end(), 0.0);
+    std::fill(plane_momentum_.begin(), plane_momentum_.end(), 0.0);
+}
+
+void Coupling::gather_on_root() {
+    for (std::vector<double>* sums : {&fluid_force_, &plane_momentum_}) {
+        std::vector<double> total(sums->size(), 0.0);
+        MPI_Reduce(sums->data(), total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM, 0, comm_);
+        if (rank_ == 0) *sums = total;
+    }
+    if (rank_ != 0) clear_sums();
 }
 
 std::vector<double> Coupling::plane_momentum() const {

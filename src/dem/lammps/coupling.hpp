@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace ripples::dem::lammps {
@@ -22,19 +23,39 @@ class Coupling {
 public:
     Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOptions& o);
     // The callback of `fix external` (LAMMPS_SMALLBIG: tags are int).
+    // LAMMPS also calls it while setting up each run, at the step already done: then only the drag
+    // forces are laid down again (LAMMPS recomputed the others), nothing is counted.
     static void callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f);
-    // Transport begins: the wind on, crossings recorded from the next step, the clock at zero;
-    // after_step runs on every rank at the end of each transport step (the run's measurements).
-    void begin_transport(std::function<void()> after_step);
+    // Transport begins: the wind on, crossings recorded from the next step, the clock at zero.
+    void begin_transport();
     double time() const { return time_; }
     std::uint64_t steps() const { return steps_; }
     // Collective: the crossings since the last call, on rank 0 in (time, grain) order (empty elsewhere).
     std::vector<calibrate::Crossing> drain_crossings();
     // Collective: the grain-borne x-momentum carried down through each stress plane so far, on rank 0.
     std::vector<double> plane_momentum() const;
+    // Collective: the sums the ranks keep (drag fed back since the last wind update, plane momenta)
+    // moved to rank 0, so that rank 0's state is the whole and can be checkpointed and resumed on
+    // any number of ranks.
+    void gather_on_root();
+    void clear_sums();
+    // Runs on every rank at the end of each transport step (the run's measurements).
+    void set_after_step(std::function<void()> after_step) { after_step_ = std::move(after_step); }
+    template <class IO>
+    void fields(IO& io) {
+        io.scalar(last_timestep_);
+        io.scalar(transport_);
+        io.scalar(primed_);
+        io.scalar(time_);
+        io.scalar(steps_);
+        io.scalar(next_wind_);
+        io.scalar(samples_);
+        io.array(fluid_force_);
+        io.array(plane_momentum_);
+    }
 
 private:
-    void step(int nlocal, int* ids, double** x, double** f);
+    void step(int nlocal, int* ids, double** x, double** f, bool setup);
     void update_wind(int nlocal, double** x);
     double column_height(double x, double z, double r) const;  // the grain's height in the wind column
 
@@ -46,6 +67,7 @@ private:
     double dt_, length_, rho_f_, nu_;
     bool transport_ = false, primed_ = false;
     double time_ = 0;
+    std::int64_t last_timestep_ = -1;  // LAMMPS' step at the last call
     std::uint64_t steps_ = 0, next_wind_ = 0, samples_ = 0;
     std::vector<double> fluid_force_;  // drag given to the grains since the last wind update, per cell
     std::vector<calibrate::Crossing> crossings_;

@@ -3,9 +3,11 @@
 #include "../run_outputs.hpp"
 #include "coupling.hpp"
 #include "mirror.hpp"
+#include "state.hpp"
 
 #include "ripples/dem/lammps_data.hpp"
 #include "ripples/error.hpp"
+#include "ripples/io/binary.hpp"
 #include "ripples/io/output.hpp"
 
 #define LAMMPS_LIB_MPI
@@ -16,68 +18,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 
 namespace ripples::dem::lammps {
-
-// Tsuji et al.'s damping factor alpha(e) of pair granular's `damping tsuji` (LAMMPS docs), which
-// falls from 1.27 at e = 0 to 0 at e = 1; inverted by bisection for alpha = 2 zeta.
-double restitution_for_damping_ratio(double zeta) {
-    auto alpha = [](double e) {
-        return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
-               18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
-    };
-    double lo = 0, hi = 1;
-    for (int i = 0; i < 200 && hi - lo > 1e-16; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (alpha(mid) > 2.0 * zeta ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-}
-
-namespace {
-// Every number LAMMPS is given to 17 digits: the same doubles as ours.
-std::string exact(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
-}
-}  // namespace
-
-// hooke's damping slot holds the restitution for tsuji damping
-std::string contact_command(const SimulationConfig& c) {
-    ContactLaw law = c.contact;
-    law.stiffness = c.stiffness();
-    return "pair_coeff * * hooke " + exact(law.stiffness) + " " +
-           exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential linear_nohistory 1.0 " +
-           exact(law.friction) + " damping tsuji limit_damping";
-}
-
-std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& data_file) {
-    return {"units lj",
-            "dimension 2",
-            "atom_style sphere",
-            "atom_modify map array",
-            "boundary p fm p",  // x periodic; our z is LAMMPS' y: fixed below, open above
-            "comm_modify vel yes",
-            "processors * 1 1",
-            "read_data " + data_file,
-            "pair_style granular",
-            contact_command(c),
-            "neighbor 0.3 bin",
-            "neigh_modify delay 0 every 1 check yes",
-            "group mobile type 1",
-            "group bottom type 2",
-            "fix freeze bottom freeze",
-            "fix integrate mobile nve/sphere",
-            "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) + " vector 0 -1 0",
-            "fix previous all property/atom d_xprev d_zprev",
-            "fix wind mobile external pf/callback 1 1",
-            "fix plane all enforce2d",
-            "timestep " + exact(c.step_length()),
-            "thermo 0"};
-}
 
 namespace {
 
@@ -88,75 +34,49 @@ void check_supported(const RunOptions& o) {
         throw InputError("--geometry", "--engine lammps runs --geometry plane only");
 }
 
-// Collective: every grain's state from LAMMPS into the mirror (atom ids are grain index + 1).
-void pull_state(void* lmp, Simulation& mirror) {
-    Grains& g = ExternalEngineAccess::grains(mirror);
-    const std::size_t n = g.size();
-    std::vector<double> x(3 * n), v(3 * n), w(3 * n);
-    std::vector<int> image(n);
-    lammps_gather_atoms(lmp, const_cast<char*>("x"), 1, 3, x.data());
-    lammps_gather_atoms(lmp, const_cast<char*>("v"), 1, 3, v.data());
-    lammps_gather_atoms(lmp, const_cast<char*>("omega"), 1, 3, w.data());
-    lammps_gather_atoms(lmp, const_cast<char*>("image"), 0, 1, image.data());
-    const double L = mirror.config().bed.length;
-    for (std::size_t i = 0; i < n; ++i) {
-        double xi = x[3 * i] - L * std::floor(x[3 * i] / L);
-        if (!(xi < L)) xi = 0;
-        g.x[i] = xi;
-        g.image[i] = (image[i] & 1023) - 512 + static_cast<int>(std::floor(x[3 * i] / L));
-        g.z[i] = x[3 * i + 1];
-        g.vx[i] = v[3 * i];
-        g.vz[i] = v[3 * i + 1];
-        g.spin[i] = -w[3 * i + 2];  // LAMMPS' spin about its z (out of the x-y plane) is ours about -y
-    }
-}
-
-// Collective: launched grains' velocities from the mirror into LAMMPS.
-void push_velocities(void* lmp, const Grains& before, const Grains& after) {
-    std::vector<int> ids;
-    std::vector<double> v;
-    for (std::size_t i = 0; i < after.size(); ++i)
-        if (after.vx[i] != before.vx[i] || after.vz[i] != before.vz[i]) {
-            ids.push_back(static_cast<int>(i) + 1);
-            v.insert(v.end(), {after.vx[i], after.vz[i], 0.0});
-        }
-    if (!ids.empty())
-        lammps_scatter_atoms_subset(lmp, const_cast<char*>("v"), 1, 3, static_cast<int>(ids.size()), ids.data(),
-                                    v.data());
-}
+// The checkpoint: the loop's timing, the analyzers, the coupling, the mirror and LAMMPS' restart
+// file in one payload written atomically by rank 0 (a kill at any moment leaves a consistent one).
+constexpr const char* kCheckpointTag = "RIPPLES-DEM-LAMMPS1";
 
 class Engine {
 public:
-    Engine(const RunOptions& o, MPI_Comm comm) : o_(o), comm_(comm), mirror_(o.config) {
+    Engine(const RunOptions& o, MPI_Comm comm)
+        : o_(o), comm_(comm), mirror_(o.config), a_(analysis::Analyzers::for_run(o, mirror_.dt())) {
         MPI_Comm_rank(comm, &rank_);
         MPI_Comm_size(comm, &ranks_);
-        const std::string data = o.out + "/lammps.data";
-        if (rank_ == 0)
-            write_lammps_data(data, mirror_.grains(), o.config.bed.length, mirror_.wind().height());
-        MPI_Barrier(comm);
         const std::string log = o.out + "/lammps.log";  // LAMMPS' own log, its messages and errors
         const char* args[] = {"ripples", "-log", log.c_str(), "-screen", "none", "-nocite"};
         lmp_ = lammps_open(6, const_cast<char**>(args), comm, nullptr);
         if (lmp_ == nullptr) throw std::runtime_error("LAMMPS could not be started");
-        for (const std::string& line : setup_commands(o.config, data)) command(line);
         coupling_ = std::make_unique<Coupling>(lmp_, comm, mirror_, o);
+        const std::string restart = o.out + "/lammps.restart";
+        resumed_ = load(restart);
+        if (!resumed_ && rank_ == 0)
+            write_lammps_data(o.out + "/lammps.data", mirror_.grains(), o.config.bed.length,
+                              mirror_.wind().height());
+        MPI_Barrier(comm);
+        for (const std::string& line :
+             setup_commands(o.config, resumed_ ? restart : o.out + "/lammps.data", resumed_))
+            command(line);
         lammps_set_fix_external_callback(lmp_, "wind", &Coupling::callback, coupling_.get());
+        if (resumed_ && o.progress && rank_ == 0)
+            std::fprintf(stderr, "dem (lammps): resumed at t = %.2f sqrt(d/g)\n", coupling_->time());
     }
     Engine(const Engine&) = delete;
     Engine& operator=(const Engine&) = delete;
     ~Engine() { lammps_close(lmp_); }
 
     RunSummary run() {
-        analysis::Analyzers a = analysis::Analyzers::for_run(o_, mirror_.dt());
-        settle();
-        transport(a);
+        if (!resumed_) settle();
+        transport();
         RunSummary s;
         if (rank_ == 0) {
             ExternalEngineAccess::set_max_overlap(mirror_, std::numeric_limits<double>::quiet_NaN());
-            s = analysis::summarise(mirror_, timing_, a, o_);
+            s = analysis::summarise(mirror_, timing_, a_, o_);
             s.momentum_imbalance = std::numeric_limits<double>::quiet_NaN();  // not budgeted here
             s.ranks = ranks_;
-            analysis::write_outputs(mirror_, a, o_, s);
+            s.resumed = resumed_;
+            analysis::write_outputs(mirror_, a_, o_, s);
         }
         return s;
     }
@@ -170,6 +90,7 @@ private:
             throw std::runtime_error("LAMMPS: " + line + ": " + message);
         }
     }
+
     // Settling without wind for settle_time (every grain integrated: no early end).
     void settle() {
         const auto steps = static_cast<std::uint64_t>(std::ceil(o_.settle_time / mirror_.dt()));
@@ -182,58 +103,137 @@ private:
         mirror_.set_wind(o_.config.wind);
         mirror_.begin_transport();  // the clock at 0, the launched grains, the clear-fluid wind
         push_velocities(lmp_, before, mirror_.grains());
+        coupling_->begin_transport();
     }
 
-    // The transport phase as one LAMMPS run; the measurements from the coupling's step end, on
-    // the analyzers' triggers (collective: every rank reaches the same steps).
-    void transport(analysis::Analyzers& a) {
+    // The transport phase as LAMMPS runs of up to 10 sqrt(d/g), checkpointed between them on the wall
+    // clock; the measurements from the coupling's step end on the analyzers' triggers (collective:
+    // every rank reaches the same steps).
+    void transport() {
         using clock = std::chrono::steady_clock;
         const auto total = static_cast<std::uint64_t>(std::ceil(o_.time / mirror_.dt()));
-        analysis::ProgressReport progress(o_.progress && rank_ == 0, o_.time, 0);
+        const auto segment = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(10.0 / mirror_.dt()));
+        analysis::ProgressReport progress(o_.progress && rank_ == 0, o_.time, coupling_->steps());
         const std::uint64_t surface_every = ExternalEngineAccess::surface_every(mirror_);
-        coupling_->begin_transport([&, surface_every] {
+        coupling_->set_after_step([&, surface_every] {
             const std::uint64_t step = coupling_->steps();
-            const bool due = step % surface_every == 0 || a.transport.trigger()(step) ||
-                             a.surface.trigger()(step) || a.mode.trigger()(step) || step == total;
-            if (!due) return;
-            measure(a);
-            progress.maybe_report(mirror_, total, a.crossings.events().size());
+            if (step % surface_every == 0 || a_.transport.trigger()(step) || a_.surface.trigger()(step) ||
+                a_.mode.trigger()(step) || step == total) {
+                measure();
+                progress.maybe_report(mirror_, total, a_.crossings.events().size());
+            }
         });
         std::size_t mobile = 0;
         for (Motion m : mirror_.grains().motion) mobile += m == Motion::awake;
-        const auto t0 = clock::now();
-        command("run " + std::to_string(total) + " post no");
-        timing_.seconds = std::chrono::duration<double>(clock::now() - t0).count();
-        timing_.steps_counted = static_cast<double>(total);
-        timing_.awake_sum = static_cast<double>(mobile) * static_cast<double>(total);
+        const std::uint64_t first = coupling_->steps();
+        auto last_checkpoint = clock::now();
+        while (coupling_->steps() < total) {
+            // whole segments (the last one shorter): a checkpoint, and so a resume, falls on their ends
+            const std::uint64_t n = std::min(segment - coupling_->steps() % segment, total - coupling_->steps());
+            const auto t0 = clock::now();
+            command("run " + std::to_string(n) + " post no");  // set up anew, as after a resume
+            timing_.seconds += std::chrono::duration<double>(clock::now() - t0).count();
+            timing_.steps_counted += static_cast<double>(n);
+            timing_.awake_sum += static_cast<double>(mobile) * static_cast<double>(n);
+            // the ranks' sums moved to rank 0 at every segment's end, checkpointed or not, so that a
+            // resumed run adds them up in the same order as an uninterrupted one
+            collect_crossings();
+            coupling_->gather_on_root();
+            const bool stop = o_.stop_after_steps && coupling_->steps() - first >= o_.stop_after_steps;
+            int due = std::chrono::duration<double>(clock::now() - last_checkpoint).count() > o_.checkpoint_seconds;
+            MPI_Bcast(&due, 1, MPI_INT, 0, comm_);  // rank 0's clock decides
+            if (due || stop || coupling_->steps() == total) {
+                save(o_.out + "/lammps.restart");
+                last_checkpoint = clock::now();
+            }
+            if (stop) {
+                MPI_Barrier(comm_);
+                std::_Exit(3);  // as if killed (tests)
+            }
+        }
     }
 
     // On a trigger step: the mirror brought up to date (every rank: the surface the ranks use next),
     // the crossings and plane momenta gathered, the analyzers called on rank 0 as run.cpp calls them.
-    void measure(analysis::Analyzers& a) {
+    void measure() {
         const std::uint64_t step = coupling_->steps();
-        std::vector<calibrate::Crossing> fresh = coupling_->drain_crossings();
+        collect_crossings();
         const std::vector<double> planes = coupling_->plane_momentum();
         pull_state(lmp_, mirror_);
         ExternalEngineAccess::set_clock(mirror_, coupling_->time(), step);
         if (step % ExternalEngineAccess::surface_every(mirror_) == 0) mirror_.update_surface();
         if (rank_ != 0) return;
         ExternalEngineAccess::plane_momentum(mirror_) = planes;
+        if (a_.surface.trigger()(step)) a_.surface.sample(mirror_);
+        if (a_.mode.trigger()(step)) a_.mode.sample(mirror_);
+        if (a_.transport.due(step)) a_.transport.sample(mirror_, o_);
+    }
+    void collect_crossings() {
+        std::vector<calibrate::Crossing> fresh = coupling_->drain_crossings();
+        if (rank_ != 0) return;
         mirror_.crossings().insert(mirror_.crossings().end(), fresh.begin(), fresh.end());
-        a.mode.count(mirror_.crossings(), mirror_);
-        a.crossings.collect(mirror_);
-        if (a.surface.trigger()(step)) a.surface.sample(mirror_);
-        if (a.mode.trigger()(step)) a.mode.sample(mirror_);
-        if (a.transport.due(step)) a.transport.sample(mirror_, o_);
+        a_.mode.count(mirror_.crossings(), mirror_);
+        a_.crossings.collect(mirror_);
+    }
+
+    // Collective, at a segment's end (the sums on rank 0). LAMMPS writes its restart file beside the
+    // checkpoint, rank 0 folds it into the payload and removes it.
+    void save(const std::string& restart) {
+        const std::string staged = restart + ".new";
+        command("write_restart " + staged);
+        if (rank_ == 0) {
+            std::ifstream in(staged, std::ios::binary);
+            const std::vector<char> lammps((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            io::BinaryWriter w;
+            timing_.fields(w);
+            a_.fields(w);
+            coupling_->fields(w);
+            w.array(mirror_.save());
+            w.array(lammps);
+            io::write_checkpoint(o_.out + "/checkpoint.bin", kCheckpointTag, analysis::run_fingerprint(o_), w.bytes());
+            std::filesystem::remove(staged);
+        }
+    }
+    // Collective: rank 0 reads the checkpoint, every rank takes its state from it, and LAMMPS' restart
+    // file is written back for read_restart; false if there is none.
+    bool load(const std::string& restart) {
+        std::vector<char> payload;
+        if (rank_ == 0) {
+            auto found = io::read_checkpoint(o_.out + "/checkpoint.bin", kCheckpointTag,
+                                             analysis::run_fingerprint(o_), o_.force);
+            if (found) payload = std::move(*found);
+        }
+        long size = static_cast<long>(payload.size());
+        MPI_Bcast(&size, 1, MPI_LONG, 0, comm_);
+        if (size == 0) return false;
+        payload.resize(static_cast<std::size_t>(size));
+        MPI_Bcast(payload.data(), static_cast<int>(size), MPI_BYTE, 0, comm_);
+        io::BinaryReader in(payload, o_.out + "/checkpoint.bin");
+        timing_.fields(in);
+        a_.fields(in);
+        coupling_->fields(in);
+        std::vector<char> state, lammps;
+        in.array(state);
+        in.array(lammps);
+        mirror_.restore(state);
+        if (rank_ == 0) {
+            std::ofstream out(restart, std::ios::binary);
+            out.write(lammps.data(), static_cast<std::streamsize>(lammps.size()));
+        } else {
+            coupling_->clear_sums();  // rank 0 holds the sums: the others start from zero
+        }
+        return true;
     }
 
     const RunOptions& o_;
     MPI_Comm comm_;
     int rank_ = 0, ranks_ = 1;
     Simulation mirror_;
+    analysis::Analyzers a_;
     void* lmp_ = nullptr;
     std::unique_ptr<Coupling> coupling_;
     analysis::LoopTiming timing_;
+    bool resumed_ = false;
 };
 
 }  // namespace
