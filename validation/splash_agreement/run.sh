@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sigma and c from the automaton with its defaults (antithetic pairs in rounds of 8 until sigma_err
+# sigma and c from the automaton with its defaults (antithetic pairs from k A = 0.01 in rounds of 8 until sigma_err
 # <= 5 % of the analytic sigma_max, at most 64 members) against `ripples dispersion --lag
 # exponential`: Earth, Venus and Mars from 150 d (shorter than Mars' <l>) to 1000 d, and Earth at
 # 3000 d.
@@ -9,7 +9,8 @@
 # Outputs (committed): agreement.csv, agreement.txt, agreement.png and cache/ (the --summary JSON
 # of each point, with its wall time). Points already in cache/ are not rerun: a killed run resumes
 # (a point cut short, from its finished members);
-# PLOT_ONLY=1 tabulates what cache/ holds.
+# PLOT_ONLY=1 tabulates what cache/ holds. cache-slope-0.02/ and agreement-slope-0.02.*: the points
+# measured from the former initial slope k A = 0.02 (the finite-amplitude bias of Venus' sigma).
 # Rerun: bash validation/splash_agreement/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # One knob of the automaton at a time, from its defaults, at one point of validation/splash_agreement:
 #   bash knobs.sh PLANET LAMBDA        (e.g. mars 150, the point furthest from the theory)
-# Knobs: initial slope k A (0.01 and 0.04; a finite-amplitude bias grows as (k A)^2), lattice spacing
+# Knobs: initial slope k A (0.005 to 0.04; a finite-amplitude bias grows as (k A)^2), lattice spacing
 # (0.25 and 1 d), flight density (64 and 1 grains per d), grain quantum (0.0025 and 0.0005 d), bed refresh
-# (1: strictly sequential landings), no angle-of-repose relaxation, a domain of twice the length. Each point: 8 antithetic members (seed 7, one round) against
+# (1: strictly sequential landings), no angle-of-repose relaxation, a domain of twice the length, the
+# surface that landings see averaged over 4 cells (the bed's grain-scale roughness smoothed away). Each point: 8 antithetic members (seed 7, one round) against
 # `ripples dispersion --lag exponential`.
 # Outputs (committed): knobs/<planet>-<lambda>/<knob>.json (the --summary of each) and
 # knobs/<planet>-<lambda>.txt. Finished points are skipped: a killed run resumes. PLOT_ONLY=1
@@ -19,11 +20,12 @@ lambda=${2:?usage: knobs.sh PLANET LAMBDA}
 [[ -f $root/params/$planet.toml ]] || { echo "knobs.sh: no params/$planet.toml" >&2; exit 2; }
 out=$here/knobs/$planet-$lambda
 mkdir -p "$out"
-declare -A knobs=([defaults]="" [slope-0.01]="--slope 0.01" [slope-0.04]="--slope 0.04" [dx-0.25]="--dx 0.25"
+declare -A knobs=([defaults]="" [slope-0.005]="--slope 0.005" [slope-0.01]="--slope 0.01" [slope-0.02]="--slope 0.02" [slope-0.04]="--slope 0.04" [dx-0.25]="--dx 0.25"
                   [density-64]="--flight-density 64" [density-1]="--flight-density 1" [dx-1]="--dx 1" [quantum-0.001]="--quantum 0.001" [refresh-1]="--bed-refresh 1"
                   [quantum-0.0025]="--quantum 0.0025" [quantum-0.0005]="--quantum 0.0005" [repose-0]="--repose-slope 0"
-                  [length-2x]="--length $((2 * ((1000 + lambda - 1) / lambda) * lambda))")
-order=${KNOBS:-"defaults slope-0.01 slope-0.04 quantum-0.0025 quantum-0.0005 dx-0.25 density-64 repose-0 length-2x refresh-1 dx-1 density-1"}
+                  [length-2x]="--length $((2 * ((1000 + lambda - 1) / lambda) * lambda))"
+                  [smoothed-4]="--surface smoothed --window 4")
+order=${KNOBS:-"defaults slope-0.01 quantum-0.0005 quantum-0.0025 smoothed-4 dx-1 density-64 length-2x repose-0 dx-0.25 slope-0.04 refresh-1 density-1"}
 [[ -n ${PLOT_ONLY:-} ]] || for name in $order; do
   [[ -s $out/$name.json || -s $out/$name.err ]] && continue
   # shellcheck disable=SC2086

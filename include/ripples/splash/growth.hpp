@@ -20,7 +20,10 @@ struct GrowthOptions {
     // only on member results, so the outcome is the same for any thread count and after resume.
     double target_error = 0.05;
     int max_members = 64;
-    double slope = 0.02;       // initial k A
+    // Initial k A. The antithetic pair cancels the even orders of the mode's response, not the cubic
+    // one: sigma comes out low by ~(k A)^2 (Venus at 500 d: -4.0 % at k A = 0.02, -0.9 +- 1.5 % at
+    // 0.01; validation/splash_convergence/knobs), at the price of a noisier Z^ at small k A.
+    double slope = 0.01;
     double duration = 0;       // d/phi0; 0: 1 / sigma_max of the analytic relation (exponential lag)
     double min_length = 1000;  // the domain is the smallest whole number of wavelengths >= this (d)
     // A member stops once <cot theta>_n k|Z^| exceeds this: the hop change dl = cot theta dZ is
