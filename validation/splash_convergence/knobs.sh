@@ -25,7 +25,7 @@ declare -A knobs=([defaults]="" [slope-0.005]="--slope 0.005" [slope-0.01]="--sl
                   [quantum-0.0025]="--quantum 0.0025" [quantum-0.0005]="--quantum 0.0005" [repose-0]="--repose-slope 0"
                   [length-2x]="--length $((2 * ((1000 + lambda - 1) / lambda) * lambda))"
                   [smoothed-4]="--surface smoothed --window 4")
-order=${KNOBS:-"defaults slope-0.01 quantum-0.0005 quantum-0.0025 smoothed-4 dx-1 density-64 length-2x repose-0 dx-0.25 slope-0.04 refresh-1 density-1"}
+order=${KNOBS:-"defaults slope-0.005 slope-0.01 slope-0.02 quantum-0.0005 quantum-0.0025 smoothed-4 dx-1 density-64 length-2x repose-0 dx-0.25 slope-0.04 refresh-1 density-1"}
 [[ -n ${PLOT_ONLY:-} ]] || for name in $order; do
   [[ -s $out/$name.json || -s $out/$name.err ]] && continue
   # shellcheck disable=SC2086
@@ -48,8 +48,11 @@ j = None
 for n in order:
     p = os.path.join(out, n + ".json")
     if not os.path.exists(p):
-        if os.path.exists(os.path.join(out, n + ".err")):
-            print(f"{n:16} failed: " + open(os.path.join(out, n + ".err")).read().strip().splitlines()[-1])
+        if os.path.exists(os.path.join(out, n + ".json.tmp")):
+            print(f"{n:16} running")
+        elif os.path.exists(os.path.join(out, n + ".err")):
+            lines = open(os.path.join(out, n + ".err")).read().strip().splitlines()
+            print(f"{n:16} failed: " + (lines[-1] if lines else "(no message)"))
         continue
     j = json.load(open(p))
     print(f"{n:16} {100 * (j['sigma'] / j['sigma_theory'] - 1):+13.1f}% {(j['sigma'] - j['sigma_theory']) / j['sigma_err']:+8.1f} "
