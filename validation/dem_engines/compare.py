@@ -1,5 +1,7 @@
 """Our DEM time step against LAMMPS: means over the seeds of each engine's runs, the standard error
-of each mean from the scatter over seeds, and z = (LAMMPS - ours) / combined standard error.
+of each mean from the scatter over seeds (with one run: the run's own error where it has one, the
+calibration's block bootstrap or the impact flux's batch means), and z = (LAMMPS - ours) / combined
+standard error.
 usage: python3 compare.py DIR   (DIR/<planet>/<engine>-<seed>/{summary.json,wind.csv,calibration.json})"""
 import csv
 import json
@@ -29,21 +31,24 @@ def wind_at(path, surface, height):
 
 
 def run_values(folder):
+    """{quantity: (value, its own standard error or nan)}"""
     s = json.load(open(os.path.join(folder, "summary.json")))
     c = json.load(open(os.path.join(folder, "calibration.json")))
-    v = {k: s[k] for k in SUMMARY}
+    nan = float("nan")
+    v = {k: (s[k], s.get(k + "_err", nan)) for k in SUMMARY}
     for h in HEIGHTS:
-        v[f"u({h} d)"] = wind_at(os.path.join(folder, "wind.csv"), s["mean_surface"], h)
+        v[f"u({h} d)"] = (wind_at(os.path.join(folder, "wind.csv"), s["mean_surface"], h), nan)
     for k in CALIBRATION:
-        v[k] = c[k]
+        v[k] = (c[k], c.get(k + "_stderr", nan))
     return v
 
 
-def mean_err(values):
+def mean_err(pairs):
+    values = [p[0] for p in pairs]
     n = len(values)
     m = sum(values) / n
     if n < 2:
-        return m, float("nan")
+        return m, pairs[0][1]
     sd = math.sqrt(sum((x - m) ** 2 for x in values) / (n - 1))
     return m, sd / math.sqrt(n)
 
@@ -60,13 +65,13 @@ def main(root):
         if not runs["ripples"] or not runs["lammps"]:
             continue
         print(f"{planet}: {len(runs['ripples'])} runs of ours, {len(runs['lammps'])} of LAMMPS (2 ranks); "
-              "mean +- standard error over seeds")
+              "mean +- standard error over seeds (one run: its own error; nan: none)")
         print(f"  {'quantity':24} {'ours':>22} {'LAMMPS':>22} {'z':>6}")
         for key in runs["ripples"][0]:
             a, ea = mean_err([r[key] for r in runs["ripples"]])
             b, eb = mean_err([r[key] for r in runs["lammps"]])
             z = (b - a) / math.sqrt(ea * ea + eb * eb) if ea > 0 or eb > 0 else float("nan")
-            flag = "" if abs(z) <= 3 else "  <- beyond 3 errors"
+            flag = "  <- beyond 3 errors" if abs(z) > 3 else ""
             print(f"  {key:24} {a:12.5g} +- {ea:<8.2g} {b:12.5g} +- {eb:<8.2g} {z:+6.1f}{flag}")
             rows.append([planet, key, a, ea, b, eb, z])
     with open(os.path.join(root, "agreement.csv"), "w") as f:
