@@ -6,12 +6,20 @@
 #include <sstream>
 
 namespace ripples::dem {
+namespace {
+// 17 digits: LAMMPS' period is our double
+std::string exact(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+}  // namespace
 
 void write_lammps_data(const std::string& path, const Grains& g, double length, double height) {
     std::ostringstream out;
     out << "ripples " << io::version() << " settled bed (lengths in d; our z is y here)\n\n"
         << g.size() << " atoms\n2 atom types\n\n"
-        << "0 " << io::format_number(length) << " xlo xhi\n-1 " << io::format_number(height)
+        << "0 " << exact(length) << " xlo xhi\n-1 " << exact(height)
         << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     char line[160];
     for (std::size_t i = 0; i < g.size(); ++i) {

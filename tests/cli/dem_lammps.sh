@@ -38,6 +38,10 @@ for f in events.csv wind.csv stress.csv; do
   if cmp -s <(grep -v '^#' "$tmp/whole/$f") <(grep -v '^#' "$tmp/cut/$f"); then echo "ok: resumed $f identical"
   else echo "FAIL: resumed $f differs"; fails=$((fails+1)); fi
 done
+# a checkpoint of our own engine in --out is refused on every rank (exit 2, no rank left waiting)
+"$bin" dem --params "$p" --length 50 --time 1 --settle-time 0.5 --out "$tmp/native" --stop-after 10 >/dev/null 2>&1
+expect_exit 2 'progress of another command' -- timeout 120 mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" \
+  --length 50 --time 1 --settle-time 0.5 --out "$tmp/native"
 # a short record: coarse bins, every mean of 20 hops
 expect_exit 0 "gamma_n" -- "$bin" calibrate --events "$tmp/run/events.csv" --out "$tmp/laws.toml" --bins 8 --bin-max-error 0 --summary
 finish

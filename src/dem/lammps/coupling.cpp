@@ -44,10 +44,10 @@ Coupling::Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOpt
     plane_momentum_.assign(o.config.stress_planes.size(), 0.0);
 }
 
-void Coupling::callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f) {
+void Coupling::callback(void* self, std::int64_t, int nlocal, int* ids, double** x, double** f) {
     auto& c = *static_cast<Coupling*>(self);
-    const bool setup = step == c.last_timestep_;
-    c.last_timestep_ = step;
+    const bool setup = c.setup_next_;
+    c.setup_next_ = false;
     c.step(nlocal, ids, x, f, setup);
 }
 
@@ -87,6 +87,7 @@ void Coupling::step(int nlocal, int* ids, double** x, double** f, bool setup) {
         double xi = x[i][0] - length_ * std::floor(x[i][0] / length_);
         if (!(xi < length_)) xi = 0;
         const double zi = x[i][1], vx = v[i][0], vz = v[i][1], r = radius[i];
+        double path_x = x[i][0] + length_ * x_image(image[i]);  // unwrapped x: the first step's from LAMMPS' image
         // Drag (wind.hpp); without wind the fluid is at rest
         const double zc = column_height(xi, zi, r);
         const double rx = (wind ? column.at(zc) : 0.0) - vx, rz = -vz;
@@ -98,17 +99,21 @@ void Coupling::step(int nlocal, int* ids, double** x, double** f, bool setup) {
         if (transport_ && primed_) {
             double x0 = x_prev[i] - length_ * std::floor(x_prev[i] / length_);
             if (!(x0 < length_)) x0 = 0;
+            // along the grain's path: the previous unwrapped x plus this step's minimum-image move
+            double move = x[i][0] - x_prev[i];
+            move -= length_ * std::round(move / length_);
+            path_x = x_prev[i] + move;
             const double z0 = z_prev[i];
             const bool above_before = z0 > surface.at(x0) + h, above_now = zi > surface.at(xi) + h;
             if (above_before != above_now)
-                crossings_.push_back({static_cast<std::uint64_t>(ids[i] - 1), t,
-                                      x[i][0] + length_ * x_image(image[i]), zi, vx, vz, above_now ? 1 : -1});
+                crossings_.push_back({static_cast<std::uint64_t>(ids[i] - 1), t, path_x, zi, vx, vz,
+                                      above_now ? 1 : -1});
             for (std::size_t p = 0; p < planes; ++p) {
                 const double zp = surface.mean() + o_.config.stress_planes[p];
                 if ((z0 > zp) != (zi > zp)) plane_momentum_[p] += (zi < zp ? 1.0 : -1.0) * mass[i] * vx;
             }
         }
-        x_prev[i] = x[i][0];
+        x_prev[i] = path_x;
         z_prev[i] = zi;
     }
     if (!transport_ || setup) return;

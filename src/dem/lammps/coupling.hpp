@@ -1,6 +1,8 @@
 // The LAMMPS engine's per-step coupling, called by `fix external` on every rank for its own grains
 // after LAMMPS has moved them: the drag of the wind column on each grain (wind.hpp's law, the
-// column's heights in the run's WindFrame), the drag fed back to the column, the crossings of the
+// column's heights in the run's WindFrame, from the surface at this step where Simulation holds each
+// grain's height shift from one wind update to the next), the drag fed back to the column (spread at
+// each step's height where Simulation spreads the sum at the update's), the crossings of the
 // plane crossing_height above the coarse-grained surface and the grain-borne momentum carried
 // through the stress planes. The wind update is collective: the column's loads are summed on rank
 // 0, which steps the column and broadcasts it. The previous position of each grain, which the
@@ -23,9 +25,11 @@ class Coupling {
 public:
     Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOptions& o);
     // The callback of `fix external` (LAMMPS_SMALLBIG: tags are int).
-    // LAMMPS also calls it while setting up each run, at the step already done: then only the drag
-    // forces are laid down again (LAMMPS recomputed the others), nothing is counted.
+    // LAMMPS also calls it once while setting up each run (announced by expect_setup before the run
+    // command): then only the drag forces are laid down again (LAMMPS recomputed the others), nothing
+    // is counted.
     static void callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f);
+    void expect_setup() { setup_next_ = true; }
     // Transport begins: the wind on, crossings recorded from the next step, the clock at zero.
     void begin_transport();
     double time() const { return time_; }
@@ -43,7 +47,6 @@ public:
     void set_after_step(std::function<void()> after_step) { after_step_ = std::move(after_step); }
     template <class IO>
     void fields(IO& io) {
-        io.scalar(last_timestep_);
         io.scalar(transport_);
         io.scalar(primed_);
         io.scalar(time_);
@@ -67,7 +70,7 @@ private:
     double dt_, length_, rho_f_, nu_;
     bool transport_ = false, primed_ = false;
     double time_ = 0;
-    std::int64_t last_timestep_ = -1;  // LAMMPS' step at the last call
+    bool setup_next_ = false;
     std::uint64_t steps_ = 0, next_wind_ = 0, samples_ = 0;
     std::vector<double> fluid_force_;  // drag given to the grains since the last wind update, per cell
     std::vector<calibrate::Crossing> crossings_;

@@ -27,6 +27,26 @@ namespace ripples::dem::lammps {
 
 namespace {
 
+// Runs `work` on rank 0 and gives its InputError, if any, to every rank, so that all leave together
+// (exit 2) instead of the others waiting for rank 0 in the next collective call.
+template <class Work>
+void on_root(MPI_Comm comm, int rank, Work&& work) {
+    std::string message;
+    if (rank == 0) {
+        try {
+            work();
+        } catch (const InputError& e) {
+            message = e.what();
+            if (message.empty()) message = "input error";
+        }
+    }
+    int length = static_cast<int>(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+    message.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(message.data(), length, MPI_CHAR, 0, comm);
+    if (length > 0) throw InputError(message);
+}
+
 void check_supported(const RunOptions& o) {
     if (o.config.sleep.enabled)
         throw InputError("--sleep", "--engine lammps integrates every grain: drop --sleep");
@@ -95,8 +115,9 @@ private:
     void settle() {
         const auto steps = static_cast<std::uint64_t>(std::ceil(o_.settle_time / mirror_.dt()));
         if (o_.progress && rank_ == 0)
-            std::fprintf(stderr, "dem (lammps, %d ranks): %zu grains settling for %.1f sqrt(d/g)\n", ranks_,
-                         mirror_.grains().size(), o_.settle_time);
+            std::fprintf(stderr, "dem (lammps, %d ranks): %zu grains settling for %.1f sqrt(d/g); LAMMPS' messages in %s\n",
+                         ranks_, mirror_.grains().size(), o_.settle_time, (o_.out + "/lammps.log").c_str());
+        coupling_->expect_setup();
         if (steps > 0) command("run " + std::to_string(steps) + " post no");
         pull_state(lmp_, mirror_);
         const Grains before = mirror_.grains();
@@ -131,6 +152,7 @@ private:
             // whole segments (the last one shorter): a checkpoint, and so a resume, falls on their ends
             const std::uint64_t n = std::min(segment - coupling_->steps() % segment, total - coupling_->steps());
             const auto t0 = clock::now();
+            coupling_->expect_setup();
             command("run " + std::to_string(n) + " post no");  // set up anew, as after a resume
             timing_.seconds += std::chrono::duration<double>(clock::now() - t0).count();
             timing_.steps_counted += static_cast<double>(n);
@@ -198,11 +220,11 @@ private:
     // file is written back for read_restart; false if there is none.
     bool load(const std::string& restart) {
         std::vector<char> payload;
-        if (rank_ == 0) {
+        on_root(comm_, rank_, [&] {
             auto found = io::read_checkpoint(o_.out + "/checkpoint.bin", kCheckpointTag,
                                              analysis::run_fingerprint(o_), o_.force);
             if (found) payload = std::move(*found);
-        }
+        });
         long size = static_cast<long>(payload.size());
         MPI_Bcast(&size, 1, MPI_LONG, 0, comm_);
         if (size == 0) return false;
@@ -246,8 +268,7 @@ RunSummary run(const RunOptions& options, MPI_Comm comm) {
     int rank = 0;
     MPI_Comm_rank(comm, &rank);
     io::OutputLock lock;
-    if (rank == 0) lock = io::prepare_output_directory(o.out);
-    MPI_Barrier(comm);
+    on_root(comm, rank, [&] { lock = io::prepare_output_directory(o.out); });
     Engine engine(o, comm);
     return engine.run();
 }

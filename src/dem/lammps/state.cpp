@@ -80,11 +80,13 @@ void pull_state(void* lmp, Simulation& mirror) {
         double xi = x[3 * i] - L * std::floor(x[3 * i] / L);
         if (!(xi < L)) xi = 0;
         g.x[i] = xi;
-        g.image[i] = (image[i] & 1023) - 512 + static_cast<int>(std::floor(x[3 * i] / L));
+        // LAMMPS counts images in 10 bits: the count nearest the mirror's previous one
+        const int raw = (image[i] & 1023) - 512 + static_cast<int>(std::floor(x[3 * i] / L));
+        g.image[i] += ((raw - g.image[i]) % 1024 + 1536) % 1024 - 512;
         g.z[i] = x[3 * i + 1];
         g.vx[i] = v[3 * i];
         g.vz[i] = v[3 * i + 1];
-        g.spin[i] = -w[3 * i + 2];  // LAMMPS' spin about its z (out of the x-y plane) is ours about -y
+        g.spin[i] = w[3 * i + 2];  // ours is minus the right-handed y component (contact_law.hpp), LAMMPS' z is -y
     }
 }
 
