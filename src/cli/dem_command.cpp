@@ -69,8 +69,8 @@ void add_bed_options(CLI::App* cmd, DemArgs& a) {
         ->capture_default_str();
     cmd->add_option("--engine", a.engine,
                     "ripples: our time step (threads of one process); lammps: LAMMPS integrates the grains "
-                    "over MPI ranks (`mpirun -np N ripples-mpi dem --engine lammps`; plane, every grain "
-                    "integrated, resumes when rerun; stress.csv without the contacts' part)")
+                    "over MPI ranks (`mpirun -np N ripples-mpi dem --engine lammps`; either geometry, every "
+                    "grain integrated, resumes when rerun; stress.csv without the contacts' part)")
         ->check(CLI::IsMember({"ripples", "lammps"}))
         ->capture_default_str();
     cmd->add_option("--time", o.time, "transport time after the wind starts (sqrt(d/g))")

@@ -13,7 +13,6 @@ if ! "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/probe" --sleep 2>&
   echo "ok: skipped the runs (ripples-mpi without LAMMPS)"; finish; exit 0
 fi
 expect_exit 2 'drop --sleep' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/s" --sleep
-expect_exit 2 'plane only' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/g" --geometry slab
 expect_exit 2 'one process.*--engine lammps' -- mpirun -np 2 "$mpi_bin" dem --params "$p" --out "$tmp/n"
 
 json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --length 150 --time 60 --settle-time 5 \
@@ -38,6 +37,13 @@ for f in events.csv wind.csv stress.csv; do
   if cmp -s <(grep -v '^#' "$tmp/whole/$f") <(grep -v '^#' "$tmp/cut/$f"); then echo "ok: resumed $f identical"
   else echo "FAIL: resumed $f differs"; fails=$((fails+1)); fi
 done
+# the quasi-3-D slab (LAMMPS in 3-D, y periodic over 1 d)
+json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --geometry slab --length 60 --time 8 --settle-time 3 \
+       --out "$tmp/slab" --summary 2>/dev/null)
+expect_exit 0 'ok' -- /usr/bin/python3 -c "
+import json, sys; j = json.loads(sys.argv[1])
+assert j['geometry'] == 'slab' and j['finished'] and 0.6 < j['packing'] < 0.8 and j['mass_flux'] > 0, j
+print('ok')" "$json"
 # a checkpoint of our own engine in --out is refused on every rank (exit 2, no rank left waiting)
 "$bin" dem --params "$p" --length 50 --time 1 --settle-time 0.5 --out "$tmp/native" --stop-after 10 >/dev/null 2>&1
 expect_exit 2 'progress of another command' -- timeout 120 mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" \

@@ -9,9 +9,10 @@
 //   ripples (coupling.hpp, through fix external on every rank): drag, the wind column, crossings
 //           and stress planes; the analyzers on rank 0 read a mirror of the run (mirror.hpp), so the
 //           outputs are those of run_dem. Checkpoints hold LAMMPS' restart file with our state, so a
-//           killed run resumes, on any number of ranks. Not available: the resting rule, the slab, the
-//           contacts' part of the grain-borne stress (stress.csv then holds the transport part only),
-//           the largest overlap (null).
+//           killed run resumes, on any number of ranks. Both geometries (the slab: LAMMPS in 3-D, y
+//           periodic over kSlabWidth). Not available: the resting rule, the contacts' part of the
+//           grain-borne stress (stress.csv then holds the transport part only), the largest overlap
+//           (null).
 #pragma once
 
 #include "ripples/dem/run.hpp"

@@ -38,7 +38,9 @@ Coupling::Coupling(void* lammps, MPI_Comm comm, Simulation& mirror, const RunOpt
       dt_(mirror.dt()),
       length_(o.config.bed.length),
       rho_f_(o.config.conditions.fluid_density()),
-      nu_(o.config.conditions.viscosity()) {
+      nu_(o.config.conditions.viscosity()),
+      slab_(o.config.bed.geometry == Geometry::slab),
+      up_(slab_ ? 2 : 1) {
     MPI_Comm_rank(comm_, &rank_);
     fluid_force_.assign(mirror.wind().cells(), 0.0);
     plane_momentum_.assign(o.config.stress_planes.size(), 0.0);
@@ -86,14 +88,15 @@ void Coupling::step(int nlocal, int* ids, double** x, double** f, bool setup) {
         if (type[i] == kFixedType) continue;
         double xi = x[i][0] - length_ * std::floor(x[i][0] / length_);
         if (!(xi < length_)) xi = 0;
-        const double zi = x[i][1], vx = v[i][0], vz = v[i][1], r = radius[i];
+        const double zi = x[i][up_], vx = v[i][0], vz = v[i][up_], r = radius[i];
         double path_x = x[i][0] + length_ * x_image(image[i]);  // unwrapped x: the first step's from LAMMPS' image
-        // Drag (wind.hpp); without wind the fluid is at rest
+        // Drag (wind.hpp): the fluid moves along x (at rest without wind); the slab's cross-wind motion too
         const double zc = column_height(xi, zi, r);
-        const double rx = (wind ? column.at(zc) : 0.0) - vx, rz = -vz;
-        const double cd = drag_coefficient(rho_f_, nu_, 2.0 * r, std::sqrt(rx * rx + rz * rz));
+        const double rx = (wind ? column.at(zc) : 0.0) - vx, rz = -vz, ry = slab_ ? -v[i][1] : 0.0;
+        const double cd = drag_coefficient(rho_f_, nu_, 2.0 * r, std::sqrt(rx * rx + ry * ry + rz * rz));
         f[i][0] = cd * rx;
-        f[i][1] = cd * rz;
+        f[i][up_] = cd * rz;
+        if (slab_) f[i][1] = cd * ry;
         if (setup) continue;
         if (wind) spread_over_column(fluid_force_, zc, r, cd * rx, dz);
         if (transport_ && primed_) {
@@ -142,9 +145,12 @@ void Coupling::update_wind(int nlocal, double** x) {
     for (int i = 0; i < nlocal; ++i) {
         double xi = x[i][0] - length_ * std::floor(x[i][0] / length_);
         if (!(xi < length_)) xi = 0;
-        const double r = radius[i], zc = column_height(xi, x[i][1], r), u = column.at(zc);
+        const double r = radius[i], zc = column_height(xi, x[i][up_], r), u = column.at(zc);
         const bool fixed = type[i] == kFixedType;
-        const double speed = fixed ? std::abs(u) : std::hypot(u - v[i][0], v[i][1]);
+        const double vy = slab_ ? v[i][1] : 0.0, vz = v[i][up_];
+        const double speed = fixed   ? std::abs(u)
+                             : slab_ ? std::sqrt((u - v[i][0]) * (u - v[i][0]) + vy * vy + vz * vz)
+                                     : std::hypot(u - v[i][0], vz);  // as Simulation::load_wind_column
         add_to_column(zc, r, drag_coefficient(rho_f_, nu_, 2.0 * r, speed), dz, area, phi,
                       fixed ? resting : awake);
     }

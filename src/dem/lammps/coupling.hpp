@@ -68,6 +68,8 @@ private:
     Simulation& mirror_;
     const RunOptions& o_;
     double dt_, length_, rho_f_, nu_;
+    bool slab_;  // 3-D, y periodic; else the plane, in LAMMPS' 2-D x-y
+    int up_;     // the vertical axis in LAMMPS: y in the plane, z in the slab
     bool transport_ = false, primed_ = false;
     double time_ = 0;
     bool setup_next_ = false;

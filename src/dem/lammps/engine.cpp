@@ -50,8 +50,6 @@ void on_root(MPI_Comm comm, int rank, Work&& work) {
 void check_supported(const RunOptions& o) {
     if (o.config.sleep.enabled)
         throw InputError("--sleep", "--engine lammps integrates every grain: drop --sleep");
-    if (o.config.bed.geometry != Geometry::plane)
-        throw InputError("--geometry", "--engine lammps runs --geometry plane only");
 }
 
 // The checkpoint: the loop's timing, the analyzers, the coupling, the mirror and LAMMPS' restart
@@ -73,7 +71,7 @@ public:
         resumed_ = load(restart);
         if (!resumed_ && rank_ == 0)
             write_lammps_data(o.out + "/lammps.data", mirror_.grains(), o.config.bed.length,
-                              mirror_.wind().height());
+                              mirror_.wind().height(), o.config.bed.geometry);
         MPI_Barrier(comm);
         for (const std::string& line :
              setup_commands(o.config, resumed_ ? restart : o.out + "/lammps.data", resumed_))
@@ -123,7 +121,7 @@ private:
         const Grains before = mirror_.grains();
         mirror_.set_wind(o_.config.wind);
         mirror_.begin_transport();  // the clock at 0, the launched grains, the clear-fluid wind
-        push_velocities(lmp_, before, mirror_.grains());
+        push_velocities(lmp_, before, mirror_.grains(), o_.config.bed.geometry);
         coupling_->begin_transport();
     }
 

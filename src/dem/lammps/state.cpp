@@ -47,22 +47,26 @@ std::string contact_command(const SimulationConfig& c) {
 }
 
 std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& bed_file, bool restart) {
-    // a restart file holds the units, dimension, atom style, box and groups
+    const bool slab = c.bed.geometry == Geometry::slab;
+    // a restart file holds the units, dimension, atom style, box and groups; x periodic, the vertical
+    // (plane: LAMMPS' y; slab: z) fixed below and open above, the slab's y periodic
     std::vector<std::string> lines =
         restart ? std::vector<std::string>{"atom_modify map array sort 0 0", "processors * 1 1", "read_restart " + bed_file}
-                : std::vector<std::string>{"units lj", "dimension 2", "atom_style sphere", "atom_modify map array sort 0 0",
-                                           "boundary p fm p",  // x periodic; our z is LAMMPS' y: fixed below, open above
+                : std::vector<std::string>{"units lj", slab ? "dimension 3" : "dimension 2", "atom_style sphere",
+                                           "atom_modify map array sort 0 0", slab ? "boundary p p fm" : "boundary p fm p",
                                            "processors * 1 1", "read_data " + bed_file};
     for (std::string line :
          {std::string("comm_modify vel yes"), std::string("pair_style granular"), contact_command(c),
           std::string("neighbor 0.3 bin"), std::string("neigh_modify delay 0 every 1 check yes"),
           std::string("group mobile type 1"), std::string("group bottom type 2"),
           std::string("fix freeze bottom freeze"), std::string("fix integrate mobile nve/sphere"),
-          "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) + " vector 0 -1 0",
+          "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) +
+              (slab ? " vector 0 0 -1" : " vector 0 -1 0"),
           std::string("fix previous all property/atom d_xprev d_zprev"),
-          std::string("fix wind mobile external pf/callback 1 1"), std::string("fix plane all enforce2d"),
-          "timestep " + exact(c.step_length()), std::string("thermo 0")})
-        lines.push_back(line);
+          std::string("fix wind mobile external pf/callback 1 1"),
+          std::string(slab ? "" : "fix plane all enforce2d"), "timestep " + exact(c.step_length()),
+          std::string("thermo 0")})
+        if (!line.empty()) lines.push_back(line);
     return lines;
 }
 
@@ -76,6 +80,8 @@ void pull_state(void* lmp, Simulation& mirror) {
     lammps_gather_atoms(lmp, const_cast<char*>("omega"), 1, 3, w.data());
     lammps_gather_atoms(lmp, const_cast<char*>("image"), 0, 1, image.data());
     const double L = mirror.config().bed.length;
+    const bool slab = mirror.config().bed.geometry == Geometry::slab;
+    const std::size_t up = slab ? 2 : 1;  // the vertical axis
     for (std::size_t i = 0; i < n; ++i) {
         double xi = x[3 * i] - L * std::floor(x[3 * i] / L);
         if (!(xi < L)) xi = 0;
@@ -83,20 +89,32 @@ void pull_state(void* lmp, Simulation& mirror) {
         // LAMMPS counts images in 10 bits: the count nearest the mirror's previous one
         const int raw = (image[i] & 1023) - 512 + static_cast<int>(std::floor(x[3 * i] / L));
         g.image[i] += ((raw - g.image[i]) % 1024 + 1536) % 1024 - 512;
-        g.z[i] = x[3 * i + 1];
+        g.z[i] = x[3 * i + up];
         g.vx[i] = v[3 * i];
-        g.vz[i] = v[3 * i + 1];
-        g.spin[i] = w[3 * i + 2];  // ours is minus the right-handed y component (contact_law.hpp), LAMMPS' z is -y
+        g.vz[i] = v[3 * i + up];
+        if (slab) {
+            double y = x[3 * i + 1] - kSlabWidth * std::floor(x[3 * i + 1] / kSlabWidth);
+            g.y[i] = y < kSlabWidth ? y : 0.0;
+            g.vy[i] = v[3 * i + 1];
+            g.spin_x[i] = w[3 * i];
+            g.spin[i] = -w[3 * i + 1];  // ours about y is minus the right-handed component (contact_law.hpp)
+            g.spin_z[i] = w[3 * i + 2];
+        } else {
+            g.spin[i] = w[3 * i + 2];  // minus the right-handed y component; LAMMPS' 2-D z is our -y
+        }
     }
 }
 
-void push_velocities(void* lmp, const Grains& before, const Grains& after) {
+void push_velocities(void* lmp, const Grains& before, const Grains& after, Geometry geometry) {
     std::vector<int> ids;
     std::vector<double> v;
     for (std::size_t i = 0; i < after.size(); ++i)
         if (after.vx[i] != before.vx[i] || after.vz[i] != before.vz[i]) {
             ids.push_back(static_cast<int>(i) + 1);
-            v.insert(v.end(), {after.vx[i], after.vz[i], 0.0});
+            if (geometry == Geometry::slab)
+                v.insert(v.end(), {after.vx[i], after.vy[i], after.vz[i]});
+            else
+                v.insert(v.end(), {after.vx[i], after.vz[i], 0.0});
         }
     if (!ids.empty())
         lammps_scatter_atoms_subset(lmp, const_cast<char*>("v"), 1, 3, static_cast<int>(ids.size()), ids.data(),

@@ -9,6 +9,6 @@ namespace ripples::dem::lammps {
 // Collective: every grain's state from LAMMPS into the mirror (atom ids are grain index + 1).
 void pull_state(void* lmp, Simulation& mirror);
 // Collective: the velocities that differ between `before` and `after` (the launched grains) into LAMMPS.
-void push_velocities(void* lmp, const Grains& before, const Grains& after);
+void push_velocities(void* lmp, const Grains& before, const Grains& after, Geometry geometry);
 
 }  // namespace ripples::dem::lammps
