@@ -98,6 +98,11 @@ void add_contact_options(CLI::App* cmd, DemArgs& a) {
         ->capture_default_str();
     cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();
     cmd->add_option("--friction", c.contact.friction, "Coulomb friction mu_c")->capture_default_str();
+    cmd->add_option("--tangential-spring", c.contact.tangential_spring,
+                    "k_t / k_n of a tangential spring with history, Coulomb-capped, in place of the viscous "
+                    "tangential law (--engine lammps only; 0 = viscous)")
+        ->check(CLI::Range(0.0, 10.0))
+        ->capture_default_str();
     cmd->add_option("--dt", c.time_step, "time step (sqrt(d/g)); 0 = contact time / 20")
         ->capture_default_str();
 }

@@ -37,7 +37,11 @@ io::Header RunContext::header(const std::string& what) const {
                         io::format_number(1 + c.bed.polydispersity) + "] d" + sinusoid)
         .add("contacts", "k_n = " + io::format_number(sim.config().stiffness()) +
                              " rho_p d^2 g, e_n = " + io::format_number(c.contact.restitution) + ", mu_c = " +
-                             io::format_number(c.contact.friction) + ", dt = " + io::format_number(sim.dt()))
+                             io::format_number(c.contact.friction) + ", dt = " + io::format_number(sim.dt()) +
+                             (c.contact.tangential_spring > 0
+                                  ? ", tangential spring k_t = " + io::format_number(c.contact.tangential_spring) +
+                                        " k_n"
+                                  : std::string()))
         .add("wind",
              "column " + io::format_number(sim.wind().height()) + " d in cells of " +
                  io::format_number(sim.wind().dz()) + " d, mixing length " + to_string(c.wind_closure.form) +

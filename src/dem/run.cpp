@@ -167,6 +167,10 @@ void RunOptions::validate() const {
 
 RunSummary run_dem(const RunOptions& o) {
     o.validate();
+    if (o.config.contact.tangential_spring > 0)
+        throw InputError("--tangential-spring",
+                         "--tangential-spring: our time step has the viscous tangential law only; the spring "
+                         "runs with --engine lammps");
     const io::OutputLock lock = io::prepare_output_directory(o.out);
     Simulation sim(o.config);
     const double dt = sim.dt();

@@ -33,6 +33,7 @@ std::string describe(const RunOptions& o) {
         s << " mixing " << to_string(c.wind_closure.form) << " " << c.wind_closure.van_driest_constant << " "
           << c.wind_closure.origin_depth;
     if (o.engine != "ripples") s << " engine " << o.engine;
+    if (c.contact.tangential_spring > 0) s << " kt " << c.contact.tangential_spring;
     return s.str();
 }
 

@@ -5,6 +5,7 @@ source "$src/tests/cli/lib.bash"
 p=$src/params/venus.toml
 # without MPI: the option says where the engine runs
 expect_exit 2 'mpirun -np N ripples-mpi dem --engine lammps' -- "$bin" dem --engine lammps --params "$p" --out /tmp/x
+expect_exit 2 'viscous tangential law only.*--engine lammps' -- "$bin" dem --params "$p" --tangential-spring 0.3 --out /tmp/x
 if [[ ! -x $mpi_bin ]] || ! command -v mpirun >/dev/null; then echo "ok: skipped the runs (no MPI build)"; finish; exit 0; fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -37,6 +38,9 @@ for f in events.csv wind.csv stress.csv; do
   if cmp -s <(grep -v '^#' "$tmp/whole/$f") <(grep -v '^#' "$tmp/cut/$f"); then echo "ok: resumed $f identical"
   else echo "FAIL: resumed $f differs"; fails=$((fails+1)); fi
 done
+# a tangential spring with history (LAMMPS' linear_history): a run goes through
+expect_exit 0 'linear_history' -- bash -c "mpirun -np 2 '$mpi_bin' dem --engine lammps --params '$p' --length 50 --time 2 \
+  --settle-time 1 --tangential-spring 0.2857 --out '$tmp/spring' >/dev/null 2>&1 && grep pair_coeff '$tmp/spring/lammps.log'"
 # the quasi-3-D slab (LAMMPS in 3-D, y periodic over 1 d)
 json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --geometry slab --length 60 --time 8 --settle-time 3 \
        --out "$tmp/slab" --summary 2>/dev/null)

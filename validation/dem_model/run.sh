@@ -7,7 +7,9 @@
 # the mixing-length closure (local damping, the default; van Driest from 1 d inside the bed), the
 # normal restitution (0.9 / 0.8 / 0.7), the bed depth (8 / 12 d) and the geometry (the x-z plane,
 # the default; the quasi-3-D slab 1 d wide); then the slab with van Driest's closure and e_n 0.7
-# with van Driest's closure, and the slab with e_n 0.7. For each it prints the moving
+# with van Driest's closure, and the slab with e_n 0.7; and the tangential law, through LAMMPS (`ripples-mpi
+# dem --engine lammps` on 2 ranks): our viscous law there (the engine's own baseline) and a tangential
+# spring with history, k_t = 2/7 k_n, which our time step does not have. For each it prints the moving
 # grains per d^2, u(z) at 2, 5, 9, 20 and 50 d above the mean surface against the authors' DEM
 # profile (authors_profile.csv), the fluid stress at 2 d, the mass flux, <l> and the single-grain
 # impact statistics (`ripples impact` at 20 sqrt(g d), 12 deg, same contacts).
@@ -37,8 +39,10 @@ declare -A args=(
   [slab-van-driest]="--geometry slab --mixing-length van-driest"
   [restitution-0.7-van-driest]="--restitution 0.7 --mixing-length van-driest"
   [slab-restitution-0.7]="--geometry slab --restitution 0.7"
+  [lammps]="--engine lammps"
+  [lammps-tangential-spring]="--engine lammps --tangential-spring 0.2857"
 )
-order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12 slab slab-van-driest restitution-0.7-van-driest slab-restitution-0.7"
+order="base column-300 column-800 van-driest restitution-0.8 restitution-0.7 depth-12 slab slab-van-driest restitution-0.7-van-driest slab-restitution-0.7 lammps lammps-tangential-spring"
 variants=${VARIANTS:-$order}
 
 [[ -n ${PLOT_ONLY:-} ]] || for v in $variants; do
@@ -46,8 +50,11 @@ variants=${VARIANTS:-$order}
   out=$here/runs/$v
   mkdir -p "$out"
   if [[ ! -s $out/summary.json ]]; then
+    run=("$bin" dem --threads "$threads")
+    [[ ${args[$v]} == *"--engine lammps"* ]] && run=(env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2 "${RIPPLES_MPI_BIN:-$(dirname "$bin")/ripples-mpi}" dem)
     # shellcheck disable=SC2086
-    "$bin" dem --params "$root/params/earth.toml" --length 300 --time 400 --seed 1 --wind-start 1 --threads "$threads" ${args[$v]} \
+    "${run[@]}" --params "$root/params/earth.toml" --length 300 --time 400 --seed 1 --wind-start 1 ${args[$v]} \
       --out "$out" --summary > "$out/summary.json.tmp" 2> "$out/progress.log"
     mv "$out/summary.json.tmp" "$out/summary.json"
   fi
@@ -65,6 +72,8 @@ variants=${VARIANTS:-$order}
     "--geometry slab --restitution 0.7 ") same=slab-restitution-0.7 ;;
     *) same=$v ;;
   esac
+  # the spring is LAMMPS' only: `ripples impact` (our contacts) cannot give its impacts
+  [[ ${args[$v]} == *"--tangential-spring"* && ! -s $out/impact.json ]] && echo '{}' > "$out/impact.json"
   if [[ ! -s $out/impact.json && $v != "$same" && -s $here/runs/$same/impact.json ]]; then
     cp "$here/runs/$same/impact.json" "$out/impact.json"
   fi

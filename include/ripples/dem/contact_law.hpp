@@ -17,6 +17,9 @@ struct ContactLaw {
     double stiffness = 0;      // k_n, (rho_p d^3) g / d; 0 = chosen from the conditions
     double restitution = 0.9;  // e_n, normal restitution
     double friction = 0.5;     // mu_c, Coulomb cap of the tangential force
+    // k_t / k_n of a tangential spring with history, Coulomb-capped (the LAMMPS engine only, its
+    // linear_history model); 0: the viscous tangential law above, the only one of our own time step
+    double tangential_spring = 0;
     static constexpr double kLargestDampingRatio =
         0.7;                             // below 1/sqrt(2), where the force always returns to zero
     static double lowest_restitution();  // e_n at the largest damping ratio (0.21)

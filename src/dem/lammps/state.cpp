@@ -41,8 +41,11 @@ std::string exact(double v) {
 std::string contact_command(const SimulationConfig& c) {
     ContactLaw law = c.contact;
     law.stiffness = c.stiffness();
+    const std::string tangential =
+        law.tangential_spring > 0 ? "linear_history " + exact(law.tangential_spring * law.stiffness) + " 1.0 "
+                                  : std::string("linear_nohistory 1.0 ");
     return "pair_coeff * * hooke " + exact(law.stiffness) + " " +
-           exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential linear_nohistory 1.0 " +
+           exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential " + tangential +
            exact(law.friction) + " damping tsuji limit_damping";
 }
 
