@@ -6,25 +6,17 @@
 #include <sstream>
 
 namespace ripples::dem {
-namespace {
-// 17 digits: LAMMPS' period is our double
-std::string exact(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
-}
-}  // namespace
 
 void write_lammps_data(const std::string& path, const Grains& g, double length, double height, Geometry geometry) {
     const bool slab = geometry == Geometry::slab;
     std::ostringstream out;
     out << "ripples " << io::version() << " settled bed (lengths in d" << (slab ? "" : "; our z is y here") << ")\n\n"
         << g.size() << " atoms\n2 atom types\n\n"
-        << "0 " << exact(length) << " xlo xhi\n";
+        << "0 " << io::format_exact(length) << " xlo xhi\n";
     if (slab)
-        out << "0 " << exact(kSlabWidth) << " ylo yhi\n-1 " << exact(height) << " zlo zhi\n\nAtoms # sphere\n\n";
+        out << "0 " << io::format_exact(kSlabWidth) << " ylo yhi\n-1 " << io::format_exact(height) << " zlo zhi\n\nAtoms # sphere\n\n";
     else
-        out << "-1 " << exact(height) << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+        out << "-1 " << io::format_exact(height) << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
     char line[200];
     for (std::size_t i = 0; i < g.size(); ++i) {
         // Our mass is pi/6 D^3 (rho_p = 1); LAMMPS' sphere mass is density * pi/6 D^3 too.

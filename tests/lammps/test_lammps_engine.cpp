@@ -3,6 +3,7 @@
 // against the law's restitution and the same collision in our own time step.
 #include "ripples/dem/lammps_engine.hpp"
 #include "ripples/dem/simulation.hpp"
+#include "ripples/io/output.hpp"
 
 #define LAMMPS_LIB_MPI
 #include <library.h>
@@ -28,12 +29,6 @@ SimulationConfig collision_config(double restitution) {
     c.bed.length = 50;
     c.bed.depth = 2;
     return c;
-}
-
-std::string exact(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
 }
 
 struct Grain {
@@ -66,11 +61,11 @@ std::vector<Grain> collide_in_lammps(const SimulationConfig& c, std::vector<Grai
     commands.insert(commands.end(), std::initializer_list<std::string>{"pair_style granular", lammps::contact_command(c), "neighbor 0.3 bin",
                                      "group mobile type 1", "group bottom type 2", "fix freeze bottom freeze",
                                      "fix integrate mobile nve/sphere",
-                                     gravity ? "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) +
+                                     gravity ? "fix gravity mobile gravity " + ripples::io::format_exact(c.conditions.reduced_gravity()) +
                                                    " vector 0 -1 0"
                                              : "",
                                      "fix plane all enforce2d",
-                                     "timestep " + exact(dt), "thermo 0", "run 0"});
+                                     "timestep " + ripples::io::format_exact(dt), "thermo 0", "run 0"});
     for (const std::string& s : commands)
         if (!s.empty()) lammps_command(lmp, s.c_str());
     // run until the pair has touched and parted

@@ -53,6 +53,7 @@ private:
     std::unique_ptr<Value> v_;
 };
 std::string format_number(double v);  // shortest round-trip-ish, "null" for non-finite
+std::string format_exact(double v);   // 17 significant digits: read back, the same double
 std::string show_number(double v);    // for messages: %.10g, and nan, inf, -inf as such
 // InputError(key): "key = value: must be <allowed>", the one form of every range check's message.
 [[noreturn]] void reject(const std::string& key, double value, const std::string& allowed);

@@ -2,6 +2,7 @@
 
 #include "ripples/dem/lammps_engine.hpp"
 #include "mirror.hpp"
+#include "ripples/io/output.hpp"
 
 #define LAMMPS_LIB_MPI
 #include <library.h>
@@ -28,25 +29,17 @@ double restitution_for_damping_ratio(double zeta) {
     return 0.5 * (lo + hi);
 }
 
-namespace {
-// Every number LAMMPS is given to 17 digits: the same doubles as ours.
-std::string exact(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
-}
-}  // namespace
 
 // hooke's damping slot holds the restitution for tsuji damping
 std::string contact_command(const SimulationConfig& c) {
     ContactLaw law = c.contact;
     law.stiffness = c.stiffness();
     const std::string tangential =
-        law.tangential_spring > 0 ? "linear_history " + exact(law.tangential_spring * law.stiffness) + " 1.0 "
+        law.tangential_spring > 0 ? "linear_history " + io::format_exact(law.tangential_spring * law.stiffness) + " 1.0 "
                                   : std::string("linear_nohistory 1.0 ");
-    return "pair_coeff * * hooke " + exact(law.stiffness) + " " +
-           exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential " + tangential +
-           exact(law.friction) + " damping tsuji limit_damping";
+    return "pair_coeff * * hooke " + io::format_exact(law.stiffness) + " " +
+           io::format_exact(restitution_for_damping_ratio(law.damping_ratio())) + " tangential " + tangential +
+           io::format_exact(law.friction) + " damping tsuji limit_damping";
 }
 
 std::vector<std::string> setup_commands(const SimulationConfig& c, const std::string& bed_file, bool restart) {
@@ -63,11 +56,11 @@ std::vector<std::string> setup_commands(const SimulationConfig& c, const std::st
           std::string("neighbor 0.3 bin"), std::string("neigh_modify delay 0 every 1 check yes"),
           std::string("group mobile type 1"), std::string("group bottom type 2"),
           std::string("fix freeze bottom freeze"), std::string("fix integrate mobile nve/sphere"),
-          "fix gravity mobile gravity " + exact(c.conditions.reduced_gravity()) +
+          "fix gravity mobile gravity " + io::format_exact(c.conditions.reduced_gravity()) +
               (slab ? " vector 0 0 -1" : " vector 0 -1 0"),
           std::string("fix previous all property/atom d_xprev d_zprev"),
           std::string("fix wind mobile external pf/callback 1 1"),
-          std::string(slab ? "" : "fix plane all enforce2d"), "timestep " + exact(c.step_length()),
+          std::string(slab ? "" : "fix plane all enforce2d"), "timestep " + io::format_exact(c.step_length()),
           std::string("thermo 0")})
         if (!line.empty()) lines.push_back(line);
     return lines;
