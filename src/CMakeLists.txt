@@ -73,12 +73,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT RIPPLES_NATIVE)
   set_source_files_properties(splash/landing_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(splash/automaton_stage.cpp PROPERTIES COMPILE_DEFINITIONS RIPPLES_HAVE_AVX2_STAGE)
 endif()
-# The DEM's time step for SIMD vectors (src/dem/step_kernel_simd.cpp, Highway: AVX-512 and AVX2
-# builds of one source, chosen at run time) without FMA contraction, so that it rounds like the
-# portable loops; GCC 12 warns falsely about the undefined vectors inside its own AVX-512
-# intrinsics' headers.
-target_sources(ripples PRIVATE dem/step_kernel_simd.cpp simd_isa.cpp)
-set_source_files_properties(dem/step_kernel_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
+# The DEM's time step for SIMD vectors (src/dem/step_kernel_simd.cpp for the plane,
+# slab_kernel_simd.cpp for the slab's forces; Highway: AVX-512 and AVX2 builds of one source, chosen
+# at run time) without FMA contraction, so that it rounds like the portable loops; GCC 12 warns
+# falsely about the undefined vectors inside its own AVX-512 intrinsics' headers.
+target_sources(ripples PRIVATE dem/step_kernel_simd.cpp dem/slab_kernel_simd.cpp simd_isa.cpp)
+set_source_files_properties(dem/step_kernel_simd.cpp dem/slab_kernel_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-maybe-uninitialized")
 target_link_libraries(ripples PUBLIC GSL::gsl PRIVATE hwy::hwy tomlplusplus::tomlplusplus PkgConfig::FFTW3 netCDF::netcdf Eigen3::Eigen nlohmann_json::nlohmann_json ripples_warnings)
 set_target_properties(ripples PROPERTIES OUTPUT_NAME ripples)
 

@@ -90,7 +90,8 @@ void Simulation::compute_forces() {
         forces_portable(in, band);
 }
 
-void Simulation::forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+// The vector passes' inputs and outputs (plane and slab); the blocks and their lists laid out first.
+kernel::ForcePass Simulation::force_pass(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     if (resting_.blocks_stale) remake_blocks();
     if (lists_.entries_stale) lay_out_lists();
     kernel::ForcePass p{};
@@ -122,6 +123,11 @@ void Simulation::forces_simd(const kernel::ContactInputs& in, const StressPlaneB
     p.plane_contact = plane_contact_.data();
     p.contacts_out = contacts_.data();
     p.wake_mask = resting_.wake_mask.data();
+    return p;
+}
+
+void Simulation::forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+    const kernel::ForcePass p = force_pass(in, band);
     const auto blocks = static_cast<long>(resting_.blocks.size()),
                chunk = kernel::chunk_size(blocks, config_.threads);
     const long chunks = (blocks + chunk - 1) / chunk;

@@ -2,9 +2,12 @@
 // gravity, drag with the cross-wind velocity, and the contacts of contacts_slab over the same
 // Verlet lists as the plane (pairs within r_i + r_j + skin at their nearest image in y). One
 // grain's sums in list order, in parallel over grains, so the result does not depend on the threads.
+// Two builds, the same bits: the portable loop here and the vector pass of slab_kernel_simd.cpp.
 #include "contact_kernel.hpp"
+#include "step_kernel.hpp"
 #include "ripples/dem/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ripples::dem {
@@ -59,9 +62,32 @@ namespace ripples::dem {
     return c.sums.overlap;
 }
 
+void Simulation::forces_slab_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
+    const kernel::SlabForcePass p{force_pass(in, band), g_.y.data(), g_.vy.data(),     g_.spin_x.data(),
+                                  g_.spin_z.data(),     fy_.data(),  torque_x_.data(), torque_z_.data()};
+    const auto blocks = static_cast<long>(resting_.blocks.size()),
+               chunk = kernel::chunk_size(blocks, config_.threads);
+    const long chunks = (blocks + chunk - 1) / chunk;
+    double overlap = max_overlap_;
+    const kernel::Isa isa = kernel::step_isa();
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (resting_.awake.size() > 512)
+    // clang-format on
+    for (long c = 0; c < chunks; ++c) {
+        const long b0 = c * chunk;
+        overlap = kernel::forces_slab_simd(isa, p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0),
+                                           overlap);
+    }
+    max_overlap_ = overlap;
+}
+
 void Simulation::compute_forces_slab() {
     const StressPlaneBand band = stress_plane_band();
     const kernel::ContactInputs in = contact_inputs(band);
+    if (kernel::step_isa() != kernel::Isa::portable) {
+        forces_slab_simd(in, band);
+        return;
+    }
     const auto n_awake = static_cast<long>(resting_.awake.size());
     double overlap = max_overlap_;
 // clang-format off

@@ -40,6 +40,14 @@ struct ForcePass {  // compute_forces: the grains, the laws and where the result
     std::uint32_t* wake_mask;
 };
 
+// The slab's force pass (slab_kernel_simd.cpp): the plane's inputs and outputs, and the cross-wind
+// coordinate, velocity, spins and sums (ForcePass::contacts.spin is the spin about y, as in the plane).
+struct SlabForcePass {
+    ForcePass plane;
+    const double *y, *vy, *spin_x, *spin_z;
+    double *fy, *torque_x, *torque_z;
+};
+
 // What integrate() found for a grain this step (Simulation::flags_, one byte per grain), for the
 // serial bookkeeping pass; the two pending flags are left by the vector pass for its portable
 // caller to finish (the tests that need the surface Z(x)).
@@ -88,6 +96,9 @@ inline long chunk_size(long blocks, int threads) {
 // loops of forces.cpp and integrate.cpp.
 // Over blocks [0, count): returns the largest overlap (starting from `overlap`).
 double forces_simd(Isa isa, const ForcePass& p, const AwakeBlock* blocks, long count, double overlap);
+// The slab's (contacts_slab's sums), over blocks [0, count): returns the largest overlap.
+double forces_slab_simd(Isa isa, const SlabForcePass& p, const AwakeBlock* blocks, long count,
+                        double overlap);
 // Over blocks [0, count); pending: room for 8 count grain ids.
 IntegrateResult integrate_simd(Isa isa, const IntegratePass& p, const AwakeBlock* blocks, long count,
                                int* pending);

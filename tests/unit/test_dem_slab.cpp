@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 using namespace ripples::dem;
@@ -307,4 +308,53 @@ TEST(SlabTransport, SameBitsWhateverTheThreadsAndAfterRestoreAndMomentumCloses) 
     EXPECT_EQ(one.grains().vy, two.grains().vy);
     EXPECT_GT(one.budget().top, 0.0);
     EXPECT_LT(std::abs(one.momentum_imbalance()), 1e-9 * one.budget().top + 1e-12);
+}
+
+// The slab's vector force pass (AVX2 and AVX-512, as the CPU has them) against the portable loop:
+// the whole state after transport, the stress planes' momenta and the crossing events, bit for bit.
+// Wide sizes make grains touch through both images in y, contacts straddle the stress planes, and
+// two threads split the blocks.
+TEST(SlabTransport, VectorPassGivesThePortableBits) {
+#ifdef RIPPLES_NATIVE_BUILD
+    GTEST_SKIP() << "-march=native: the portable loops may be contracted to FMA";
+#endif
+    std::vector<std::string> builds;
+    for (const char* isa : {"avx2", "avx512"})
+        if (Simulation::request_step_isa(isa)) builds.push_back(isa);
+    Simulation::request_step_isa("avx512");
+    if (builds.empty()) GTEST_SKIP() << "no vector time step on this CPU or build";
+    SimulationConfig c;
+    c.conditions = {2000, 10, 0.03};
+    c.bed.length = 120;
+    c.bed.depth = 6;
+    c.bed.polydispersity = 0.3;
+    c.bed.geometry = Geometry::slab;
+    c.launch_spacing = 6;
+    c.contact.stiffness = 2e5;  // a longer time step: the bed settles within the run
+    c.stress_planes = {0.1, 1};
+    c.threads = 2;
+    const auto transport = [&](const std::string& isa) {
+        EXPECT_TRUE(Simulation::request_step_isa(isa));
+        Simulation sim(c);
+        sim.run(20000);
+        sim.begin_transport();
+        sim.run(6000);
+        Simulation::request_step_isa("avx512");
+        EXPECT_NE(sim.budget().fixed, 0.0);                  // contacts with the fixed bottom
+        EXPECT_NE(sim.plane_contact_momentum().at(0), 0.0);  // and straddling a stress plane
+        std::vector<char> state = sim.save();
+        for (const double v : sim.plane_momentum()) {
+            const char* bytes = reinterpret_cast<const char*>(&v);
+            state.insert(state.end(), bytes, bytes + sizeof v);
+        }
+        for (const auto& e : sim.crossings())
+            for (const double v : {static_cast<double>(e.grain), e.t, e.x, e.z, e.vx, e.vz}) {
+                const char* bytes = reinterpret_cast<const char*>(&v);
+                state.insert(state.end(), bytes, bytes + sizeof v);
+            }
+        EXPECT_GT(sim.crossings().size(), 0u);
+        return state;
+    };
+    const std::vector<char> portable = transport("portable");
+    for (const std::string& isa : builds) EXPECT_TRUE(transport(isa) == portable) << isa << " build";
 }

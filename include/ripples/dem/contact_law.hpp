@@ -64,23 +64,9 @@ struct SlabPairForce {
 inline SlabPairForce contact_force_slab(const double n[3], double delta, const double vr[3], double ri,
                                         const double wi[3], double rj, const double wj[3], double k,
                                         double gamma, double mu) {
-    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-    const double spring_dashpot = k * delta - gamma * vn;
-    const double fn = spring_dashpot > 0 ? spring_dashpot : 0.0;
-    const double a[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
-    const double axn[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
-    const double vt[3] = {vr[0] - vn * n[0] - axn[0], vr[1] - vn * n[1] - axn[1], vr[2] - vn * n[2] - axn[2]};
-    const double slip = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
-    const double viscous = gamma * slip, coulomb = mu * fn;
-    const double scale = slip > 0 ? -(viscous < coulomb ? viscous : coulomb) / slip : 0.0;
-    const double ft[3] = {scale * vt[0], scale * vt[1], scale * vt[2]};
-    SlabPairForce out;
-    for (int c = 0; c < 3; ++c) out.f[c] = fn * n[c] + ft[c];
-    out.torque[0] = -ri * (n[1] * ft[2] - n[2] * ft[1]);
-    out.torque[1] = -ri * (n[2] * ft[0] - n[0] * ft[2]);
-    out.torque[2] = -ri * (n[0] * ft[1] - n[1] * ft[0]);
-    out.normal = fn;
-    return out;
+    const SlabPairForceOf<double> f =
+        contact_force_slab_of<ScalarMath>(n, delta, vr, ri, wi, rj, wj, k, gamma, mu);
+    return {{f.f[0], f.f[1], f.f[2]}, {f.torque[0], f.torque[1], f.torque[2]}, f.normal};
 }
 
 // Default reference impact speed for that choice: 6 u* (the fastest impacts of rarefied

@@ -16,6 +16,7 @@ struct ScalarMath {
     static double neg(double a) { return -a; }
     static double copysign(double magnitude, double sign) { return std::copysign(magnitude, sign); }
     static double sqrt(double a) { return std::sqrt(a); }
+    static double if_positive(double c, double a, double b) { return c > 0 ? a : b; }
 };
 // the templates, defined in this namespace
 #include "ripples/dem/laws_generic.inc"

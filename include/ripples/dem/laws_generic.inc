@@ -1,6 +1,6 @@
 // The DEM's pointwise laws, written once as templates on the value type: the contact force, the
 // drag coefficient and the symplectic Euler step. M is the arithmetic of one value type V = M::V:
-// + - * / as operators, and M::max, min, abs, neg, copysign, sqrt, zero, set. laws.hpp
+// + - * / as operators, and M::max, min, abs, neg, copysign, sqrt, if_positive, zero, set. laws.hpp
 // instantiates them for double (ScalarMath); the SIMD time step (src/dem/step_kernel_simd.cpp)
 // for each vector target's lanes of doubles, so that every build applies the same operations in
 // the same order and rounds alike (no FMA: -ffp-contract=off where bit-identity is promised).
@@ -23,6 +23,31 @@ inline PairForceOf<V> contact_force_of(V nx, V nz, V delta, V vrx, V vrz, V spin
     const V vt = M::neg(vrx) * nz + vrz * nx - spin_i - spin_j;
     const V ft = M::neg(M::copysign(M::min(gamma * M::abs(vt), mu * fn), vt));  // Coulomb-capped
     return {fn * nx - ft * nz, fn * nz + ft * nx, ft, fn};
+}
+
+// The same law between spheres in 3-D (the slab; contact_law.hpp's contact_force_slab states the
+// arguments). M::if_positive(c, a, b) is a where c > 0, else b.
+template <class V>
+struct SlabPairForceOf {
+    V f[3], torque[3];  // on i
+    V normal;           // F_n
+};
+template <class M, class V = typename M::V>
+inline SlabPairForceOf<V> contact_force_slab_of(const V n[3], V delta, const V vr[3], V ri, const V wi[3], V rj,
+                                                const V wj[3], V k, V gamma, V mu) {
+    const V vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    const V fn = M::max(k * delta - gamma * vn, M::zero());  // never pulls
+    const V a[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
+    const V axn[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
+    const V vt[3] = {vr[0] - vn * n[0] - axn[0], vr[1] - vn * n[1] - axn[1], vr[2] - vn * n[2] - axn[2]};
+    const V slip = M::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    const V scale = M::if_positive(slip, M::neg(M::min(gamma * slip, mu * fn)) / slip, M::zero());  // Coulomb-capped
+    const V ft[3] = {scale * vt[0], scale * vt[1], scale * vt[2]};
+    const V arm = M::neg(ri);
+    return {{fn * n[0] + ft[0], fn * n[1] + ft[1], fn * n[2] + ft[2]},
+            {arm * (n[1] * ft[2] - n[2] * ft[1]), arm * (n[2] * ft[0] - n[0] * ft[2]),
+             arm * (n[0] * ft[1] - n[1] * ft[0])},
+            fn};
 }
 
 // C_d |u - v| = (sqrt(C_inf |u - v|) + sqrt(24 nu / D))^2 from the grain's constants

@@ -32,6 +32,7 @@ namespace ripples::dem {
 
 namespace kernel {
 struct ContactInputs;
+struct ForcePass;
 }
 
 struct SleepRule {
@@ -226,7 +227,9 @@ private:
     void compute_forces_slab();  // slab.cpp
     double grain_forces_slab(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
                              double overlap);
+    kernel::ForcePass force_pass(const kernel::ContactInputs& in, const StressPlaneBand& band);
     void forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band);
+    void forces_slab_simd(const kernel::ContactInputs& in, const StressPlaneBand& band);  // slab.cpp
     void forces_portable(const kernel::ContactInputs& in, const StressPlaneBand& band);
     double grain_forces(std::size_t i, const kernel::ContactInputs& in, const StressPlaneBand& band,
                         double overlap);
