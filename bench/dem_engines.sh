@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# Particle-steps per second of Venus transport (Table M1; plane, every grain integrated, 20 sqrt(d/g)
+# Particle-steps per second of Venus transport (Table M1; every grain integrated, 20 sqrt(d/g)
 # after 2 of settling) against bed length and parallelism, both engines in one run: our time step
 # on 1 and 2 threads, LAMMPS (`ripples-mpi dem --engine lammps`) on 1 and 2 ranks. The ratio column is
 # each case's rate over our time step on one thread at the same length (the baseline of the run).
-# Keep the machine otherwise idle.   usage: bench/dem_engines.sh [BUILD] [LENGTHS]
+# GEOMETRY=slab measures the quasi-3-D slab (`ripples dem`'s default) in both engines instead of the plane.
+# Keep the machine otherwise idle.   usage: [GEOMETRY=plane|slab] bench/dem_engines.sh [BUILD] [LENGTHS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}; lengths=${2:-"200 800"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 rate() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['particle_steps_per_second'])" "$1"; }
-common=(--params "$root/params/venus.toml" --time 20 --settle-time 2 --average-after 0 --summary)
+geometry=${GEOMETRY:-plane}
+common=(--params "$root/params/venus.toml" --geometry "$geometry" --mixing-length local --time 20 --settle-time 2
+  --average-after 0 --summary)
 printf "%-8s %-22s %14s %8s\n" length case particle-steps/s ratio
 for L in $lengths; do
   base=

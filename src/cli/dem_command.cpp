@@ -17,7 +17,9 @@ struct DemArgs {
     dem::RunOptions run;
     std::optional<double> shields, galileo;
     bool sleep = false, no_wind = false, summary = false;
-    std::string mixing_length = "local", geometry = "plane", wind_frame = "surface", engine = "ripples";
+    // The defaults are the paper's model (validation/dem_model): its quasi-3-D slab and van Driest's
+    // closure with the mixing length from 1 d inside the bed, the form of the first author's SALT code.
+    std::string mixing_length = "van-driest", geometry = "slab", wind_frame = "surface", engine = "ripples";
     std::vector<double> planes{1, 2, 5, 10, 20, 50};
 };
 
@@ -62,10 +64,11 @@ void add_bed_options(CLI::App* cmd, DemArgs& a) {
         ->check(CLI::ExistingFile);
     cmd->add_option("--out", o.out, "output directory")->required();
     cmd->add_option("--length", c.bed.length, "periodic length L (d)")->capture_default_str();
-    cmd->add_option("--geometry", a.geometry,
-                    "plane: sphere centres in the x-z plane, spin about y only; slab: quasi-3-D, periodic in "
-                    "y over 1 d, 3-D translation "
-                    "and rotation (the paper's DEM; every grain integrated, the portable kernel)")
+    cmd->add_option(
+           "--geometry", a.geometry,
+           "slab: quasi-3-D, periodic in y over 1 d, 3-D translation and rotation (the paper's DEM; "
+           "every grain integrated); plane: sphere centres in the x-z plane, spin about y only (about "
+           "2.5x faster; --sleep)")
         ->check(CLI::IsMember({"plane", "slab"}))
         ->capture_default_str();
     cmd->add_option("--engine", a.engine,
@@ -125,9 +128,10 @@ void add_wind_options(CLI::App* cmd, DemArgs& a) {
         ->capture_default_str();
     cmd->add_option(
            "--mixing-length", a.mixing_length,
-           "mixing-length closure of the wind: local (damped by the local Reynolds number u l/nu, R_c = 7, l "
-           "= 0 at the "
-           "surface) or van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d below the surface)")
+           "mixing-length closure of the wind: van-driest (l = kappa h [1 - exp(-h u*/(26 nu))], h from 1 d "
+           "below the surface: the authors' wind reaches into the bed) or local (damped by the local "
+           "Reynolds "
+           "number u l/nu, R_c = 7, l = 0 at the surface)")
         ->capture_default_str();
     cmd->add_option("--wind-frame", a.wind_frame,
                     "heights in the wind column: surface (above the local surface coarse-grained over "
@@ -150,7 +154,7 @@ void add_resting_options(CLI::App* cmd, DemArgs& a) {
                   "let calm grains rest (not integrated until woken): faster (bench/RESULTS.md), but Earth's "
                   "short hops come out flatter "
                   "(cot theta at 1 d -18 %, <n_up> -4 %) than with every grain integrated (the default, "
-                  "--no-sleep); see validation/dem_resting")
+                  "--no-sleep); see validation/dem_resting. Plane geometry only")
         ->capture_default_str();
     cmd->add_option("--sleep-speed", c.sleep.sleep_speed,
                     "a supported grain slower than this (sqrt(g d)) ...")
@@ -232,7 +236,7 @@ void add_dem_command(CLI::App& app, int argc, char** argv) {
     CLI::App* cmd = app.add_subcommand(
         "dem",
         "Discrete element model of wind-blown grains with two-way wind coupling (periodic in x; grains in "
-        "the x-z plane, or in the quasi-3-D slab 1 d wide of --geometry slab). Units: lengths in "
+        "the paper's quasi-3-D slab 1 d wide, or in the x-z plane with --geometry plane). Units: lengths in "
         "d, time in sqrt(d/g), velocities in sqrt(g d), mass in rho_p d^3. Conditions from the params file's "
         "[planet] "
         "(density_ratio, galileo, shields). Writes events.csv (crossings for `ripples calibrate`), "

@@ -15,7 +15,7 @@ namespace ripples::cli {
 namespace {
 
 struct ImpactArgs {
-    std::string params, out, command, geometry = "plane";
+    std::string params, out, command, geometry = "slab";  // ripples dem's default
     dem::ImpactOptions impact;
     bool summary = false;
 };
@@ -132,7 +132,7 @@ void add_impact_command(CLI::App& app, int argc, char** argv) {
     cmd->add_option("--bed-depth", c.bed.depth, "thickness of the loose bed (d)")->capture_default_str();
     cmd->add_option(
            "--geometry", a->geometry,
-           "plane or slab (quasi-3-D, periodic in y over 1 d; the impactor's y is random), as ripples dem")
+           "slab (quasi-3-D, periodic in y over 1 d; the impactor's y is random) or plane, as ripples dem")
         ->check(CLI::IsMember({"plane", "slab"}))
         ->capture_default_str();
     cmd->add_option("--restitution", c.contact.restitution, "normal restitution e_n")->capture_default_str();

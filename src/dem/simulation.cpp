@@ -75,7 +75,9 @@ void SimulationConfig::validate() const {
     if (!(threads >= 1 && threads <= 256)) io::reject("threads", threads, "in [1, 256]");
     check_resting(sleep);
     if (bed.geometry == Geometry::slab && sleep.enabled)
-        throw InputError("sleep", "--sleep is for the plane geometry: in the slab every grain is integrated");
+        throw InputError(
+            "sleep",
+            "--sleep is for the plane geometry (--geometry plane): in the slab every grain is integrated");
     check_planes(stress_planes);
     if (!(wind_height <= 1e4)) io::reject("wind-height", wind_height, "at most 1e4 d");
     check_derived();

@@ -9,11 +9,11 @@ expect_exit 2 'viscous tangential law only.*--engine lammps' -- "$bin" dem --par
 if [[ ! -x $mpi_bin ]] || ! command -v mpirun >/dev/null; then echo "ok: skipped the runs (no MPI build)"; finish; exit 0; fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-if ! "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/probe" --sleep 2>&1 | grep -q -- '--sleep'; then
+if ! "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/probe" --geometry plane --sleep 2>&1 | grep -q -- '--sleep'; then
   expect_exit 2 'built without LAMMPS.*--with-lammps' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/none"
   echo "ok: skipped the runs (ripples-mpi without LAMMPS)"; finish; exit 0
 fi
-expect_exit 2 'drop --sleep' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/s" --sleep
+expect_exit 2 'drop --sleep' -- "$mpi_bin" dem --engine lammps --params "$p" --out "$tmp/s" --geometry plane --sleep
 expect_exit 2 'one process.*--engine lammps' -- mpirun -np 2 "$mpi_bin" dem --params "$p" --out "$tmp/n"
 
 json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --length 150 --time 60 --settle-time 5 \

@@ -6,7 +6,9 @@ source "$src/tests/cli/lib.bash"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 p="$src/params/earth.toml"; py=/usr/bin/python3
 for seed in 1 2; do
-  "$bin" dem --params "$p" --length 60 --bed-depth 4 --wavelength 30 --amplitude 1.5 --time 12 --settle-time 4 \
+  # the plane: the contract of `growth`, on a cheaper bed than the default slab
+  "$bin" dem --params "$p" --geometry plane --mixing-length local --length 60 --bed-depth 4 --wavelength 30 \
+    --amplitude 1.5 --time 12 --settle-time 4 \
     --surface-bin 5 --snapshot-interval 0.5 --seed $seed --out "$tmp/run$seed" >/dev/null 2>&1
 done
 expect_exit 0 'phi0' -- "$bin" growth --help

@@ -20,13 +20,17 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
+# defaults are the paper's slab with van Driest's closure: validation/dem_model).
+model=(--geometry plane --mixing-length local)
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 run() {  # name length time [extra dem options]
   local name=$1 length=$2 time=$3
   shift 3
   mkdir -p "$here/$name"
   [[ -s $here/$name/summary.json ]] && return 0
-  "$bin" dem --params "$root/params/$name.toml" --length "$length" --time "$time" --seed 1 --threads 1 --out "$here/$name" "$@" \
+  "$bin" dem --params "$root/params/$name.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 --threads 1 \
+    --out "$here/$name" "$@" \
     --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
   gzip -9 -c "$here/$name/events.csv" > "$here/$name/events.csv.gz.tmp"
   mv "$here/$name/events.csv.gz.tmp" "$here/$name/events.csv.gz"

@@ -16,10 +16,13 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
+# defaults are the paper's slab with van Driest's closure: validation/dem_model).
+model=(--geometry plane --mixing-length local)
 mpi_bin=${RIPPLES_MPI_BIN:-$(dirname "$bin")/ripples-mpi}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-common=(--length 300 --time 600 --settle-time 10 --snapshot-interval 10)
+common=(--length 300 --time 600 --settle-time 10 --snapshot-interval 10 "${model[@]}")
 one_run() {  # planet engine seed
   local planet=$1 engine=$2 seed=$3 out=$here/$1/$2-$3 work
   [[ -s $out/calibration.json ]] && return

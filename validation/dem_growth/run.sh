@@ -34,6 +34,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
+# defaults are the paper's slab with van Driest's closure: validation/dem_model).
+model=(--geometry plane --mixing-length local)
 declare -A options=(
   [venus/lambda-150]="--length 600 --wavelength 150 --amplitude 2 --seed 1"
   [venus/flat]="--length 600 --seed 1"
@@ -60,7 +63,8 @@ for name in ${RUNS:-venus/lambda-150 venus/flat venus/lambda-300 venus/lambda-60
   [[ -s $out/summary.json ]] && continue
   # shellcheck disable=SC2086
   time=4000; [[ ${options[$name]} == *--time* ]] && time=  # the run's own --time, else 4000 sqrt(d/g)
-  "$bin" dem --params "$root/params/${name%%/*}.toml" ${time:+--time $time} --threads 1 --out "$out" ${options[$name]} \
+  "$bin" dem --params "$root/params/${name%%/*}.toml" "${model[@]}" ${time:+--time $time} --threads 1 --out "$out" \
+    ${options[$name]} \
     --summary > "$out/summary.json.tmp" 2>> "$out/progress.log"
   mv "$out/summary.json.tmp" "$out/summary.json"
   echo "dem_growth: $name done" >&2

@@ -19,6 +19,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
+# defaults are the paper's slab with van Driest's closure: validation/dem_model).
+model=(--geometry plane --mixing-length local)
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 jobs=${RIPPLES_JOBS:-1}
 run() {  # name seed [extra...]; a run with a summary is not repeated
@@ -26,7 +29,8 @@ run() {  # name seed [extra...]; a run with a summary is not repeated
   local out=$here/$name
   if [[ ! -s $out/summary.json ]]; then
     mkdir -p "$out"
-    "$bin" dem --params "$root/params/earth.toml" --length 300 --time 400 --seed "$seed" --wind-start 1 --out "$out" "$@" \
+    "$bin" dem --params "$root/params/earth.toml" "${model[@]}" --length 300 --time 400 --seed "$seed" --wind-start 1 \
+      --out "$out" "$@" \
       --summary > "$out/summary.json.tmp" 2> "$out/progress.log"
     mv "$out/summary.json.tmp" "$out/summary.json"
   fi

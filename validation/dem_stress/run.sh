@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The stress balance tau_fluid + tau_grains = rho_f u*^2 in steady Earth transport
-# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; 300 d bed, every grain integrated, wind started at
+# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; the default model: the quasi-3-D slab with van
+# Driest's closure; 300 d bed, every grain integrated, wind started at
 # the full u*, averages over the second half of 800 sqrt(d/g)), with tau_grains the x-momentum
 # carried down by grains crossing each plane plus the x-forces of contacts straddling it.
 # PASS: |sum / (rho_f u*^2) - 1| <= 0.02 at every plane, 1 to 50 d above the mean surface.
 # Outputs (committed): earth/{stress.csv,summary.json,wind.csv,progress.log}, check.txt (events.csv,
-# surface.nc, checkpoint.bin are left out). The committed run was written to --out /tmp/earth_stress
-# (its headers say so) and copied here; the output directory does not change the run.
+# surface.nc, checkpoint.bin are left out).
 # Rerun: bash validation/dem_stress/run.sh       (about 15 min on one core; resumable)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

@@ -11,12 +11,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
+# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
+# defaults are the paper's slab with van Driest's closure: validation/dem_model).
+model=(--geometry plane --mixing-length local)
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
 run() {  # name params length time [extra...]; a run with a summary is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
   [[ -s $here/$name/summary.json ]] && return 0
   mkdir -p "$here/$name"
-  "$bin" dem --params "$root/params/$params.toml" --length "$length" --time "$time" --seed 1 --sleep --out "$here/$name" "$@" \
+  "$bin" dem --params "$root/params/$params.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 --sleep \
+    --out "$here/$name" "$@" \
     --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
   mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
 }

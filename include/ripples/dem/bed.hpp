@@ -21,7 +21,7 @@ struct BedSpec {
     double wavelength = 0;        // sinusoidal top: wavelength (d); 0 = flat
     double amplitude = 0;         // and amplitude (d)
     std::uint64_t seed = 1;
-    Geometry geometry = Geometry::plane;
+    Geometry geometry = Geometry::plane;  // the library's; `ripples dem` defaults to the paper's slab
     void validate() const;
 };
 
