@@ -1,7 +1,7 @@
 // The integration pass: symplectic Euler (laws_generic.inc) for every awake grain, and each grain's
 // flags (a crossing of the plane h above the surface, nearness to a stress plane, falling asleep)
 // that the serial bookkeeping (simulation.cpp) records; portable loops here, the vector build in
-// step_kernel_simd.cpp (the same bits).
+// step_kernel_simd.cpp (the same bits; the slab's cross-wind motion too).
 #include "step_kernel.hpp"
 #include "ripples/dem/laws.hpp"
 #include "ripples/dem/simulation.hpp"
@@ -132,7 +132,7 @@ void Simulation::integrate() {
     const StepBounds b = step_bounds();
     double moved = 0;
     long bad = -1;
-    if (kernel::step_isa() != kernel::Isa::portable && !slab_) {
+    if (kernel::step_isa() != kernel::Isa::portable) {
         integrate_simd(b, moved, bad);
     } else {
         const auto n_awake = static_cast<long>(resting_.awake.size());
@@ -157,6 +157,9 @@ void Simulation::integrate() {
 void Simulation::integrate_simd(const StepBounds& b, double& moved, long& bad) {
     if (resting_.blocks_stale) remake_blocks();
     kernel::IntegratePass p{};
+    const kernel::SlabIntegrate slab{g_.y.data(), g_.vy.data(),     g_.spin_x.data(), g_.spin_z.data(),
+                                     fy_.data(),  torque_x_.data(), torque_z_.data(), lists_.ref_y.data()};
+    if (slab_) p.slab = &slab;
     p.x = g_.x.data();
     p.z = g_.z.data();
     p.vx = g_.vx.data();

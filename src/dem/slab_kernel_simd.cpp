@@ -4,7 +4,7 @@
 // are packed, their 3-D forces (laws_generic.inc's contact_force_slab_of) computed a vector at a
 // time, and each grain's summed one by one in list order, the nearest image in y before the next,
 // so each build gives the portable loop's bits (-ffp-contract=off). Nothing rests in the slab:
-// there are no wake bits, and the integration stays portable.
+// there are no wake bits. The integration is step_kernel_simd.cpp's, with the cross-wind motion.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dem/slab_kernel_simd.cpp"
 #include "../simd_isa.hpp"       // the targets

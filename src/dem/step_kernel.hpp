@@ -62,7 +62,13 @@ enum class StepFlag : std::uint8_t {
 constexpr std::uint8_t bit(StepFlag f) { return static_cast<std::uint8_t>(f); }
 constexpr bool has(std::uint8_t flags, StepFlag f) { return (flags & bit(f)) != 0; }
 
+struct SlabIntegrate {  // the slab's cross-wind motion and spins about x and z
+    double *y, *vy, *spin_x, *spin_z;
+    const double *fy, *torque_x, *torque_z, *ref_y;
+};
+
 struct IntegratePass {
+    const SlabIntegrate* slab = nullptr;  // the slab's, else the plane's motion only
     double *x, *z, *vx, *vz, *spin;
     std::int32_t* image;
     float* calm_time;

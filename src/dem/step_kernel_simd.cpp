@@ -316,6 +316,37 @@ HWY_INLINE PartMotion advance(const IntegratePass& p, int at, const Part& q) {
     return s;
 }
 
+// Simulation::integrate_cross_wind for the awake lanes of a part: returns dy since the list was
+// built, and adds the lanes that went wrong to bad. std::round (half away from zero) is Trunc plus
+// one where the remainder reaches a half; the floor of a tiny negative y may round up to the period.
+HWY_INLINE V cross_wind(const IntegratePass& p, int at, const Part& q, Mask& bad) {
+    const D d;
+    const SlabIntegrate& sl = *p.slab;
+    const Mask m = q.m;
+    const V one = hn::Set(d, 1.0), dt = hn::Set(d, p.dt), W = hn::Set(d, kSlabWidth);
+    const V fy = load(q, sl.fy + at), tx = load(q, sl.torque_x + at), tz = load(q, sl.torque_z + at);
+    bad = hn::Or(bad, hn::AndNot(hn::Lt(hn::Abs(hn::Add(hn::Add(fy, tx), tz)),
+                                        hn::Set(d, std::numeric_limits<double>::infinity())),
+                                 m));
+    const V mass = hn::IfThenElse(m, load(q, p.mass + at), one),
+            inertia = hn::IfThenElse(m, load(q, p.inertia + at), one);
+    const V vy = kicked(load(q, sl.vy + at), fy, mass, dt);
+    store(q, vy, sl.vy + at);
+    store(q, kicked(load(q, sl.spin_x + at), tx, inertia, dt), sl.spin_x + at);
+    store(q, kicked(load(q, sl.spin_z + at), tz, inertia, dt), sl.spin_z + at);
+    V y = drifted(load(q, sl.y + at), vy, dt);
+    y = hn::Sub(y, hn::Mul(W, hn::Floor(hn::Div(y, W))));
+    y = hn::IfThenElseZero(hn::Lt(y, W), y);
+    store(q, y, sl.y + at);
+    bad = hn::Or(bad, hn::AndNot(hn::Lt(hn::Abs(vy), hn::Set(d, p.speed_limit)), m));
+    V dy = hn::Sub(y, load(q, sl.ref_y + at));
+    const V ratio = hn::Div(dy, W), whole = hn::Trunc(ratio);
+    const V rounded = hn::IfThenElse(hn::Ge(hn::Abs(hn::Sub(ratio, whole)), hn::Set(d, 0.5)),
+                                     hn::Add(whole, hn::CopySign(one, ratio)), whole);
+    dy = hn::Sub(dy, hn::Mul(W, rounded));
+    return hn::IfThenElseZero(m, dy);
+}
+
 // The flags (Simulation::step_flags); the crossing and depth tests that need Z(x) are left
 // pending. Returns the lanes (bits) left to the portable code.
 HWY_INLINE unsigned part_flags(const IntegratePass& p, int at, const Part& q, const PartMotion& s) {
@@ -383,10 +414,15 @@ IntegrateResult IntegrateSimd(const IntegratePass& p, const AwakeBlock* blocks, 
             const Part q = block_part(blocks[b].awake, part);
             const Mask m = q.m;
             if (hn::AllFalse(d, m)) continue;
-            const PartMotion s = advance(p, at, q);
+            PartMotion s = advance(p, at, q);
             const V dx = wrap(hn::Sub(s.x, load(q, p.ref_x + at)), L, half);
             const V dz = hn::Sub(s.z, load(q, p.ref_z + at));
-            moved = hn::IfThenElse(m, hn::Max(hn::Add(hn::Mul(dx, dx), hn::Mul(dz, dz)), moved), moved);
+            V d2 = hn::Add(hn::Mul(dx, dx), hn::Mul(dz, dz));
+            if (p.slab) {
+                const V dy = cross_wind(p, at, q, s.bad);
+                d2 = hn::Add(d2, hn::Mul(dy, dy));
+            }
+            moved = hn::IfThenElse(m, hn::Max(d2, moved), moved);
             left |= part_flags(p, at, q, s) << o;
             bad |= mask_bits(s.bad) << o;
         }
