@@ -3,10 +3,12 @@
 # Ga = 10, Theta = 0.017) on a 300 d bed for 400 sqrt(d/g) (averages over the second half), seed
 # 1, the wind started at the full u* (from 0.7 u*, the default, Earth's transport dies out before
 # the wind has spun up: 63 lift-offs in 400 sqrt(d/g), none in the second half).
-# Each variant changes one thing from the defaults: the wind column's height (100 / 300 / 800 d),
-# the mixing-length closure (local damping, the default; van Driest from 1 d inside the bed), the
-# normal restitution (0.9 / 0.8 / 0.7), the bed depth (8 / 12 d) and the geometry (the x-z plane,
-# the default; the quasi-3-D slab 1 d wide); then the slab with van Driest's closure and e_n 0.7
+# Each variant changes one thing from `base` (the x-z plane, the local mixing-length closure, e_n
+# 0.9, a 100 d wind column, an 8 d bed; a variant's unstated geometry and closure are these): the
+# wind column's height (100 / 300 / 800 d), the mixing-length closure (local damping; van Driest
+# from 1 d inside the bed), the normal restitution (0.9 / 0.8 / 0.7), the bed depth (8 / 12 d) and
+# the geometry (the x-z plane; the quasi-3-D slab 1 d wide); then the slab with van Driest's
+# closure (`ripples dem`'s defaults, chosen from this table) and e_n 0.7
 # with van Driest's closure, the slab with e_n 0.7, and the slab with both; Ga = 22 instead of 10
 # (alone, with van Driest's closure, e_n 0.8, e_n 0.7, e_n 0.7 with van Driest's closure, the
 # slab, and the slab with van Driest's closure): the authors' profile does not state its Ga, and
@@ -29,7 +31,8 @@
 # table.txt, table.csv, profiles.png, counting_height.txt, laws.txt. A killed run resumes (ripples
 # dem resumes from its checkpoint; finished variants are skipped). VARIANTS="base van-driest" runs
 # a subset; PLOT_ONLY=1 tabulates what runs/ holds.
-# Rerun: bash validation/dem_model/run.sh   (12 min per plane and 70 per slab variant on one core)
+# The defaults' own run, by the acceptance's exact command: acceptance.sh (acceptance.txt).
+# Rerun: bash validation/dem_model/run.sh   (12 min per plane and 30 per slab variant alone on one core)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -71,10 +74,13 @@ done
   mkdir -p "$out"
   if [[ ! -s $out/summary.json ]]; then
     run=("$bin" dem --threads "$threads")
+    full=${args[$v]}
+    [[ $full == *--geometry* ]] || full+=" --geometry plane"
+    [[ $full == *--mixing-length* ]] || full+=" --mixing-length local"
     [[ ${args[$v]} == *"--engine lammps"* ]] && run=(env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
       OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2 "${RIPPLES_MPI_BIN:-$(dirname "$bin")/ripples-mpi}" dem)
     # shellcheck disable=SC2086
-    "${run[@]}" --params "$root/params/earth.toml" --length 300 --time 400 --seed 1 --wind-start 1 ${args[$v]} \
+    "${run[@]}" --params "$root/params/earth.toml" --length 300 --time 400 --seed 1 --wind-start 1 $full \
       --out "$out" --summary > "$out/summary.json.tmp" 2> "$out/progress.log"
     mv "$out/summary.json.tmp" "$out/summary.json"
   fi
@@ -83,14 +89,16 @@ done
     mv "$out/calibration.json.tmp" "$out/calibration.json"
   fi
   # The impacts depend on the contacts and the geometry only: the other variants share those of
-  # the variant with the same contacts and geometry (base, slab or restitution-0.7).
-  contact=$(grep -oE -- '--(restitution|geometry) [^ ]+' <<< "${args[$v]}" | tr '\n' ' ' || true)
+  # the variant with the same contacts and geometry (base, slab, restitution-0.7, ...).
+  geometry=$(grep -oE -- '--geometry [a-z]+' <<< "${args[$v]}" || echo "--geometry plane")
+  restitution=$(grep -oE -- '--restitution [0-9.]+' <<< "${args[$v]}" || true)
+  contact="$geometry${restitution:+ $restitution}"
   case "$contact" in
-    "") same=base ;;
-    "--geometry slab ") same=slab ;;
-    "--restitution 0.7 ") same=restitution-0.7 ;;
-    "--restitution 0.8 ") same=restitution-0.8 ;;
-    "--geometry slab --restitution 0.7 ") same=slab-restitution-0.7 ;;
+    "--geometry plane") same=base ;;
+    "--geometry slab") same=slab ;;
+    "--geometry plane --restitution 0.7") same=restitution-0.7 ;;
+    "--geometry plane --restitution 0.8") same=restitution-0.8 ;;
+    "--geometry slab --restitution 0.7") same=slab-restitution-0.7 ;;
     *) same=$v ;;
   esac
   # the spring is LAMMPS' only: `ripples impact` (our contacts) cannot give its impacts
