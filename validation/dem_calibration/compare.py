@@ -20,7 +20,7 @@ from ripples_plot.tables import read_csv  # noqa: E402
 
 
 here = sys.argv[1]
-root = os.path.normpath(os.path.join(here, "..", ".."))
+root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 runs = {planet: os.path.join(here, planet) for planet in ("earth", "venus", "titan")}
 keys = ["mu", "alpha", "gamma_n", "gamma_eps", "eps_1d", "gamma_theta", "cot_theta_1d"]
 for planet, run_dir in runs.items():

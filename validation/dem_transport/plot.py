@@ -17,6 +17,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from ripples_plot.tables import read_csv  # noqa: E402
 
 here = sys.argv[1]
+# the Earth run of Table M1's conditions: the calibration run of the same model
+extra = sys.argv[2] if len(sys.argv) > 2 else os.path.join(here, "..", "dem_calibration", "earth")
 def stress_deviation(folder):
     """max |tau_f + tau_g - rho u*^2| / rho u*^2 over every plane; outputs older than 2026-12-12
     (no tau_contact column) have only the kinetic part of tau_g, short within ~1 d of the surface
@@ -28,7 +30,6 @@ def stress_deviation(folder):
 
 rows = []
 folders = [(os.path.basename(os.path.dirname(p)), os.path.dirname(p)) for p in sorted(glob.glob(os.path.join(here, "*", "summary.json")))]
-extra = os.path.join(here, "..", "dem_calibration", "earth")
 if os.path.exists(os.path.join(extra, "summary.json")):
     folders.append(("earth (calibration run)", extra))
 for name, folder in folders:

@@ -4,33 +4,48 @@
 # the threshold from a linear fit of the flux above it, the stress balance tau_f + tau_g =
 # rho_f u*^2 in the steady state, the largest overlap. Earth at Table M1 conditions is the
 # long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
-# Outputs (committed): transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
+# Outputs (committed), in the model's folder: transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
 # transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
-# Rerun: bash validation/dem_transport/run.sh        (about 2 h on 2 threads; Titan alone 18 min, each 3200 d bed 10-25 min)
+# Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
+# 3200 d bed 10-25 min; the slab about 2.5x that per grain and step, every grain integrated)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
-# The model of the committed runs: the x-z plane with the local mixing-length closure (`ripples dem`'s
-# defaults are the paper's slab with van Driest's closure: validation/dem_model).
-model=(--geometry plane --mixing-length local)
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
+# Two models, each with its own outputs: MODEL=slab (the default: `ripples dem`'s defaults, the
+# paper's slab with van Driest's closure, every grain integrated) in slab/, whose Venus and Titan
+# are validation/dem_calibration/slab's runs (the same commands: without resting grains the two
+# scripts' runs coincide); MODEL=plane (the x-z plane, the local closure, with the resting rule
+# --sleep, which validation/dem_resting found to flatten Earth's short hops: cot theta at 1 d
+# -18 %) in this folder.
+case ${MODEL:-slab} in
+  slab) model=(); out=$here/slab; calibration=$here/../dem_calibration/slab ;;
+  plane) model=(--geometry plane --mixing-length local --sleep); out=$here; calibration=$here/../dem_calibration ;;
+  *) echo "MODEL=$MODEL: allowed are slab (the defaults) and plane" >&2; exit 2 ;;
+esac
+mkdir -p "$out"
 run() {  # name params length time [extra...]; a run with a summary is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
-  [[ -s $here/$name/summary.json ]] && return 0
-  mkdir -p "$here/$name"
-  "$bin" dem --params "$root/params/$params.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 --sleep \
-    --out "$here/$name" "$@" \
-    --summary > "$here/$name/summary.json.tmp" 2> "$here/$name/progress.log"
-  mv "$here/$name/summary.json.tmp" "$here/$name/summary.json"
+  [[ -s $out/$name/summary.json ]] && return 0
+  mkdir -p "$out/$name"
+  "$bin" dem --params "$root/params/$params.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 \
+    --out "$out/$name" "$@" --summary > "$out/$name/summary.json.tmp" 2> "$out/$name/progress.log"
+  mv "$out/$name/summary.json.tmp" "$out/$name/summary.json"
 }
-# --sleep: these runs were made with the resting rule (the default until validation/dem_resting
-# found Earth's short hops flatter with it: cot theta at 1 d -18 %); without it every grain is integrated.
 # Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
 # profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
 # grains of Titan and of the weaker Earth winds stop before the wind has built up).
-run venus venus 300 1500 --threads 2
-run titan titan 300 3000 --wind-start 1 --threads 2
+if [[ ${MODEL:-slab} == plane ]]; then
+  run venus venus 300 1500 --threads 2
+  run titan titan 300 3000 --wind-start 1 --threads 2
+else
+  for planet in venus titan; do
+    [[ -s $here/../dem_calibration/slab/$planet/summary.json ]] || { echo "dem_transport: $planet comes from" \
+      "validation/dem_calibration/run.sh (MODEL=slab PLANETS=$planet)" >&2; continue; }
+    ln -sfn "../../dem_calibration/slab/$planet" "$out/$planet"
+  done
+fi
 for theta in 0.006 0.009 0.012 0.013 0.014 0.017 0.020 0.025; do
   run "earth-shields-$theta" earth 200 400 --shields "$theta" --wind-start 1
 done
@@ -45,11 +60,11 @@ run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads 2
 # average over the second half of 600.
 run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads 2 --average-after 300
 run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads 2 --average-after 300
-"$py" "$here/plot.py" "$here" | tee "$here/transport.txt"
+"$py" "$here/plot.py" "$out" "$calibration/earth" | tee "$out/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$here/moving_density.py" "$here"/earth-shields-0.0{12,13,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/moving_density.txt"
+"$py" "$here/moving_density.py" "$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "$out"/earth-xxlong-0.0{10,08} "$out"/venus "$out"/titan | tee "$out/moving_density.txt"
 # The transport load against the stress balance (stress.csv's weight_above and friction, written
 # since the ninth session, when every run here was rerun with the current build):
 # M g~ = tau_g / mu_b, and the fluid stress near the bed that a density of 1/50 d^-2 would need.
-"$py" "$here/transport_load.py" "$here"/earth-shields-0.0{12,14,17,20,25} "$here"/earth-long-0.013 "$here"/earth-xlong-0.012 "$here"/earth-xxlong-0.0{10,08} "$here"/venus "$here"/titan | tee "$here/transport_load.txt"
+"$py" "$here/transport_load.py" "$out"/earth-shields-0.0{12,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "$out"/earth-xxlong-0.0{10,08} "$out"/venus "$out"/titan | tee "$out/transport_load.txt"
