@@ -25,11 +25,11 @@ done
 expect_exit 0 '^# engine: lammps' -- head -20 "$tmp/run/events.csv"
 expect_exit 0 'ok' -- /usr/bin/python3 -c "
 import json, sys; j = json.loads(sys.argv[1])
-assert j['engine'] == 'lammps' and j['ranks'] == 2 and j['finished'], j
+assert j['engine'] == 'lammps' and j['ranks'] == 2 and j['finished'] and j['geometry'] == 'slab', j
 assert 0.01 < j['moving_grains_per_area'] < 1 and j['mass_flux'] > 0 and j['impacts'] > 20, j
 print('ok')" "$json"
-# killed after its first checkpoint (10 sqrt(d/g)) and rerun: the same outputs as the run left alone
-short=(dem --engine lammps --params "$p" --length 100 --time 25 --settle-time 5)
+# killed after its first checkpoint (10 sqrt(d/g)) and rerun: the same outputs as the run left alone (the plane: cheaper)
+short=(dem --engine lammps --params "$p" --geometry plane --mixing-length local --length 100 --time 25 --settle-time 5)
 mpirun -np 2 "$mpi_bin" "${short[@]}" --out "$tmp/whole" >/dev/null 2>&1
 mpirun -np 2 "$mpi_bin" "${short[@]}" --out "$tmp/cut" --stop-after 1 >/dev/null 2>&1; rc=$?
 [[ $rc -eq 3 && -s $tmp/cut/checkpoint.bin ]] && echo "ok: stopped with a checkpoint" || { echo "FAIL: stop rc=$rc"; fails=$((fails+1)); }
@@ -41,12 +41,12 @@ done
 # a tangential spring with history (LAMMPS' linear_history): a run goes through
 expect_exit 0 'linear_history' -- bash -c "mpirun -np 2 '$mpi_bin' dem --engine lammps --params '$p' --length 50 --time 2 \
   --settle-time 1 --tangential-spring 0.2857 --out '$tmp/spring' >/dev/null 2>&1 && grep pair_coeff '$tmp/spring/lammps.log'"
-# the quasi-3-D slab (LAMMPS in 3-D, y periodic over 1 d)
-json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --geometry slab --length 60 --time 8 --settle-time 3 \
-       --out "$tmp/slab" --summary 2>/dev/null)
+# the x-z plane (LAMMPS in 2-D); the run above is the default quasi-3-D slab (y periodic over 1 d)
+json=$(mpirun -np 2 "$mpi_bin" dem --engine lammps --params "$p" --geometry plane --length 60 --time 8 --settle-time 3 \
+       --out "$tmp/plane" --summary 2>/dev/null)
 expect_exit 0 'ok' -- /usr/bin/python3 -c "
 import json, sys; j = json.loads(sys.argv[1])
-assert j['geometry'] == 'slab' and j['finished'] and 0.6 < j['packing'] < 0.8 and j['mass_flux'] > 0, j
+assert j['geometry'] == 'plane' and j['finished'] and 0.45 < j['packing'] < 0.9 and j['mass_flux'] > 0, j
 print('ok')" "$json"
 # a checkpoint of our own engine in --out is refused on every rank (exit 2, no rank left waiting)
 "$bin" dem --params "$p" --length 50 --time 1 --settle-time 0.5 --out "$tmp/native" --stop-after 10 >/dev/null 2>&1
