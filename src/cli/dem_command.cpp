@@ -67,8 +67,8 @@ void add_bed_options(CLI::App* cmd, DemArgs& a) {
     cmd->add_option(
            "--geometry", a.geometry,
            "slab: quasi-3-D, periodic in y over 1 d, 3-D translation and rotation (the paper's DEM; "
-           "every grain integrated); plane: sphere centres in the x-z plane, spin about y only (about "
-           "2.5x faster; --sleep)")
+           "every grain integrated); plane: sphere centres in the x-z plane, spin about y only (cheaper; "
+           "allows --sleep)")
         ->check(CLI::IsMember({"plane", "slab"}))
         ->capture_default_str();
     cmd->add_option("--engine", a.engine,
