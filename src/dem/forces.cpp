@@ -128,20 +128,12 @@ kernel::ForcePass Simulation::force_pass(const kernel::ContactInputs& in, const 
 
 void Simulation::forces_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     const kernel::ForcePass p = force_pass(in, band);
-    const auto blocks = static_cast<long>(resting_.blocks.size()),
-               chunk = kernel::chunk_size(blocks, config_.threads);
-    const long chunks = (blocks + chunk - 1) / chunk;
-    double overlap = max_overlap_;
     const kernel::Isa isa = kernel::step_isa();
-// clang-format off
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (resting_.awake.size() > 512)
-    // clang-format on
-    for (long c = 0; c < chunks; ++c) {
-        const long b0 = c * chunk;
-        overlap =
-            kernel::forces_simd(isa, p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0), overlap);
-    }
-    max_overlap_ = overlap;
+    max_overlap_ =
+        kernel::over_block_chunks(resting_.blocks, config_.threads, resting_.awake.size() > 512, max_overlap_,
+                                  [&](const AwakeBlock* first, long count, double overlap) {
+                                      return kernel::forces_simd(isa, p, first, count, overlap);
+                                  });
 }
 
 // Gravity, drag (without wind the fluid is at rest) and the contacts of one grain; returns the

@@ -7,7 +7,6 @@
 #include "step_kernel.hpp"
 #include "ripples/dem/simulation.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace ripples::dem {
@@ -65,20 +64,12 @@ namespace ripples::dem {
 void Simulation::forces_slab_simd(const kernel::ContactInputs& in, const StressPlaneBand& band) {
     const kernel::SlabForcePass p{force_pass(in, band), g_.y.data(), g_.vy.data(),     g_.spin_x.data(),
                                   g_.spin_z.data(),     fy_.data(),  torque_x_.data(), torque_z_.data()};
-    const auto blocks = static_cast<long>(resting_.blocks.size()),
-               chunk = kernel::chunk_size(blocks, config_.threads);
-    const long chunks = (blocks + chunk - 1) / chunk;
-    double overlap = max_overlap_;
     const kernel::Isa isa = kernel::step_isa();
-// clang-format off
-#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : overlap) if (resting_.awake.size() > 512)
-    // clang-format on
-    for (long c = 0; c < chunks; ++c) {
-        const long b0 = c * chunk;
-        overlap = kernel::forces_slab_simd(isa, p, resting_.blocks.data() + b0, std::min(chunk, blocks - b0),
-                                           overlap);
-    }
-    max_overlap_ = overlap;
+    max_overlap_ =
+        kernel::over_block_chunks(resting_.blocks, config_.threads, resting_.awake.size() > 512, max_overlap_,
+                                  [&](const AwakeBlock* first, long count, double overlap) {
+                                      return kernel::forces_slab_simd(isa, p, first, count, overlap);
+                                  });
 }
 
 void Simulation::compute_forces_slab() {

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 namespace ripples::dem::kernel {
 
@@ -96,6 +97,23 @@ struct IntegrateResult {
 // least (small beds).
 inline long chunk_size(long blocks, int threads) {
     return std::clamp(blocks / (4L * std::max(threads, 1)), 4L, 32L);
+}
+
+// pass(first block, count, overlap) over the blocks in chunks of chunk_size, in parallel when there
+// are more than 512 awake grains; returns the largest overlap, starting from `overlap`.
+template <class Pass>
+double over_block_chunks(const std::vector<AwakeBlock>& blocks, int threads, bool parallel, double overlap,
+                         Pass pass) {
+    const auto count = static_cast<long>(blocks.size()), chunk = chunk_size(count, threads);
+    const long chunks = (count + chunk - 1) / chunk;
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : overlap) if (parallel)
+    // clang-format on
+    for (long c = 0; c < chunks; ++c) {
+        const long b0 = c * chunk;
+        overlap = pass(blocks.data() + b0, std::min(chunk, count - b0), overlap);
+    }
+    return overlap;
 }
 
 // The vector builds of the passes (step_kernel_simd.cpp, Isa as in contact_kernel.hpp); portable: the
