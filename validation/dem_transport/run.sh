@@ -34,10 +34,10 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
   mv "$out/$name/summary.json.tmp" "$out/$name/summary.json"
 }
 # Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
-# profile at 0.7 u* (default) for Venus, at the full u* elsewhere (at 0.7 u* the launched
-# grains of Titan and of the weaker Earth winds stop before the wind has built up).
+# profile at the full u* (at 0.7 u* the launched grains of Titan and of the weaker Earth winds stop
+# before the wind has built up), but at 0.7 u* for the plane's Venus run.
 if [[ ${MODEL:-slab} == plane ]]; then
-  run venus venus 300 1500 --threads 2
+  run venus venus 300 1500 --wind-start 0.7 --threads 2
   run titan titan 300 3000 --wind-start 1 --threads 2
 else
   for planet in venus titan; do
