@@ -1,9 +1,9 @@
 // The contact loop of the force kernel (forces.cpp) for one grain: the forces of the touching
 // entries of its neighbour list (contact_law.hpp), summed in list order, and what the run records
 // of them (fixed and resting partners' share, wake bits, stress planes); contacts_slab for the
-// quasi-3-D slab (portable only). Plane contacts have two builds, the same bits:
-// contacts_portable here, and the vector pass of step_kernel_simd.cpp, which evaluates a vector of
-// list entries at once with the same operations in their order and sums them in list order.
+// quasi-3-D slab. Each has two builds, the same bits: the portable loop here, and the vector pass
+// of step_kernel_simd.cpp (plane) or slab_kernel_simd.cpp (slab), which evaluates a vector of list
+// entries at once with the same operations in their order and sums them in list order.
 // Internal to src/dem: the helpers have internal linkage, so each build keeps its own copy.
 #pragma once
 

@@ -1,8 +1,8 @@
 // The DEM's pointwise laws, written once as templates on the value type: the contact force, the
 // drag coefficient and the symplectic Euler step. M is the arithmetic of one value type V = M::V:
 // + - * / as operators, and M::max, min, abs, neg, copysign, sqrt, if_positive, zero, set. laws.hpp
-// instantiates them for double (ScalarMath); the SIMD time step (src/dem/step_kernel_simd.cpp)
-// for each vector target's lanes of doubles, so that every build applies the same operations in
+// instantiates them for double (ScalarMath); the SIMD time step (src/dem/step_kernel_simd.cpp,
+// slab_kernel_simd.cpp) for each vector target's lanes of doubles, so that every build applies the same operations in
 // the same order and rounds alike (no FMA: -ffp-contract=off where bit-identity is promised).
 // M::max(a, b) and M::min(a, b) return b unless a is greater (smaller), as x86's MAXPD and MINPD do.
 //
@@ -41,7 +41,8 @@ inline SlabPairForceOf<V> contact_force_slab_of(const V n[3], V delta, const V v
     const V axn[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
     const V vt[3] = {vr[0] - vn * n[0] - axn[0], vr[1] - vn * n[1] - axn[1], vr[2] - vn * n[2] - axn[2]};
     const V slip = M::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
-    const V scale = M::if_positive(slip, M::neg(M::min(gamma * slip, mu * fn)) / slip, M::zero());  // Coulomb-capped
+    // Coulomb-capped
+    const V scale = M::if_positive(slip, M::neg(M::min(gamma * slip, mu * fn)) / slip, M::zero());
     const V ft[3] = {scale * vt[0], scale * vt[1], scale * vt[2]};
     const V arm = M::neg(ri);
     return {{fn * n[0] + ft[0], fn * n[1] + ft[1], fn * n[2] + ft[2]},
