@@ -1,25 +1,32 @@
 #!/usr/bin/env bash
 # The stress balance tau_fluid + tau_grains = rho_f u*^2 in steady Earth transport
-# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; the default model: the quasi-3-D slab with van
-# Driest's closure; 300 d bed, every grain integrated, wind started at
+# (rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; 300 d bed, every grain integrated, wind started at
 # the full u*, averages over the second half of 800 sqrt(d/g)), with tau_grains the x-momentum
 # carried down by grains crossing each plane plus the x-forces of contacts straddling it.
 # PASS: |sum / (rho_f u*^2) - 1| <= 0.02 at every plane, 1 to 50 d above the mean surface.
-# Outputs (committed): earth/{stress.csv,summary.json,wind.csv,progress.log}, check.txt (events.csv,
-# surface.nc, checkpoint.bin are left out).
-# Rerun: bash validation/dem_stress/run.sh       (about 15 min on one core; resumable)
+# Two models: MODEL=slab (the default: `ripples dem`'s defaults, the paper's slab with van Driest's
+# closure) in slab/, MODEL=plane (the x-z plane with the local closure) in this folder.
+# Outputs (committed), in the model's folder: earth/{stress.csv,summary.json,wind.csv,progress.log},
+# check.txt (events.csv, surface.nc, checkpoint.bin are left out).
+# Rerun: bash validation/dem_stress/run.sh       (the plane about 15 min on one core, the slab about
+# 2.5x; resumable)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${RIPPLES_BIN:-$root/build/bin/ripples}
 py=${RIPPLES_PYTHON:-/usr/bin/python3}
-mkdir -p "$here/earth"
-if [[ ! -s $here/earth/summary.json ]]; then
-  "$bin" dem --params "$root/params/earth.toml" --length 300 --time 800 --seed 1 --wind-start 1 --out "$here/earth" --summary \
-    > "$here/earth/summary.json.tmp" 2> "$here/earth/progress.log"
-  mv "$here/earth/summary.json.tmp" "$here/earth/summary.json"
+case ${MODEL:-slab} in
+  slab) model=(); out=$here/slab ;;
+  plane) model=(--geometry plane --mixing-length local); out=$here ;;
+  *) echo "MODEL=$MODEL: allowed are slab (the defaults) and plane" >&2; exit 2 ;;
+esac
+mkdir -p "$out/earth"
+if [[ ! -s $out/earth/summary.json ]]; then
+  "$bin" dem --params "$root/params/earth.toml" "${model[@]}" --length 300 --time 800 --seed 1 --wind-start 1 \
+    --out "$out/earth" --summary > "$out/earth/summary.json.tmp" 2> "$out/earth/progress.log"
+  mv "$out/earth/summary.json.tmp" "$out/earth/summary.json"
 fi
-"$py" - "$here/earth/stress.csv" <<'PY' | tee "$here/check.txt"
+"$py" - "$out/earth/stress.csv" <<'PY' | tee "$out/check.txt"
 import sys
 rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
 head, rows = rows[0], rows[1:]
