@@ -15,7 +15,7 @@
 # dispersion_<planet>.png, dispersion_<planet>_*.csv, comparison.txt; and the params files.
 # surface.nc and checkpoint.bin are left out of git (the commands remake them).
 # Rerun: bash validation/dem_calibration/run.sh   (plane: Venus 0.3 h, Titan 1 h, Earth 1.5 h on one
-# core; the slab about 2.5x that; resumable: rerun after a kill). PLANETS="earth" runs some DEM runs
+# core; the slab about 3x that; resumable: rerun after a kill). PLANETS="earth" runs some DEM runs
 # only (two shells, two cores); the calibration then uses whatever events exist. THREADS=2 runs each
 # on two threads (the same bits).
 set -euo pipefail

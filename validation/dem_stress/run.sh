@@ -9,7 +9,7 @@
 # Outputs (committed), in the model's folder: earth/{stress.csv,summary.json,wind.csv,progress.log},
 # check.txt (events.csv, surface.nc, checkpoint.bin are left out).
 # Rerun: bash validation/dem_stress/run.sh       (the plane about 15 min on one core, the slab about
-# 2.5x; resumable)
+# 3x; resumable)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

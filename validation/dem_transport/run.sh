@@ -7,7 +7,7 @@
 # Outputs (committed), in the model's folder: transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
 # transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
-# 3200 d bed 10-25 min; the slab about 2.5x that per grain and step, every grain integrated)
+# 3200 d bed 10-25 min with resting grains; the slab, every grain integrated, several times that)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
