@@ -1,5 +1,6 @@
-// The vector builds of the SIMD kernels (the DEM's time step, step_kernel_simd.cpp; the automaton's
-// landing search, landing_simd.cpp): Highway targets AVX-512 and AVX2, chosen at run time. Include
+// The vector builds of the SIMD kernels (the DEM's time step, step_kernel_simd.cpp and
+// slab_kernel_simd.cpp; the automaton's landing search, landing_simd.cpp): Highway targets AVX-512
+// and AVX2, chosen at run time. Include
 // this before any Highway header: it fixes the targets every kernel is compiled for.
 #pragma once
 

@@ -317,8 +317,9 @@ HWY_INLINE PartMotion advance(const IntegratePass& p, int at, const Part& q) {
 }
 
 // Simulation::integrate_cross_wind for the awake lanes of a part: returns dy since the list was
-// built, and adds the lanes that went wrong to bad. std::round (half away from zero) is Trunc plus
-// one where the remainder reaches a half; the floor of a tiny negative y may round up to the period.
+// built, and adds the lanes that went wrong to bad. std::round (half away from zero) is Trunc and
+// one more away from zero where the remainder reaches a half; the floor of a tiny negative y may round up to
+// the period.
 HWY_INLINE V cross_wind(const IntegratePass& p, int at, const Part& q, Mask& bad) {
     const D d;
     const SlabIntegrate& sl = *p.slab;

@@ -1,11 +1,11 @@
 # ripples impact: bad input exits 2; on a short run energy never grows through the splash and a
-# head-on impact on a resting bed rebounds below e_n; the same seed gives the same shots on any
-# thread count.
+# head-on impact on a resting bed rebounds below e_n, in the plane and in the slab; the same seed
+# gives the same shots on any thread count.
 bin=$1; src=$2
 source "$src/tests/cli/lib.bash"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 p="$src/params/earth.toml"; py=/usr/bin/python3
-short=(impact --params "$p" --length 30 --bed-depth 6 --settle-time 5 --follow-time 1.5)
+short=(impact --params "$p" --geometry plane --length 30 --bed-depth 6 --settle-time 5 --follow-time 1.5)
 
 expect_exit 0 'sqrt\(g d\)' -- "$bin" impact --help
 expect_exit 2 'angle = 0: must be in \(1, 90\]' -- "$bin" "${short[@]}" --angle 0 --summary
@@ -36,9 +36,10 @@ hit = r[r['rebound'] == 1]
 assert len(hit) > 0 and (hit['v_out'] / hit['v_in'] < 0.9).all(), r
 print('below e_n')" "$tmp/head-on/impacts.csv" "$src"
 
-# The same two checks in the quasi-3-D slab (impactor at a random y).
-"$bin" "${short[@]}" --geometry slab --shots 4 --out "$tmp/slab" >/dev/null 2>&1
-"$bin" "${short[@]}" --geometry slab --shots 4 --angle 90 --speed 10 --out "$tmp/slab-head-on" >/dev/null 2>&1
+# The same two checks in the quasi-3-D slab, the default (impactor at a random y).
+slab=(impact --params "$p" --length 30 --bed-depth 6 --settle-time 5 --follow-time 1.5)
+"$bin" "${slab[@]}" --shots 4 --out "$tmp/slab" >/dev/null 2>&1
+"$bin" "${slab[@]}" --shots 4 --angle 90 --speed 10 --out "$tmp/slab-head-on" >/dev/null 2>&1
 expect_exit 0 'slab ok' -- "$py" -c "
 import sys; sys.path.insert(0, sys.argv[3] + '/python'); from ripples_plot import tables as ripples_csv
 r = ripples_csv.read_csv(sys.argv[1])
@@ -46,5 +47,5 @@ assert len(r) == 4 and (r['energy_out'] <= r['energy_in']).all() and r['ejecta']
 hit = ripples_csv.read_csv(sys.argv[2]); hit = hit[hit['rebound'] == 1]
 assert len(hit) > 0 and (hit['v_out'] / hit['v_in'] < 0.9).all(), hit
 print('slab ok')" "$tmp/slab/impacts.csv" "$tmp/slab-head-on/impacts.csv" "$src"
-expect_exit 2 'geometry' -- "$bin" "${short[@]}" --geometry tube --summary
+expect_exit 2 'geometry' -- "$bin" "${slab[@]}" --geometry tube --summary
 finish

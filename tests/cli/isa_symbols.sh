@@ -21,4 +21,5 @@ defines_only 'automaton_stage_avx2\.cpp\.o' '^ripples::splash::Automaton::stage_
 defines_only 'landing_simd\.cpp\.o' '^(ripples::splash::landing::(N_[A-Z0-9_]+::(Near|Window)|near|window|widest_simd_isa)\([^;]*\);)+$'
 # the time step's vector builds: each target's passes in its own namespace, and the dispatch
 defines_only 'step_kernel_simd\.cpp\.o' '^(ripples::dem::kernel::(N_[A-Z0-9_]+::(ForcesSimd|IntegrateSimd)|forces_simd|integrate_simd|widest_simd_isa)\([^;]*\);)+$'
+defines_only 'slab_kernel_simd\.cpp\.o' '^(ripples::dem::kernel::(N_[A-Z0-9_]+::ForcesSlabSimd|forces_slab_simd|widest_simd_isa)\([^;]*\);)+$'
 finish

@@ -312,8 +312,8 @@ TEST(SlabTransport, SameBitsWhateverTheThreadsAndAfterRestoreAndMomentumCloses) 
 
 // The slab's vector force pass (AVX2 and AVX-512, as the CPU has them) against the portable loop:
 // the whole state after transport, the stress planes' momenta and the crossing events, bit for bit.
-// Wide sizes make grains touch through both images in y, contacts straddle the stress planes, and
-// two threads split the blocks.
+// Wide sizes make grains touch through both images in y (the image order reversed in the vector
+// pass fails this test), contacts straddle the stress planes, and two threads split the blocks.
 TEST(SlabTransport, VectorPassGivesThePortableBits) {
 #ifdef RIPPLES_NATIVE_BUILD
     GTEST_SKIP() << "-march=native: the portable loops may be contracted to FMA";

@@ -41,8 +41,9 @@ inline SlabPairForceOf<V> contact_force_slab_of(const V n[3], V delta, const V v
     const V axn[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
     const V vt[3] = {vr[0] - vn * n[0] - axn[0], vr[1] - vn * n[1] - axn[1], vr[2] - vn * n[2] - axn[2]};
     const V slip = M::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
-    // Coulomb-capped
-    const V scale = M::if_positive(slip, M::neg(M::min(gamma * slip, mu * fn)) / slip, M::zero());
+    // Coulomb-capped; without slip, no tangential force (and no division by zero)
+    const V divisor = M::if_positive(slip, slip, M::set(1.0));
+    const V scale = M::if_positive(slip, M::neg(M::min(gamma * slip, mu * fn)) / divisor, M::zero());
     const V ft[3] = {scale * vt[0], scale * vt[1], scale * vt[2]};
     const V arm = M::neg(ri);
     return {{fn * n[0] + ft[0], fn * n[1] + ft[1], fn * n[2] + ft[2]},
