@@ -3,7 +3,8 @@
 # after 2 of settling) against bed length and parallelism, both engines in one run: our time step
 # on 1 and 2 threads, LAMMPS (`ripples-mpi dem --engine lammps`) on 1 and 2 ranks. The ratio column is
 # each case's rate over our time step on one thread at the same length (the baseline of the run).
-# GEOMETRY=slab measures the quasi-3-D slab (`ripples dem`'s default) in both engines instead of the plane.
+# GEOMETRY=slab measures the quasi-3-D slab (`ripples dem`'s default geometry) in both engines instead of the
+# plane; both with the local mixing length.
 # Keep the machine otherwise idle.   usage: [GEOMETRY=plane|slab] bench/dem_engines.sh [BUILD] [LENGTHS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

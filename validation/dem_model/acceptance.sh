@@ -2,7 +2,7 @@
 # The DEM's defaults against the authors' DEM: the command of the acceptance, exactly
 #   ripples dem --params params/earth.toml --length 300 --time 400 --out D --summary
 # (Earth of Table M1: rho_p/rho_f = 2000, Ga = 10, Theta = 0.017; the default model, the slab with
-# van Driest's closure; seed 1, wind started at the default 0.7 u*), then acceptance.txt:
+# van Driest's closure; seed 1, the wind started at the full u*, the default), then acceptance.txt:
 # moving_grains_per_area (spheres above the crossing plane, per d^2) against 0.015-0.035, the
 # transport load (Table M1's "1/50 d^2", counting_height.txt) against the same range, and u(z) at
 # 2, 5, 9, 20, 50 d above the mean surface against the authors' profile (authors_profile.csv), 20 %.
@@ -20,7 +20,7 @@ out=$here/runs/acceptance
 mkdir -p "$out"
 if [[ ! -s $out/summary.json ]]; then
   "$bin" dem --params "$root/params/earth.toml" --length 300 --time 400 --out "$out" --summary \
-    > "$out/summary.json.tmp" 2> "$out/progress.log"
+    > "$out/summary.json.tmp" 2>> "$out/progress.log"
   mv "$out/summary.json.tmp" "$out/summary.json"
 fi
 "$py" - "$here" "$out" "$here/runs/slab-galileo-22-van-driest" <<'PY' > "$here/acceptance.txt.tmp"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The DEM against the authors' model, one factor at a time: Earth of Table M1 (rho_p/rho_f = 2000,
 # Ga = 10, Theta = 0.017) on a 300 d bed for 400 sqrt(d/g) (averages over the second half), seed
-# 1, the wind started at the full u* (from 0.7 u*, the default, Earth's transport dies out before
+# 1, the wind started at the full u* (the default; from 0.7 u* Earth's transport dies out before
 # the wind has spun up: 63 lift-offs in 400 sqrt(d/g), none in the second half).
 # Each variant changes one thing from `base` (the x-z plane, the local mixing-length closure, e_n
 # 0.9, a 100 d wind column, an 8 d bed; a variant's unstated geometry and closure are these): the

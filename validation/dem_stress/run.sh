@@ -7,7 +7,9 @@
 # Two models: MODEL=slab (the default: `ripples dem`'s defaults, the paper's slab with van Driest's
 # closure) in slab/, MODEL=plane (the x-z plane with the local closure) in this folder.
 # Outputs (committed), in the model's folder: earth/{stress.csv,summary.json,wind.csv,progress.log},
-# check.txt (events.csv, surface.nc, checkpoint.bin are left out).
+# check.txt (events.csv, surface.nc, checkpoint.bin are left out). The plane's committed run was
+# written to --out /tmp/earth_stress (its headers say so) and copied here; the output directory does
+# not change the run.
 # Rerun: bash validation/dem_stress/run.sh       (the plane about 15 min on one core, the slab about
 # 3x; resumable)
 set -euo pipefail

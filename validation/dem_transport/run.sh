@@ -41,8 +41,8 @@ if [[ ${MODEL:-slab} == plane ]]; then
   run titan titan 300 3000 --wind-start 1 --threads 2
 else
   for planet in venus titan; do
-    [[ -s $here/../dem_calibration/slab/$planet/summary.json ]] || { echo "dem_transport: $planet comes from" \
-      "validation/dem_calibration/run.sh (MODEL=slab PLANETS=$planet)" >&2; continue; }
+    [[ -s $here/../dem_calibration/slab/$planet/summary.json ]] || { echo "dem_transport: run" \
+      "validation/dem_calibration/run.sh first (PLANETS=$planet): its $planet run is this one" >&2; exit 2; }
     ln -sfn "../../dem_calibration/slab/$planet" "$out/$planet"
   done
 fi
