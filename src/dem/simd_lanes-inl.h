@@ -100,8 +100,10 @@ constexpr CompressLanes<T> compress_lanes() {
     return t;
 }
 #if HWY_TARGET != HWY_AVX3
-inline constexpr CompressLanes<int64_t> kOrder64 = compress_lanes<int64_t>();
-inline constexpr CompressLanes<int32_t> kOrder32 = compress_lanes<int32_t>();
+// Internal linkage on purpose: an inline variable would be a weak symbol of every vector object,
+// which tests/cli/isa_symbols.sh forbids (the linker could keep another target's copy).
+constexpr CompressLanes<int64_t> kOrder64 = compress_lanes<int64_t>();
+constexpr CompressLanes<int32_t> kOrder32 = compress_lanes<int32_t>();
 #endif
 template <class DT>
 HWY_INLINE int pack(DT dt, hn::Vec<DT> v, Mask m, hn::TFromD<DT>* to) {
