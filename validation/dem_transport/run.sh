@@ -8,7 +8,8 @@
 # transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
 # 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 14 core-hours,
-# its 3200 d beds about 5 h each on one core. A run stops after WALL_LIMIT seconds (default 6000)
+# its 3200 d beds about 5 h each on one core; ONLY='<regex>' runs the runs whose names match, e.g. two
+# shells on two cores, and leaves the analysis to a plain invocation. A run stops after WALL_LIMIT seconds (default 6000)
 # with a checkpoint, and the script with status 3; rerunning it continues with the same bits.)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,8 +29,10 @@ case ${MODEL:-slab} in
 esac
 mkdir -p "$out"
 wall_limit=${WALL_LIMIT:-6000}  # s per run and invocation: a longer run goes on at the next invocation
+only=${ONLY:-}
 run() {  # name params length time [extra...]; a run with a summary is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
+  [[ -n $only && ! $name =~ $only ]] && return 0
   [[ -s $out/$name/summary.json ]] && return 0
   mkdir -p "$out/$name"
   local rc=0
@@ -62,6 +65,7 @@ run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads 2
 # sqrt(d/g), so these average over the second half of 600.
 run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads 2 --average-after 300
 run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads 2 --average-after 300
+[[ -n $only ]] && exit 0
 # The slab's Venus and Titan are the calibration's runs, needed only from here on: the Earth runs
 # above go first whatever the calibration's state.
 if [[ ${MODEL:-slab} == slab ]]; then
