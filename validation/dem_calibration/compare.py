@@ -32,7 +32,7 @@ for planet, run_dir in runs.items():
     params = tomllib.load(open(os.path.join(root, "params", f"{planet}.toml"), "rb"))
     m1, pl = params["transport"], params["planet"]
     print(f"== {planet}: rho_p/rho_f = {pl['density_ratio']}, Ga = {pl['galileo']}, Theta = {run['shields']}")
-    print(f"run: {run['grains']} grains, {run['time']:.0f} sqrt(d/g) of transport, {run['loop_seconds'] / 60:.1f} min of loop time on one core "
+    print(f"run: {run['grains']} grains, {run['time']:.0f} sqrt(d/g) of transport, {run['loop_seconds'] / 60:.1f} min of loop time, wall clock summed over its pieces "
           f"({run['particle_steps_per_second'] / 1e6:.0f} M particle-steps/s, {run['mean_awake']:.0f} grains awake on average), "
           f"max overlap {run['max_overlap']:.3f} d, {run['moving_grains_per_area']:.3f} moving grains per d^2")
     print(f"events: {cal['impacts']} impacts ending complete hops, {cal['liftoffs']} lift-offs ({cal['unlinked_liftoffs']} unlinked, "

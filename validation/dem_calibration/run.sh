@@ -57,7 +57,7 @@ done
 [[ -n ${PLANETS:-} ]] && exit 0
 cd "$root"
 for planet in earth venus titan; do
-  run=$out/$planet laws=params/$planet-dem$suffix.toml
+  run=${out#"$root"/}/$planet laws=params/$planet-dem$suffix.toml
   [[ -s $run/events.csv || ! -s $run/events.csv.gz ]] || gunzip -k "$run/events.csv.gz"
   [[ -s $run/events.csv ]] || { echo "dem_calibration: $run/events.csv missing" >&2; continue; }
   "$bin" calibrate --events "$run/events.csv" --out "$laws" --min-hop 0.1 --seed 1 --summary > "$out/${planet}_calibration.json"
