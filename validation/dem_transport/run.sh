@@ -7,10 +7,13 @@
 # Outputs (committed), in the model's folder: transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
 # transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
-# 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 14 core-hours,
-# its 3200 d beds about 5 h each on one core; ONLY='<regex>' runs the runs whose names match, e.g. two
-# shells on two cores, and leaves the analysis to a plain invocation. A run stops after WALL_LIMIT seconds (default 6000)
-# with a checkpoint, and the script with status 3; rerunning it continues with the same bits.)
+# 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 6 core-hours,
+# each 1600 d bed about 80 min on one core; ONLY='<regex>' runs the runs whose names match, e.g. three
+# shells with THREADS=1 (the long beds' threads, default 2; the force loop scales poorly past one
+# thread, so concurrent one-thread runs finish sooner), and leaves the analysis to a plain invocation.
+# A run stops after WALL_LIMIT seconds (default 6000) with a checkpoint, and the script with status 3;
+# rerunning it in the same checkout continues with the same bits. The checkpoint is not committed,
+# so every run is sized to finish inside one session.)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -28,6 +31,7 @@ case ${MODEL:-slab} in
   *) echo "MODEL=$MODEL: allowed are slab (the defaults) and plane" >&2; exit 2 ;;
 esac
 mkdir -p "$out"
+threads=${THREADS:-2}
 wall_limit=${WALL_LIMIT:-6000}  # s per run and invocation: a longer run goes on at the next invocation
 only=${ONLY:-}
 run() {  # name params length time [extra...]; a run with a summary is not repeated
@@ -57,14 +61,22 @@ for theta in 0.006 0.009 0.012 0.013 0.014 0.017 0.020 0.025; do
 done
 # Finite size: at Theta = 0.013 transport on the 200 d bed dies; a bed 4x longer carries 4x more
 # grains in flight, whose fluctuations die out less easily (not part of the sweep's fit).
-run earth-long-0.013 earth 800 400 --shields 0.013 --wind-start 1 --threads 2
-# Closer to threshold on a bed 8x longer (--threads 2 leaves the result unchanged): whether the
+run earth-long-0.013 earth 800 400 --shields 0.013 --wind-start 1 --threads "$threads"
+# Closer to threshold on a bed 8x longer (the thread count leaves the result unchanged): whether the
 # model sustains the paper's rarefied ~1/50 d^-2 there.
-run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads 2
-# Lower still on a bed 16x longer: near threshold transport comes in bursts lasting a few hundred
-# sqrt(d/g), so these average over the second half of 600.
-run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads 2 --average-after 300
-run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads 2 --average-after 300
+run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads "$threads"
+# Lower still: near threshold transport comes in bursts lasting a few hundred sqrt(d/g). The plane
+# rests its bed and affords 3200 d over 600 (averaged over the second half); the slab integrates
+# every grain, and its 1600 d over 400 is what one session holds (3200 d over 600 would take 3.5 h).
+if [[ ${MODEL:-slab} == plane ]]; then
+  lowest=(earth-xxlong-0.010 earth-xxlong-0.008)
+  run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads "$threads" --average-after 300
+  run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads "$threads" --average-after 300
+else
+  lowest=(earth-xlong-0.010 earth-xlong-0.008)
+  run earth-xlong-0.010 earth 1600 400 --shields 0.010 --wind-start 1 --threads "$threads"
+  run earth-xlong-0.008 earth 1600 400 --shields 0.008 --wind-start 1 --threads "$threads"
+fi
 [[ -n $only ]] && exit 0
 # The slab's Venus and Titan are the calibration's runs, needed only from here on: the Earth runs
 # above go first whatever the calibration's state.
@@ -78,7 +90,7 @@ fi
 "$py" "$here/plot.py" "$out" "$calibration/earth" | tee "$out/transport.txt"
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$here/moving_density.py" "$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "$out"/earth-xxlong-0.0{10,08} "$out"/venus "$out"/titan | tee "$out/moving_density.txt"
+"$py" "$here/moving_density.py" "$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan | tee "$out/moving_density.txt"
 # The transport load against the stress balance (stress.csv's weight_above and friction):
 # M g~ = tau_g / mu_b, and the fluid stress near the bed that a density of 1/50 d^-2 would need.
-"$py" "$here/transport_load.py" "$out"/earth-shields-0.0{12,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "$out"/earth-xxlong-0.0{10,08} "$out"/venus "$out"/titan | tee "$out/transport_load.txt"
+"$py" "$here/transport_load.py" "$out"/earth-shields-0.0{12,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan | tee "$out/transport_load.txt"
