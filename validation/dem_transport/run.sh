@@ -8,9 +8,9 @@
 # transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
 # 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 6 core-hours,
-# each 1600 d bed about 80 min on one core; ONLY='<regex>' runs the runs whose names match, e.g. three
-# shells with THREADS=1 (the long beds' threads, default 2; the force loop scales poorly past one
-# thread, so concurrent one-thread runs finish sooner), and leaves the analysis to a plain invocation.
+# each 1600 d bed about 70 min on two threads; ONLY='<regex>' runs the runs whose names match, e.g. two
+# shells with THREADS=1 (the long beds' threads, default 2), and leaves the analysis to a plain
+# invocation; two one-thread runs side by side take as long as the two in turn on two threads.
 # A run stops after WALL_LIMIT seconds (default 6000) with a checkpoint, and the script with status 3;
 # rerunning it in the same checkout continues with the same bits. The checkpoint is not committed,
 # so every run is sized to finish inside one session.)
