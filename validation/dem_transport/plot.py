@@ -84,12 +84,12 @@ if len(sweep) >= 3:
     ax[0].set_xlabel("Shields number $\\Theta$")
     ax[0].set_ylabel("mass flux $Q$ ($\\rho_p d \\sqrt{gd}$)")
     ax[1].plot(th, [s[2] for s in sweep], "s", color="tab:orange", label="200 d bed")
-    # Beds 4-16x longer sustain transport closer to threshold (not part of the fit).
+    # Longer beds (800 d and up) sustain transport closer to threshold (not part of the fit).
     longer = sorted((j["shields"], j["mass_flux"], j["moving_grains_per_area"], j["grains"]) for n, j in rows
                     if n.startswith("earth-") and "long" in n)
     if longer:
         ax[0].plot([r[0] for r in longer], [r[1] for r in longer], "o", mfc="none", color="tab:blue")
-        ax[1].plot([r[0] for r in longer], [r[2] for r in longer], "s", mfc="none", color="tab:orange", label="800-3200 d beds")
+        ax[1].plot([r[0] for r in longer], [r[2] for r in longer], "s", mfc="none", color="tab:orange", label="beds of 800 d and up")
         ax[1].legend(frameon=False, fontsize=8)
     ax[1].axhline(1 / 50, color="grey", lw=0.8, ls=":")
     ax[1].text(th.min(), 1 / 50, " 1/50 d$^2$ (paper)", va="bottom", color="grey")
