@@ -9,8 +9,7 @@
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
 # 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 6 core-hours,
 # each 1600 d bed about 70 min on two threads; ONLY='<regex>' runs the runs whose names match, e.g. two
-# shells with THREADS=1 (the long beds' threads, default 2), and leaves the analysis to a plain
-# invocation; two one-thread runs side by side take as long as the two in turn on two threads.
+# shells with THREADS=1 (the long beds' threads, default 2), and leaves the analysis to a plain invocation.
 # A run stops after WALL_LIMIT seconds (default 6000) with a checkpoint, and the script with status 3;
 # rerunning it in the same checkout continues with the same bits. The checkpoint is not committed,
 # so every run is sized to finish inside one session.)
@@ -68,15 +67,13 @@ run earth-xlong-0.012 earth 1600 400 --shields 0.012 --wind-start 1 --threads "$
 # Lower still: near threshold transport comes in bursts lasting a few hundred sqrt(d/g). The plane
 # rests its bed and affords 3200 d over 600 (averaged over the second half); the slab integrates
 # every grain, and its 1600 d over 400 is what one session holds (3200 d over 600 would take 3.5 h).
-if [[ ${MODEL:-slab} == plane ]]; then
-  lowest=(earth-xxlong-0.010 earth-xxlong-0.008)
-  run earth-xxlong-0.010 earth 3200 600 --shields 0.010 --wind-start 1 --threads "$threads" --average-after 300
-  run earth-xxlong-0.008 earth 3200 600 --shields 0.008 --wind-start 1 --threads "$threads" --average-after 300
-else
-  lowest=(earth-xlong-0.010 earth-xlong-0.008)
-  run earth-xlong-0.010 earth 1600 400 --shields 0.010 --wind-start 1 --threads "$threads"
-  run earth-xlong-0.008 earth 1600 400 --shields 0.008 --wind-start 1 --threads "$threads"
-fi
+if [[ ${MODEL:-slab} == plane ]]; then lowest_bed=(xxlong 3200 600 --average-after 300); else lowest_bed=(xlong 1600 400); fi
+lowest=()
+for theta in 0.010 0.008; do
+  lowest+=("earth-${lowest_bed[0]}-$theta")
+  run "earth-${lowest_bed[0]}-$theta" earth "${lowest_bed[1]}" "${lowest_bed[2]}" --shields "$theta" --wind-start 1 \
+    --threads "$threads" "${lowest_bed[@]:3}"
+done
 [[ -n $only ]] && exit 0
 # The slab's Venus and Titan are the calibration's runs, needed only from here on: the Earth runs
 # above go first whatever the calibration's state.
