@@ -154,14 +154,18 @@ private:
     double since_ = -1;            // time of the previous snapshot (-1: none yet)
 };
 
+// Progress on stderr every 2 s of wall clock: time done of the phase's total, rate, ETA. The
+// settling phase may end early (when at most 1 % of the grains are awake), so its ETA is a bound.
 class ProgressReport {
 public:
-    ProgressReport(bool on, double time, std::uint64_t first_step)
-        : on_(on), time_(time), first_(first_step) {}
+    enum class Phase { settling, transport };
+    ProgressReport(bool on, double time, std::uint64_t first_step, Phase phase = Phase::transport)
+        : on_(on), phase_(phase), time_(time), first_(first_step) {}
     void maybe_report(const Simulation& sim, std::uint64_t total, std::size_t events);
 
 private:
     bool on_;
+    Phase phase_;
     double time_;
     std::uint64_t first_;
     std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), last_ = started_;

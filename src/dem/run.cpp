@@ -19,7 +19,6 @@
 namespace ripples::dem {
 namespace {
 
-
 // The loop's own state beyond the simulation's and the analyzers': the phase and the kernel timing.
 struct Loop {
     bool settled = false;
@@ -94,10 +93,13 @@ void settle(Simulation& sim, const RunOptions& o, Loop& loop, Analyzers& a, Chec
         std::fprintf(stderr, "dem: %zu grains settling (at most %.1f sqrt(d/g))\n", sim.grains().size(),
                      o.settle_time);
     const std::uint64_t resumed_at = sim.steps();
+    analysis::ProgressReport progress(o.progress, o.settle_time, resumed_at,
+                                      analysis::ProgressReport::Phase::settling);
     for (std::uint64_t done = sim.steps(); done < settle_steps;) {
         const std::uint64_t n = std::min(chunk, settle_steps - done);
         sim.run(n);
         done += n;
+        progress.maybe_report(sim, settle_steps, 0);
         if (o.config.sleep.enabled &&
             static_cast<double>(sim.awake()) <= 0.01 * static_cast<double>(sim.grains().size()))
             break;

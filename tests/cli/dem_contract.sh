@@ -21,7 +21,10 @@ expect_exit 2 'stress-planes = -1: must be in \(0, 1e4\] d' -- "$bin" dem --para
 expect_exit 2 'sleep-time = 0: must be in \(0, 100\]' -- "$bin" dem --params "$p" --out "$tmp/x" --sleep-time 0
 
 args=(dem --params "$p" --length 40 --bed-depth 4 --time 3 --settle-time 2 --launch-spacing 10 --shields 0.03 --snapshot-interval 0.5)
-json=$("$bin" "${args[@]}" --out "$tmp/full" --summary 2>/dev/null)
+json=$("$bin" "${args[@]}" --out "$tmp/full" --summary 2>"$tmp/full.err")
+# progress on stderr in both phases: time done of the total, rate and ETA (the last line of each at 100 %)
+expect_exit 0 'dem: settling t = 2\.0 / at most 2\.0 sqrt\(d/g\) \(100\.0%\), [0-9]+ awake, [0-9]+ steps/s, ETA at most 0 s' -- cat "$tmp/full.err"
+expect_exit 0 'dem: t = 3\.0 / 3\.0 sqrt\(d/g\) \(100\.0%\), [0-9]+ awake, [0-9]+ crossings, [0-9]+ steps/s, ETA 0 s' -- cat "$tmp/full.err"
 expect_exit 0 'ok' -- "$py" -c "
 import json,sys; j=json.loads(sys.argv[1])
 for k in ['grains','steps','particle_steps_per_second','max_overlap','moving_grains_per_area','mass_flux','momentum_imbalance']:

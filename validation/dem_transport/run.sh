@@ -5,7 +5,8 @@
 # rho_f u*^2 in the steady state, the largest overlap. Earth at Table M1 conditions is the
 # long calibration run (validation/dem_calibration/run.sh), whose summary this script reads.
 # Outputs (committed), in the model's folder: transport.csv, transport.txt, flux_vs_shields.png, wind_profiles.png, moving_density.txt,
-# transport_load.txt, */summary.json, */stress.csv, */wind.csv (event logs and NetCDF left out: the command remakes them).
+# transport_load.txt, */summary.json, */stress.csv, */wind.csv, */events.csv.gz (the crossing events that
+# moving_density.py splits; NetCDF left out: the command remakes it).
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
 # 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 6 core-hours,
 # each 1600 d bed about 70 min on two threads; ONLY='<regex>' runs the runs whose names match, e.g. two
@@ -33,10 +34,14 @@ mkdir -p "$out"
 threads=${THREADS:-2}
 wall_limit=${WALL_LIMIT:-6000}  # s per run and invocation: a longer run goes on at the next invocation
 only=${ONLY:-}
-run() {  # name params length time [extra...]; a run with a summary is not repeated
+run() {  # name params length time [extra...]; a run with a summary and an event log is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
   [[ -n $only && ! $name =~ $only ]] && return 0
-  [[ -s $out/$name/summary.json ]] && return 0
+  [[ -s $out/$name/summary.json && -s $out/$name/events.csv.gz ]] && return 0
+  if [[ -s $out/$name/summary.json ]]; then  # done before event logs were kept: the same command, the same bits
+    echo "dem_transport: $name has no events.csv.gz; running it again for its event log" >&2
+    rm -f "$out/$name/summary.json" "$out/$name/progress.log"
+  fi
   mkdir -p "$out/$name"
   local rc=0
   "$bin" dem --params "$root/params/$params.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 \
@@ -46,6 +51,8 @@ run() {  # name params length time [extra...]; a run with a summary is not repea
     echo "dem_transport: $name stopped at the wall-clock limit (WALL_LIMIT=$wall_limit s); rerun to continue" >&2
   fi
   (( rc == 0 )) || exit "$rc"
+  gzip -9 -c "$out/$name/events.csv" > "$out/$name/events.csv.gz.tmp"
+  mv "$out/$name/events.csv.gz.tmp" "$out/$name/events.csv.gz"
   mv "$out/$name/summary.json.tmp" "$out/$name/summary.json"
 }
 # Transport is started by one launched grain per 20 d; the wind starts from the clear-fluid
@@ -85,6 +92,9 @@ if [[ ${MODEL:-slab} == slab ]]; then
   done
 fi
 "$py" "$here/plot.py" "$out" "$calibration/earth" | tee "$out/transport.txt"
+for run_dir in "$out"/*/; do  # a fresh checkout has the compressed logs only
+  [[ -s $run_dir/events.csv || ! -s $run_dir/events.csv.gz ]] || gunzip -k "$run_dir/events.csv.gz"
+done
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
 "$py" "$here/moving_density.py" "$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan | tee "$out/moving_density.txt"
