@@ -209,7 +209,10 @@ void add_run_options(CLI::App* cmd, DemArgs& a) {
         ->capture_default_str();
     cmd->add_option("--stress-planes", a.planes, "heights above the mean surface for the stress balance (d)")
         ->capture_default_str();
-    cmd->add_option("--threads", c.threads, "threads of the force loop (results do not depend on it)")
+    cmd->add_option("--threads", c.threads,
+                    "threads of the force loop (results do not depend on it); keep them within the free "
+                    "cores: its threads meet at every step, and one sharing a core with another job "
+                    "stalls the others many-fold")
         ->capture_default_str();
     cmd->add_option("--checkpoint-interval", o.checkpoint_seconds, "wall-clock seconds between checkpoints")
         ->capture_default_str();

@@ -10,7 +10,8 @@
 # Rerun: bash validation/dem_transport/run.sh        (MODEL=plane: about 2 h on 2 threads, Titan alone 18 min, each
 # 3200 d bed 10-25 min with resting grains; the slab, every grain integrated: about 6 core-hours,
 # each 1600 d bed about 70 min on two threads; ONLY='<regex>' runs the runs whose names match, e.g. two
-# shells with THREADS=1 (the long beds' threads, default 2), and leaves the analysis to a plain invocation.
+# shells with THREADS=1 (the long beds' threads, default 2; keep the threads of all jobs within the cores),
+# and leaves the analysis to a plain invocation.
 # A run stops after WALL_LIMIT seconds (default 6000) with a checkpoint, and the script with status 3;
 # rerunning it in the same checkout continues with the same bits. The checkpoint is not committed,
 # so every run is sized to finish inside one session.)
