@@ -35,14 +35,10 @@ mkdir -p "$out"
 threads=${THREADS:-2}
 wall_limit=${WALL_LIMIT:-6000}  # s per run and invocation: a longer run goes on at the next invocation
 only=${ONLY:-}
-run() {  # name params length time [extra...]; a run with a summary and an event log is not repeated
+run() {  # name params length time [extra...]; a run with a summary is not repeated
   local name=$1 params=$2 length=$3 time=$4; shift 4
   [[ -n $only && ! $name =~ $only ]] && return 0
-  [[ -s $out/$name/summary.json && -s $out/$name/events.csv.gz ]] && return 0
-  if [[ -s $out/$name/summary.json ]]; then  # done before event logs were kept: the same command, the same bits
-    echo "dem_transport: $name has no events.csv.gz; running it again for its event log" >&2
-    rm -f "$out/$name/summary.json" "$out/$name/progress.log"
-  fi
+  [[ -s $out/$name/summary.json ]] && return 0
   mkdir -p "$out/$name"
   local rc=0
   "$bin" dem --params "$root/params/$params.toml" "${model[@]}" --length "$length" --time "$time" --seed 1 \
@@ -93,12 +89,15 @@ if [[ ${MODEL:-slab} == slab ]]; then
   done
 fi
 "$py" "$here/plot.py" "$out" "$calibration/earth" | tee "$out/transport.txt"
-for run_dir in "$out"/*/; do  # a fresh checkout has the compressed logs only
+split=("$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan)
+for run_dir in "${split[@]}"; do  # a fresh checkout has the compressed logs only
   [[ -s $run_dir/events.csv || ! -s $run_dir/events.csv.gz ]] || gunzip -k "$run_dir/events.csv.gz"
+  [[ -s $run_dir/events.csv ]] || { echo "dem_transport: $run_dir has no event log (events.csv.gz); remove its" \
+    "summary.json and rerun this script: the same command gives the same bits and keeps the log" >&2; exit 2; }
 done
 # Grains in flight split by hop length and apex height (the paper's "particles in transport" is
 # not defined; this shows whether a stricter count brings Earth near its ~1/50 d^-2).
-"$py" "$here/moving_density.py" "$out"/earth-shields-0.0{12,13,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan | tee "$out/moving_density.txt"
+"$py" "$here/moving_density.py" "${split[@]}" | tee "$out/moving_density.txt"
 # The transport load against the stress balance (stress.csv's weight_above and friction):
 # M g~ = tau_g / mu_b, and the fluid stress near the bed that a density of 1/50 d^-2 would need.
 "$py" "$here/transport_load.py" "$out"/earth-shields-0.0{12,14,17,20,25} "$out"/earth-long-0.013 "$out"/earth-xlong-0.012 "${lowest[@]/#/$out/}" "$out"/venus "$out"/titan | tee "$out/transport_load.txt"
