@@ -14,7 +14,7 @@ import numpy as np
 
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from ripples_plot.tables import read_csv  # noqa: E402
+from ripples_plot.tables import header_field, read_csv  # noqa: E402
 
 here = sys.argv[1]
 # the Earth run of Table M1's conditions: the calibration run of the same model
@@ -67,6 +67,17 @@ if len(sweep) >= 3:
     elif sustained and died:
         print(f"\non the 200 d bed survival is a matter of chance near threshold: transport sustained at Theta = "
               f"{', '.join(f'{t:.3f}' for t in sustained)}, died at {', '.join(f'{t:.3f}' for t in died)}")
+    # survival on each longer bed (L from the wind.csv header's bed line), with the same 5 % rule
+    by_length = {}
+    for n, j in rows:
+        if n.startswith("earth-") and not n.startswith("earth-shields-"):
+            bed = header_field(os.path.join(j["folder"], "wind.csv"), "bed")
+            by_length.setdefault(float(bed.split("L = ")[1].split(" d")[0]), []).append((j["shields"], j["mass_flux"]))
+    for length, runs in sorted(by_length.items()):
+        kept = sorted(t for t, qq in runs if qq > 0.05 * q.max())
+        lost = sorted(t for t, qq in runs if qq <= 0.05 * q.max())
+        print(f"on the {length:.0f} d bed: transport sustained at Theta = {', '.join(f'{t:.3f}' for t in kept) or 'none'}"
+              + (f", died at {', '.join(f'{t:.3f}' for t in lost)}" if lost else ""))
     if above.sum() >= 3:
         a, b = np.polyfit(th[above], q[above], 1)
         threshold = -b / a
