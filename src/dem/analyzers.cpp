@@ -359,20 +359,18 @@ void ProgressReport::maybe_report(const Simulation& sim, std::uint64_t total, st
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - started_).count();
     const double rate = static_cast<double>(step - first_) / std::max(elapsed, 1e-9);
-    if (phase_ == Phase::settling) {
-        std::fprintf(
-            stderr,
-            "dem: settling t = %.1f / at most %.1f sqrt(d/g) (%.1f%%), %zu awake, %.0f steps/s, ETA at "
-            "most %.0f s\n",
-            sim.time(), time_, 100.0 * static_cast<double>(step) / static_cast<double>(total), sim.awake(),
-            rate, static_cast<double>(total - step) / std::max(rate, 1e-9));
-        return;
-    }
-    std::fprintf(
-        stderr,
-        "dem: t = %.1f / %.1f sqrt(d/g) (%.1f%%), %zu awake, %zu crossings, %.0f steps/s, ETA %.0f s\n",
-        sim.time(), time_, 100.0 * static_cast<double>(step) / static_cast<double>(total), sim.awake(),
-        events, rate, static_cast<double>(total - step) / std::max(rate, 1e-9));
+    const double percent = 100.0 * static_cast<double>(step) / static_cast<double>(total);
+    const double eta = static_cast<double>(total - step) / std::max(rate, 1e-9);
+    if (phase_ == Phase::settling)
+        std::fprintf(stderr,
+                     "dem: settling t = %.1f / at most %.1f sqrt(d/g) (%.1f%%), %zu awake, %.0f steps/s, "
+                     "ETA at most %.0f s\n",
+                     sim.time(), time_, percent, sim.awake(), rate, eta);
+    else
+        std::fprintf(stderr,
+                     "dem: t = %.1f / %.1f sqrt(d/g) (%.1f%%), %zu awake, %zu crossings, %.0f steps/s, "
+                     "ETA %.0f s\n",
+                     sim.time(), time_, percent, sim.awake(), events, rate, eta);
 }
 
 }  // namespace ripples::dem::analysis
